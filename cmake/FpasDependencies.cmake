@@ -1,0 +1,16 @@
+# Every third-party dependency, found once, as imported targets. All come from Debian 12 packages
+# installed by scripts/install-deps.sh.
+find_package(PkgConfig REQUIRED)
+find_package(Threads REQUIRED)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+# Single-precision Bullet (Debian's default libbullet-dev). sim/ static_asserts sizeof(btScalar).
+pkg_check_modules(BULLET REQUIRED IMPORTED_TARGET bullet)
+find_package(CLI11 REQUIRED)
+find_package(nlohmann_json 3.10 REQUIRED)
+find_package(yaml-cpp REQUIRED)
+if(FPAS_BUILD_TESTS)
+  find_package(GTest REQUIRED)
+endif()
+if(FPAS_BUILD_BENCHMARKS)
+  find_package(benchmark REQUIRED)
+endif()

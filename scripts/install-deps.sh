@@ -1,0 +1,41 @@
+#!/usr/bin/env bash
+# Installs every Debian 12 package fpas needs to build, test and run. Idempotent: packages that
+# are already installed are skipped, and apt-get is not touched at all when nothing is missing.
+set -euo pipefail
+
+packages=(
+  build-essential cmake pkg-config git
+  libbullet-dev          # physics, vehicle, ray-test LiDAR
+  liboctomap-dev         # occupancy map
+  libeigen3-dev          # geometry
+  libcli11-dev           # command line
+  nlohmann-json3-dev     # metrics.json
+  libyaml-cpp-dev        # world files, options
+  libassimp-dev          # mesh import (DAE, OBJ, PLY, STL)
+  libtinyxml2-dev        # Gazebo SDF world import
+  libcairo2-dev          # 2D pictures (PNG)
+  libgtest-dev libgmock-dev
+  libbenchmark-dev
+)
+
+missing=()
+for p in "${packages[@]}"; do
+  if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed"; then
+    missing+=("$p")
+  fi
+done
+
+if [ ${#missing[@]} -eq 0 ]; then
+  echo "install-deps: all ${#packages[@]} packages already installed"
+  exit 0
+fi
+
+if [ "$(id -u)" -ne 0 ]; then
+  echo "install-deps: missing packages: ${missing[*]}; run this script as root" >&2
+  exit 1
+fi
+
+echo "install-deps: installing ${missing[*]}"
+export DEBIAN_FRONTEND=noninteractive
+apt-get update -qq
+apt-get install -y -qq --no-install-recommends "${missing[@]}"

@@ -1,0 +1,1 @@
+fpas_add_test(common_test SOURCES common_test.cpp DEPS fpas::common LABEL unit)

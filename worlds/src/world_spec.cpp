@@ -1,0 +1,95 @@
+#include "fpas/worlds/world_spec.h"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+#include "fpas/common/error.h"
+
+namespace fpas::worlds {
+
+HeightGrid HeightGrid::Flat(const Bounds2& bounds, double cell_size_m) {
+  HeightGrid grid;
+  grid.origin_m = bounds.min_m;
+  grid.cell_size_m = cell_size_m;
+  const Vec2 size = bounds.Size();
+  grid.cols = std::max(2, static_cast<int>(std::ceil(size.x() / cell_size_m)) + 1);
+  grid.rows = std::max(2, static_cast<int>(std::ceil(size.y() / cell_size_m)) + 1);
+  grid.heights_m.assign(static_cast<std::size_t>(grid.cols) * grid.rows, 0.0f);
+  return grid;
+}
+
+double HeightGrid::HeightAt(const Vec2& p_world) const {
+  const double gx = std::clamp((p_world.x() - origin_m.x()) / cell_size_m, 0.0, cols - 1.0);
+  const double gy = std::clamp((p_world.y() - origin_m.y()) / cell_size_m, 0.0, rows - 1.0);
+  const int col = std::min(static_cast<int>(gx), cols - 2);
+  const int row = std::min(static_cast<int>(gy), rows - 2);
+  const double u = gx - col;
+  const double v = gy - row;
+  const double h00 = At(col, row), h10 = At(col + 1, row), h01 = At(col, row + 1), h11 = At(col + 1, row + 1);
+  // Triangles (00, 10, 11) below the diagonal (u >= v) and (00, 11, 01) above it.
+  if (u >= v) return h00 + u * (h10 - h00) + v * (h11 - h10);
+  return h00 + v * (h01 - h00) + u * (h11 - h01);
+}
+
+namespace {
+
+[[noreturn]] void Fail(const WorldSpec& world, const std::string& what) {
+  throw InputError("world '" + world.name + "': " + what);
+}
+
+bool Finite(const Eigen::Ref<const Eigen::MatrixXd>& m) { return m.allFinite(); }
+
+}  // namespace
+
+void ValidateWorldSpec(const WorldSpec& world) {
+  const Vec2 size = world.bounds.Size();
+  if (!Finite(world.bounds.min_m) || !Finite(world.bounds.max_m) || size.x() <= 0.0 || size.y() <= 0.0) {
+    Fail(world, "bounds must be finite with max > min");
+  }
+  const HeightGrid& t = world.terrain;
+  if (t.cols < 2 || t.rows < 2 || !(t.cell_size_m > 0.0) ||
+      t.heights_m.size() != static_cast<std::size_t>(t.cols) * t.rows) {
+    std::ostringstream os;
+    os << "terrain grid must have >= 2 x 2 samples, a positive cell size and cols * rows heights (got "
+       << t.cols << " x " << t.rows << ", cell " << t.cell_size_m << " m, " << t.heights_m.size() << " heights)";
+    Fail(world, os.str());
+  }
+  if (!std::all_of(t.heights_m.begin(), t.heights_m.end(), [](float h) { return std::isfinite(h); })) {
+    Fail(world, "terrain heights must be finite");
+  }
+  for (std::size_t i = 0; i < world.boxes.size(); ++i) {
+    const BoxObstacle& b = world.boxes[i];
+    if (!Finite(b.T_world_box.matrix()) || !Finite(b.half_extents_m) || (b.half_extents_m.array() <= 0.0).any()) {
+      Fail(world, "box " + std::to_string(i) + " ('" + b.name + "') needs a finite pose and positive half extents");
+    }
+  }
+  for (std::size_t i = 0; i < world.cylinders.size(); ++i) {
+    const CylinderObstacle& c = world.cylinders[i];
+    if (!Finite(c.center_m) || !(c.radius_m > 0.0) || !(c.height_m > 0.0)) {
+      Fail(world, "cylinder " + std::to_string(i) + " ('" + c.name + "') needs a finite centre and positive radius and height");
+    }
+  }
+  for (std::size_t i = 0; i < world.meshes.size(); ++i) {
+    const MeshInstance& m = world.meshes[i];
+    if (!m.mesh || m.mesh->triangles.empty()) {
+      Fail(world, "mesh instance " + std::to_string(i) + " ('" + m.name + "') has no triangles" +
+                      (m.mesh ? " (from '" + m.mesh->source + "')" : ""));
+    }
+    if (!Finite(m.T_world_mesh.matrix()) || !Finite(m.scale) || (m.scale.array() == 0.0).any()) {
+      Fail(world, "mesh instance " + std::to_string(i) + " ('" + m.name + "') needs a finite pose and non-zero scale");
+    }
+  }
+  if (!Finite(world.start.position_m) || !std::isfinite(world.start.yaw_rad)) Fail(world, "start pose must be finite");
+  if (!world.bounds.Contains(world.start.position_m)) Fail(world, "start lies outside the bounds");
+  for (std::size_t i = 0; i < world.goals.size(); ++i) {
+    if (!Finite(world.goals[i]) || !world.bounds.Contains(world.goals[i])) {
+      std::ostringstream os;
+      os << "goal " << i + 1 << " (" << world.goals[i].x() << ", " << world.goals[i].y()
+         << ") lies outside the bounds or is not finite";
+      Fail(world, os.str());
+    }
+  }
+}
+
+}  // namespace fpas::worlds

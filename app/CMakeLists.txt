@@ -1,0 +1,5 @@
+# The fpas command line: one source file per command, registered in main.cpp.
+add_executable(fpas
+  src/main.cpp)
+target_link_libraries(fpas PRIVATE fpas::common fpas::worlds CLI11::CLI11)
+fpas_set_warnings(fpas)

@@ -1,0 +1,38 @@
+// fpas: the command line. Each command lives in its own *_command.cpp and registers itself here.
+// Exit codes: 0 success, 1 the run itself failed (e.g. a goal not reached), 2 bad input.
+
+#include <CLI/CLI.hpp>
+
+#include <iostream>
+
+#include "commands.h"
+#include "fpas/common/error.h"
+
+int main(int argc, char** argv) {
+  CLI::App app{"fpas: frontier-based path planning with adaptive sampling, in a Bullet simulation"};
+  app.set_version_flag("--version", "fpas 0.1.0");
+  app.require_subcommand(1);
+
+  std::vector<fpas::app::Command> commands;
+  // Register commands (one line each).
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    // CLI11 uses exit code 0 for --help and a non-zero code for errors; bad arguments are 2.
+    const int code = app.exit(e);
+    return code == 0 ? 0 : 2;
+  }
+  try {
+    for (const fpas::app::Command& command : commands) {
+      if (command.subcommand->parsed()) return command.run();
+    }
+  } catch (const fpas::InputError& e) {
+    std::cerr << "fpas: error: " << e.what() << "\n";
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "fpas: internal error: " << e.what() << "\n";
+    return 1;
+  }
+  return 0;
+}

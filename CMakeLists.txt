@@ -26,6 +26,8 @@ endif()
 # Modules, in dependency order (arrows point down only; see docs/architecture.md).
 add_subdirectory(common)
 add_subdirectory(worlds)
+add_subdirectory(sim)
+add_subdirectory(vehicles)
 add_subdirectory(app)
 
 if(FPAS_BUILD_TESTS)

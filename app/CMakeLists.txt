@@ -1,5 +1,11 @@
+# The closed loops and their file formats, as a library the tests can drive.
+fpas_add_module(app
+  SOURCES src/sim_rig.cpp src/drive_episode.cpp src/io.cpp
+  PUBLIC_DEPS fpas::vehicles fpas::sim fpas::worlds fpas::common)
+
 # The fpas command line: one source file per command, registered in main.cpp.
 add_executable(fpas
-  src/main.cpp)
-target_link_libraries(fpas PRIVATE fpas::common fpas::worlds CLI11::CLI11)
+  src/main.cpp
+  src/drive_command.cpp)
+target_link_libraries(fpas PRIVATE fpas::app CLI11::CLI11)
 fpas_set_warnings(fpas)

@@ -1,2 +1,6 @@
 add_subdirectory(common)
 add_subdirectory(worlds)
+add_subdirectory(sim)
+add_subdirectory(vehicles)
+add_subdirectory(app)
+add_subdirectory(cli)

@@ -6,6 +6,7 @@
 #include <iostream>
 
 #include "commands.h"
+#include "drive_command.h"
 #include "fpas/common/error.h"
 
 int main(int argc, char** argv) {
@@ -15,6 +16,7 @@ int main(int argc, char** argv) {
 
   std::vector<fpas::app::Command> commands;
   // Register commands (one line each).
+  commands.push_back(fpas::app::AddDriveCommand(app));
 
   try {
     app.parse(argc, argv);

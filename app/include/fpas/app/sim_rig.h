@@ -1,0 +1,44 @@
+#pragma once
+// The simulated robot in its world: Bullet physics, the raycast vehicle, the LiDAR and the contact
+// monitor, stepped together on simulated time. Every closed loop (drive, planner episodes) runs on
+// one of these.
+
+#include <memory>
+#include <optional>
+
+#include "fpas/sim/contact_monitor.h"
+#include "fpas/sim/lidar.h"
+#include "fpas/sim/physics_world.h"
+#include "fpas/vehicles/raycast_vehicle.h"
+#include "fpas/worlds/world_spec.h"
+
+namespace fpas::app {
+
+struct SimRigOptions {
+  sim::PhysicsOptions physics;
+  vehicles::VehicleParams vehicle;
+  std::optional<sim::LidarOptions> lidar = sim::LidarOptions{};  ///< nullopt: no LiDAR
+};
+
+class SimRig {
+ public:
+  SimRig(const worlds::WorldSpec& world, const SimRigOptions& options);
+
+  /// One physics step, then the contact monitor reads its contacts.
+  void Step();
+  double time_s() const { return physics_->time_s(); }
+
+  sim::PhysicsWorld& physics() { return *physics_; }
+  vehicles::RaycastVehicle& vehicle() { return *vehicle_; }
+  const vehicles::RaycastVehicle& vehicle() const { return *vehicle_; }
+  sim::RayCastLidar* lidar() { return lidar_.get(); }
+  const sim::ContactMonitor& contacts() const { return *contacts_; }
+
+ private:
+  std::unique_ptr<sim::PhysicsWorld> physics_;
+  std::unique_ptr<vehicles::RaycastVehicle> vehicle_;
+  std::unique_ptr<sim::RayCastLidar> lidar_;
+  std::unique_ptr<sim::ContactMonitor> contacts_;
+};
+
+}  // namespace fpas::app

@@ -1,0 +1,67 @@
+#pragma once
+// A spinning multi-beam LiDAR made of Bullet ray tests, VLP-16-like by default. A scan is taken
+// at one instant (no motion distortion) against the static world. Rays are cast in parallel, one
+// btCollisionWorld per thread (Bullet's broadphase ray test is not re-entrant), and the result is
+// identical to a single-threaded scan.
+
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+#include "fpas/common/rng.h"
+#include "fpas/common/scan.h"
+#include "fpas/sim/static_geometry.h"
+
+namespace fpas::sim {
+
+struct LidarOptions {
+  /// Number of beams (rings), spread evenly over [lowest, highest] elevation.
+  int rings = 16;
+  double lowest_elevation_deg = -15.0;
+  double highest_elevation_deg = 15.0;
+  /// Samples per ring over 360 deg. 900 (0.4 deg) resolves a 0.3 m trunk at 30 m with two rays
+  /// yet costs about a quarter of the VLP-16's native 1800 (measured: docs/simulation.md).
+  int azimuth_samples = 900;
+  double max_range_m = 30.0;
+  /// Returns closer than this are dropped (rays start here), as on the real sensor.
+  double min_range_m = 0.3;
+  double rate_hz = 10.0;
+  /// Gaussian noise added to the range of each return (0 = exact).
+  double range_noise_stddev_m = 0.0;
+  std::uint64_t noise_seed = 1;
+  /// Ray-casting threads; each owns a copy of the collision world. Results do not depend on it.
+  int threads = 2;
+
+  int RaysPerScan() const { return rings * azimuth_samples; }
+};
+
+/// Throws InputError naming the field if the options make no sense.
+void ValidateLidarOptions(const LidarOptions& options);
+
+class RayCastLidar {
+ public:
+  RayCastLidar(const StaticGeometry& geometry, const LidarOptions& options);
+  ~RayCastLidar();
+  RayCastLidar(const RayCastLidar&) = delete;
+  RayCastLidar& operator=(const RayCastLidar&) = delete;
+
+  /// One full revolution seen from the sensor pose (x forward, z up). Ray i belongs to ring
+  /// i / azimuth_samples and azimuth sample i % azimuth_samples.
+  PointScan Scan(const Eigen::Isometry3d& T_world_sensor, double stamp_s);
+
+  const LidarOptions& options() const { return options_; }
+  /// Unit ray directions in the sensor frame, in scan order.
+  const std::vector<Eigen::Vector3d>& ray_directions_sensor() const { return directions_sensor_; }
+
+ private:
+  struct RayWorld;
+  void CastRange(const RayWorld& world, const Eigen::Isometry3d& T_world_sensor, int first, int stride,
+                 PointScan& scan) const;
+
+  LidarOptions options_;
+  std::vector<Eigen::Vector3d> directions_sensor_;
+  std::vector<std::unique_ptr<RayWorld>> worlds_;
+  Rng noise_rng_;
+};
+
+}  // namespace fpas::sim

@@ -1,0 +1,124 @@
+#include "fpas/sim/static_geometry.h"
+
+#include <map>
+
+namespace fpas::sim {
+
+// Owns (or keeps alive) the arrays a btTriangleIndexVertexArray points into.
+struct StaticGeometry::MeshData {
+  std::vector<btScalar> terrain_vertices;       // xyz triples, terrain only
+  std::vector<int> terrain_indices;             // terrain only
+  std::shared_ptr<const worlds::TriangleMesh> mesh;  // imported meshes are used in place
+  std::unique_ptr<btTriangleIndexVertexArray> interface;
+};
+
+namespace {
+
+std::unique_ptr<btTriangleIndexVertexArray> MakeInterface(int triangle_count, const int* indices, int index_stride_bytes,
+                                                          int vertex_count, const btScalar* vertices,
+                                                          int vertex_stride_bytes) {
+  // Bullet's interface takes non-const pointers but only reads them for static BVH shapes.
+  return std::make_unique<btTriangleIndexVertexArray>(
+      triangle_count, const_cast<int*>(indices), index_stride_bytes, vertex_count, const_cast<btScalar*>(vertices),
+      vertex_stride_bytes);
+}
+
+}  // namespace
+
+StaticGeometry::StaticGeometry(const worlds::WorldSpec& world) {
+  // Terrain: one static triangle mesh over the height grid (BVH: 3-4x faster ray tests than
+  // btHeightfieldTerrainShape, see docs/simulation.md).
+  {
+    const worlds::HeightGrid& grid = world.terrain;
+    auto data = std::make_unique<MeshData>();
+    data->terrain_vertices.reserve(static_cast<std::size_t>(grid.cols) * grid.rows * 3);
+    for (int row = 0; row < grid.rows; ++row) {
+      for (int col = 0; col < grid.cols; ++col) {
+        data->terrain_vertices.push_back(static_cast<btScalar>(grid.origin_m.x() + col * grid.cell_size_m));
+        data->terrain_vertices.push_back(static_cast<btScalar>(grid.origin_m.y() + row * grid.cell_size_m));
+        data->terrain_vertices.push_back(grid.At(col, row));
+      }
+    }
+    auto index = [&](int col, int row) { return row * grid.cols + col; };
+    for (int row = 0; row + 1 < grid.rows; ++row) {
+      for (int col = 0; col + 1 < grid.cols; ++col) {
+        // The same split as HeightGrid::HeightAt: (00, 10, 11) and (00, 11, 01), counter-clockwise
+        // seen from above so the faces point up.
+        const int i00 = index(col, row), i10 = index(col + 1, row), i01 = index(col, row + 1),
+                  i11 = index(col + 1, row + 1);
+        data->terrain_indices.insert(data->terrain_indices.end(), {i00, i10, i11, i00, i11, i01});
+      }
+    }
+    const int triangle_count = static_cast<int>(data->terrain_indices.size() / 3);
+    data->interface = MakeInterface(triangle_count, data->terrain_indices.data(), 3 * sizeof(int),
+                                    grid.cols * grid.rows, data->terrain_vertices.data(), 3 * sizeof(btScalar));
+    auto shape = std::make_unique<btBvhTriangleMeshShape>(data->interface.get(), /*useQuantizedAabbCompression=*/true);
+    parts_.push_back({shape.get(), btTransform::getIdentity(), BodyKind::kTerrain, "terrain"});
+    shapes_.push_back(std::move(shape));
+    mesh_data_.push_back(std::move(data));
+    triangle_count_ += static_cast<std::size_t>(triangle_count);
+  }
+
+  for (const worlds::BoxObstacle& box : world.boxes) {
+    auto shape = std::make_unique<btBoxShape>(ToBt(box.half_extents_m));
+    parts_.push_back({shape.get(), ToBt(box.T_world_box), BodyKind::kObstacle, box.name});
+    shapes_.push_back(std::move(shape));
+  }
+
+  for (const worlds::CylinderObstacle& cylinder : world.cylinders) {
+    auto shape = std::make_unique<btCylinderShapeZ>(ToBt(Vec3(cylinder.radius_m, cylinder.radius_m, 0.5 * cylinder.height_m)));
+    btTransform T;
+    T.setIdentity();
+    T.setOrigin(ToBt(cylinder.center_m));
+    parts_.push_back({shape.get(), T, BodyKind::kObstacle, cylinder.name});
+    shapes_.push_back(std::move(shape));
+  }
+
+  // One BVH per distinct mesh, shared by all its instances; scaled instances wrap it.
+  std::map<const worlds::TriangleMesh*, btBvhTriangleMeshShape*> bvh_of_mesh;
+  for (const worlds::MeshInstance& instance : world.meshes) {
+    const worlds::TriangleMesh* mesh = instance.mesh.get();
+    auto found = bvh_of_mesh.find(mesh);
+    if (found == bvh_of_mesh.end()) {
+      static_assert(sizeof(Eigen::Vector3f) == 3 * sizeof(btScalar));
+      static_assert(sizeof(std::array<std::int32_t, 3>) == 3 * sizeof(int));
+      auto data = std::make_unique<MeshData>();
+      data->mesh = instance.mesh;
+      data->interface = MakeInterface(static_cast<int>(mesh->triangles.size()), mesh->triangles.front().data(),
+                                      3 * sizeof(int), static_cast<int>(mesh->vertices_m.size()),
+                                      mesh->vertices_m.front().data(), sizeof(Eigen::Vector3f));
+      auto bvh = std::make_unique<btBvhTriangleMeshShape>(data->interface.get(), true);
+      found = bvh_of_mesh.emplace(mesh, bvh.get()).first;
+      shapes_.push_back(std::move(bvh));
+      mesh_data_.push_back(std::move(data));
+    }
+    btCollisionShape* shape = found->second;
+    if (!instance.scale.isOnes()) {
+      auto scaled = std::make_unique<btScaledBvhTriangleMeshShape>(found->second, ToBt(instance.scale));
+      shape = scaled.get();
+      shapes_.push_back(std::move(scaled));
+    }
+    parts_.push_back({shape, ToBt(instance.T_world_mesh), BodyKind::kObstacle, instance.name});
+    triangle_count_ += mesh->triangles.size();
+  }
+}
+
+StaticGeometry::~StaticGeometry() = default;
+
+void StaticGeometry::AddTo(btCollisionWorld& world, std::vector<std::unique_ptr<btCollisionObject>>& objects) const {
+  for (std::size_t i = 0; i < parts_.size(); ++i) {
+    const Part& part = parts_[i];
+    // A static rigid body rather than a bare collision object: btRaycastVehicle's wheel rays only
+    // accept hits on rigid bodies.
+    auto object = std::make_unique<btRigidBody>(0.0f, nullptr, part.shape);
+    object->setWorldTransform(part.T_world_part);
+    object->setCollisionFlags(object->getCollisionFlags() | btCollisionObject::CF_STATIC_OBJECT);
+    object->setUserIndex(static_cast<int>(part.kind));
+    object->setUserIndex2(static_cast<int>(i));
+    world.addCollisionObject(object.get(), btBroadphaseProxy::StaticFilter,
+                             btBroadphaseProxy::AllFilter ^ btBroadphaseProxy::StaticFilter);
+    objects.push_back(std::move(object));
+  }
+}
+
+}  // namespace fpas::sim

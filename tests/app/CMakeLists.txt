@@ -1,0 +1,2 @@
+fpas_add_test(io_test SOURCES io_test.cpp DEPS fpas::app LABEL unit)
+fpas_add_test(drive_test SOURCES drive_test.cpp DEPS fpas::app LABEL loop)

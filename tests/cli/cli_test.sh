@@ -1,0 +1,55 @@
+#!/usr/bin/env bash
+# End-to-end checks of the fpas command line: exit codes and messages for bad input, and that a
+# good run writes its outputs. Usage: cli_test.sh <fpas binary> <source dir>
+set -u
+fpas="$1"
+src="$2"
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+failures=0
+passes=0
+
+expect() {  # expect <name> <exit code> <regex on stderr+stdout> -- command...
+  local name="$1" code="$2" pattern="$3"
+  shift 4
+  local output status
+  output=$("$@" 2>&1)
+  status=$?
+  if [ "$status" -ne "$code" ]; then
+    echo "FAIL $name: exit $status, expected $code"; echo "$output" | head -5; failures=$((failures + 1)); return
+  fi
+  if ! grep -Eq -- "$pattern" <<<"$output"; then
+    echo "FAIL $name: output lacks /$pattern/"; echo "$output" | head -5; failures=$((failures + 1)); return
+  fi
+  echo "ok   $name"; passes=$((passes + 1))
+}
+
+printf '0 0\n1 abc\n' > "$tmp/bad.txt"
+printf '0 0\nnan 2\n' > "$tmp/nan.txt"
+printf '0 0\n500 0\n' > "$tmp/outside.txt"
+printf -- '-0.3 0\n6 0\n' > "$tmp/short.txt"
+
+expect "help"               0 "drive"                       -- "$fpas" --help
+expect "drive help"         0 "--path"                      -- "$fpas" drive --help
+expect "no subcommand"      2 "subcommand"                  -- "$fpas"
+expect "missing --path"     2 "--path is required"          -- "$fpas" drive
+expect "missing path file"  2 "cannot read path file '$tmp/none.txt'" -- "$fpas" drive --path "$tmp/none.txt"
+expect "unparsable line"    2 "bad.txt:2: 'abc' is not a number" -- "$fpas" drive --path "$tmp/bad.txt"
+expect "nan waypoint"       2 "nan.txt:2: 'nan' is not finite" -- "$fpas" drive --path "$tmp/nan.txt"
+expect "outside world"      2 "waypoint 2 .* outside the bounds of world 'flat'" -- "$fpas" drive --path "$tmp/outside.txt"
+expect "unknown world"      2 "unknown world 'mars'; built-in worlds: flat" -- "$fpas" drive --world mars --path "$tmp/short.txt"
+expect "bad lidar option"   2 "azimuth_samples' = 0" -- "$fpas" drive --path "$tmp/short.txt" --lidar-azimuth-samples 0
+expect "unknown vehicle"    2 "unknown vehicle preset 'tank'" -- "$fpas" drive --path "$tmp/short.txt" --vehicle tank
+expect "not a number arg"   2 "speed"                       -- "$fpas" drive --path "$tmp/short.txt" --speed fast
+expect "unwritable out"     2 "cannot create output directory" -- "$fpas" drive --path "$tmp/short.txt" --out /proc/nope
+expect "good drive"         0 "reached end +yes"            -- "$fpas" drive --path "$tmp/short.txt" --out "$tmp/run"
+if [ -f "$tmp/run/trajectory.csv" ] && head -1 "$tmp/run/trajectory.csv" | grep -q '^t,x,y,z,yaw,speed$' \
+   && [ "$(wc -l < "$tmp/run/trajectory.csv")" -gt 100 ]; then
+  echo "ok   trajectory.csv written"; passes=$((passes + 1))
+else
+  echo "FAIL trajectory.csv missing or short"; failures=$((failures + 1))
+fi
+expect "example path"       0 "collisions +0"               -- "$fpas" drive --path "$src/examples/paths/slalom.txt"
+
+echo "$passes passed, $failures failed"
+[ "$failures" -eq 0 ]

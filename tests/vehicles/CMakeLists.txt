@@ -1,0 +1,2 @@
+fpas_add_test(pure_pursuit_test SOURCES pure_pursuit_test.cpp DEPS fpas::vehicles LABEL unit)
+fpas_add_test(vehicle_test SOURCES vehicle_test.cpp DEPS fpas::app LABEL loop)

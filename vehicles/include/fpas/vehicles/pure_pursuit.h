@@ -1,0 +1,90 @@
+#pragma once
+// Pure-pursuit path follower for a front-steered car. Steers the rear-axle centre along an arc
+// through a lookahead point on the path, scales the lookahead with speed, slows for sharp arcs
+// and near the path end, drives in reverse when the path starts behind the vehicle (backing out
+// of a dead end), and reports cross-track error and "stuck". Plain geometry: no Bullet.
+
+#include "fpas/common/geometry.h"
+#include "fpas/common/path.h"
+
+namespace fpas::vehicles {
+
+struct PurePursuitOptions {
+  double cruise_speed_mps = 2.0;   ///< forward speed on easy stretches (the paper's 2 m/s)
+  double reverse_speed_mps = 1.0;  ///< speed when backing up
+  /// Lookahead = clamp(min + gain * |speed|, min, max).
+  double lookahead_min_m = 0.8;
+  double lookahead_gain_s = 0.6;
+  double lookahead_max_m = 3.0;
+  /// Slows so that speed^2 * curvature stays below this.
+  double max_lateral_accel_mps2 = 1.5;
+  /// Slows so that the vehicle can stop at the path end at this deceleration.
+  double approach_decel_mps2 = 1.0;
+  /// The slow-downs never command less than this (except the final stop).
+  double min_speed_mps = 0.3;
+  /// The end counts as reached within this distance of the last waypoint.
+  double goal_tolerance_m = 0.3;
+  /// Reverse when the lookahead point lies further than this from the heading...
+  double reverse_enter_angle_rad = 1.75;  // ~100 deg
+  /// ...and go forward again once it is back within this.
+  double reverse_exit_angle_rad = 1.40;   // ~80 deg
+  bool allow_reverse = true;
+  /// "Stuck": moved less than stuck_distance_m within the last stuck_timeout_s, end not reached.
+  double stuck_timeout_s = 5.0;
+  double stuck_distance_m = 0.3;
+  /// The nearest path point is searched this far ahead of the last one (keeps a self-crossing
+  /// path, like a figure-eight, from jumping to the other branch).
+  double search_ahead_m = 4.0;
+  // Car geometry.
+  double wheelbase_m = 0.6;
+  double max_steering_rad = 0.5236;
+};
+
+struct FollowerCommand {
+  double speed_mps = 0.0;     ///< signed target speed (0 = stop and hold)
+  double steering_rad = 0.0;  ///< front wheel angle, positive left
+  double curvature_per_m = 0.0;
+};
+
+struct FollowerStatus {
+  double cross_track_error_m = 0.0;  ///< rear axle to the nearest path point
+  double progress_m = 0.0;           ///< arc length of the nearest path point
+  double remaining_m = 0.0;          ///< arc length from there to the end
+  Vec2 lookahead_point = Vec2::Zero();
+  bool reversing = false;
+  bool reached_end = false;
+  bool stuck = false;
+};
+
+class PurePursuit {
+ public:
+  explicit PurePursuit(const PurePursuitOptions& options = {});
+
+  /// Replaces the path (at least one waypoint). Keeps the driving direction's hysteresis and the
+  /// stuck timer, so a planner can re-send its path every cycle.
+  void SetPath(const Path2& path);
+  const Path2& path() const { return path_; }
+
+  /// One control step from the rear-axle pose and the signed speed.
+  FollowerCommand Update(const Pose2& rear_axle, double speed_mps, double time_s);
+  const FollowerStatus& status() const { return status_; }
+  const PurePursuitOptions& options() const { return options_; }
+
+ private:
+  void Project(const Vec2& position);
+  Vec2 PointAt(double arc_m) const;
+
+  PurePursuitOptions options_;
+  Path2 path_;
+  std::vector<double> arc_m_;  // cumulative arc length at each waypoint
+  bool have_projection_ = false;
+  FollowerStatus status_;
+  bool stuck_clock_started_ = false;
+  Vec2 stuck_anchor_ = Vec2::Zero();
+  double stuck_anchor_time_s_ = 0.0;
+};
+
+/// Throws InputError naming the field if the options make no sense.
+void ValidatePurePursuitOptions(const PurePursuitOptions& options);
+
+}  // namespace fpas::vehicles

@@ -71,6 +71,9 @@ RayCastLidar::RayCastLidar(const StaticGeometry& geometry, const LidarOptions& o
     auto world = std::make_unique<RayWorld>();
     geometry.AddTo(world->world, world->objects);
     world->world.updateAabbs();
+    // Objects added one by one leave an incrementally built tree; a top-down rebuild makes the
+    // broadphase ray traversal (the largest cost of a scan) about a third cheaper (callgrind).
+    world->broadphase.optimize();
     worlds_.push_back(std::move(world));
   }
 }
@@ -88,16 +91,17 @@ void RayCastLidar::CastRange(const RayWorld& ray_world, const Eigen::Isometry3d&
       const btVector3 from = ToBt(Vec3(origin + options_.min_range_m * direction));
       const btVector3 to = ToBt(Vec3(origin + options_.max_range_m * direction));
       btCollisionWorld::ClosestRayResultCallback callback(from, to);
-      // Bullet's default sub-simplex cast is off by up to ~1 cm on cylinders; GJK is exact to < 1 mm.
+      // Exact on convex shapes too (Bullet's default sub-simplex cast is ~1 cm off on cylinders).
       callback.m_flags |= btTriangleRaycastCallback::kF_UseGjkConvexCastRaytest;
       ray_world.world.rayTest(from, to, callback);
+      const std::size_t k = static_cast<std::size_t>(i);
       if (callback.hasHit()) {
-        scan.points_world[static_cast<std::size_t>(i)] =
+        scan.points_world[k] =
             Eigen::Vector3f(callback.m_hitPointWorld.x(), callback.m_hitPointWorld.y(), callback.m_hitPointWorld.z());
-        scan.is_return[static_cast<std::size_t>(i)] = 1;
+        scan.is_return[k] = 1;
       } else {
-        scan.points_world[static_cast<std::size_t>(i)] = (origin + options_.max_range_m * direction).cast<float>();
-        scan.is_return[static_cast<std::size_t>(i)] = 0;
+        scan.points_world[k] = (origin + options_.max_range_m * direction).cast<float>();
+        scan.is_return[k] = 0;
       }
     }
   }

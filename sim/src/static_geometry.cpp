@@ -1,5 +1,6 @@
 #include "fpas/sim/static_geometry.h"
 
+#include <cmath>
 #include <map>
 
 namespace fpas::sim {
@@ -14,6 +15,8 @@ struct StaticGeometry::MeshData {
 
 namespace {
 
+constexpr int kCylinderSides = 32;
+
 std::unique_ptr<btTriangleIndexVertexArray> MakeInterface(int triangle_count, const int* indices, int index_stride_bytes,
                                                           int vertex_count, const btScalar* vertices,
                                                           int vertex_stride_bytes) {
@@ -21,6 +24,39 @@ std::unique_ptr<btTriangleIndexVertexArray> MakeInterface(int triangle_count, co
   return std::make_unique<btTriangleIndexVertexArray>(
       triangle_count, const_cast<int*>(indices), index_stride_bytes, vertex_count, const_cast<btScalar*>(vertices),
       vertex_stride_bytes);
+}
+
+/// The cube [-1, 1]^3, outward-facing triangles.
+std::shared_ptr<const worlds::TriangleMesh> UnitCubeMesh() {
+  auto mesh = std::make_shared<worlds::TriangleMesh>();
+  mesh->source = "unit cube";
+  for (int i = 0; i < 8; ++i) mesh->vertices_m.emplace_back(i & 1 ? 1.0f : -1.0f, i & 2 ? 1.0f : -1.0f, i & 4 ? 1.0f : -1.0f);
+  mesh->triangles = {{0, 2, 1}, {1, 2, 3}, {4, 5, 6}, {5, 7, 6}, {0, 1, 4}, {1, 5, 4},
+                     {2, 6, 3}, {3, 6, 7}, {0, 4, 2}, {2, 4, 6}, {1, 3, 5}, {3, 7, 5}};
+  return mesh;
+}
+
+/// A regular prism of circumradius 1 around z, from z = -1 to 1, with capped ends. With 32 sides
+/// its faces lie within 0.5 % of the radius of the circle (2.4 mm on a 0.5 m trunk).
+std::shared_ptr<const worlds::TriangleMesh> UnitPrismMesh(int sides) {
+  auto mesh = std::make_shared<worlds::TriangleMesh>();
+  mesh->source = "unit prism";
+  for (int k = 0; k < sides; ++k) {
+    const double a = 2.0 * kPi * k / sides;
+    for (float z : {-1.0f, 1.0f}) mesh->vertices_m.emplace_back(static_cast<float>(std::cos(a)), static_cast<float>(std::sin(a)), z);
+  }
+  const int bottom_center = static_cast<int>(mesh->vertices_m.size());
+  mesh->vertices_m.emplace_back(0.0f, 0.0f, -1.0f);
+  mesh->vertices_m.emplace_back(0.0f, 0.0f, 1.0f);
+  const int top_center = bottom_center + 1;
+  for (int k = 0; k < sides; ++k) {
+    const int b0 = 2 * k, t0 = 2 * k + 1, b1 = 2 * ((k + 1) % sides), t1 = b1 + 1;
+    mesh->triangles.push_back({b0, b1, t1});
+    mesh->triangles.push_back({b0, t1, t0});
+    mesh->triangles.push_back({bottom_center, b1, b0});
+    mesh->triangles.push_back({top_center, t0, t1});
+  }
+  return mesh;
 }
 
 }  // namespace
@@ -59,24 +95,26 @@ StaticGeometry::StaticGeometry(const worlds::WorldSpec& world) {
     triangle_count_ += static_cast<std::size_t>(triangle_count);
   }
 
+  // Boxes and cylinders become scaled instances of two shared unit meshes. Bullet ray-tests
+  // triangle meshes exactly and cheaply, while its convex primitives go through an iterative
+  // convex cast that costs several microseconds per candidate (measured: docs/simulation.md).
+  std::vector<worlds::MeshInstance> instances;
+  instances.reserve(world.boxes.size() + world.cylinders.size() + world.meshes.size());
+  const auto unit_cube = UnitCubeMesh();
   for (const worlds::BoxObstacle& box : world.boxes) {
-    auto shape = std::make_unique<btBoxShape>(ToBt(box.half_extents_m));
-    parts_.push_back({shape.get(), ToBt(box.T_world_box), BodyKind::kObstacle, box.name});
-    shapes_.push_back(std::move(shape));
+    instances.push_back({unit_cube, box.T_world_box, box.half_extents_m, box.name});
   }
-
+  const auto unit_prism = UnitPrismMesh(kCylinderSides);
   for (const worlds::CylinderObstacle& cylinder : world.cylinders) {
-    auto shape = std::make_unique<btCylinderShapeZ>(ToBt(Vec3(cylinder.radius_m, cylinder.radius_m, 0.5 * cylinder.height_m)));
-    btTransform T;
-    T.setIdentity();
-    T.setOrigin(ToBt(cylinder.center_m));
-    parts_.push_back({shape.get(), T, BodyKind::kObstacle, cylinder.name});
-    shapes_.push_back(std::move(shape));
+    Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+    T.translation() = cylinder.center_m;
+    instances.push_back({unit_prism, T, Vec3(cylinder.radius_m, cylinder.radius_m, 0.5 * cylinder.height_m), cylinder.name});
   }
+  instances.insert(instances.end(), world.meshes.begin(), world.meshes.end());
 
   // One BVH per distinct mesh, shared by all its instances; scaled instances wrap it.
   std::map<const worlds::TriangleMesh*, btBvhTriangleMeshShape*> bvh_of_mesh;
-  for (const worlds::MeshInstance& instance : world.meshes) {
+  for (const worlds::MeshInstance& instance : instances) {
     const worlds::TriangleMesh* mesh = instance.mesh.get();
     auto found = bvh_of_mesh.find(mesh);
     if (found == bvh_of_mesh.end()) {

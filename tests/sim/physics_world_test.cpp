@@ -47,7 +47,8 @@ TEST(PhysicsWorld, CountsTrianglesAndParts) {
   world.meshes.push_back({world.meshes.back().mesh, Eigen::Isometry3d::Identity(), Vec3(2, 2, 2), "m2"});
   PhysicsWorld physics(world);
   const std::size_t terrain_triangles = 2u * (world.terrain.cols - 1) * (world.terrain.rows - 1);
-  EXPECT_EQ(physics.geometry().TriangleCount(), terrain_triangles + 2 * 12);
+  // Boxes are 12 triangles, cylinders 32-sided capped prisms (128), plus the two cube meshes.
+  EXPECT_EQ(physics.geometry().TriangleCount(), terrain_triangles + 12 + 128 + 2 * 12);
   EXPECT_EQ(physics.geometry().PartCount(), 5u);
   EXPECT_EQ(physics.geometry().ObstacleName(4), "m2");
 }

@@ -1,0 +1,14 @@
+# Google Benchmark micro-benchmarks. Each is also registered in CTest as a short smoke run, so
+# they keep compiling and running; the real numbers come from running them by hand (docs/benchmarks.md).
+function(fpas_add_benchmark name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;DEPS" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES})
+  target_link_libraries(${name} PRIVATE ${ARG_DEPS} benchmark::benchmark)
+  fpas_set_warnings(${name})
+  if(FPAS_BUILD_TESTS)
+    add_test(NAME ${name}_smoke COMMAND ${name} --benchmark_min_time=0.001)
+    set_tests_properties(${name}_smoke PROPERTIES LABELS unit TIMEOUT 120)
+  endif()
+endfunction()
+
+fpas_add_benchmark(bench_sim SOURCES bench_sim.cpp DEPS fpas::app)

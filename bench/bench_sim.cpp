@@ -1,0 +1,69 @@
+// Simulation kernels: physics steps per second and LiDAR scan cost, on a forest-like scene
+// (flat ground, 300 trunks, 40 walls) so ray tests meet realistic clutter.
+
+#include <benchmark/benchmark.h>
+
+#include "fpas/app/sim_rig.h"
+#include "fpas/common/rng.h"
+#include "fpas/worlds/registry.h"
+
+namespace {
+
+using namespace fpas;
+
+worlds::WorldSpec ForestLikeScene() {
+  worlds::WorldSpec world = worlds::MakeFlatWorld();
+  world.terrain = worlds::HeightGrid::Flat(world.bounds, 1.0);  // 1 m cells: 80k triangles, as rough terrain has
+  Rng rng(3);
+  for (int i = 0; i < 300; ++i) {
+    const Vec2 p(rng.Uniform(-75, 75), rng.Uniform(-75, 75));
+    if (p.norm() < 3.0) continue;
+    world.cylinders.push_back({Vec3(p.x(), p.y(), 2.0), rng.Uniform(0.15, 0.5), 4.0, "trunk"});
+  }
+  for (int i = 0; i < 40; ++i) {
+    worlds::BoxObstacle wall;
+    wall.T_world_box.translation() = Vec3(rng.Uniform(-70, 70), rng.Uniform(-70, 70), 1.4);
+    wall.T_world_box.linear() = Eigen::AngleAxisd(rng.Uniform(0, kPi), Vec3::UnitZ()).toRotationMatrix();
+    wall.half_extents_m = Vec3(3.75, 0.1, 1.4);
+    wall.name = "wall";
+    world.boxes.push_back(wall);
+  }
+  return world;
+}
+
+void BM_PhysicsStep(benchmark::State& state) {
+  app::SimRig rig(ForestLikeScene(), {{}, {}, std::nullopt});
+  rig.vehicle().SetControls({0.3, 0.0, 0.2});  // circling slowly near the origin
+  for (auto _ : state) rig.Step();
+  state.SetItemsProcessed(state.iterations());
+  state.counters["steps_per_s"] = benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_PhysicsStep);
+
+void BM_LidarScan(benchmark::State& state) {
+  const worlds::WorldSpec world = ForestLikeScene();
+  sim::PhysicsWorld physics(world);
+  sim::LidarOptions options;
+  options.azimuth_samples = static_cast<int>(state.range(0));
+  options.threads = static_cast<int>(state.range(1));
+  sim::RayCastLidar lidar(physics.geometry(), options);
+  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+  T.translation() = Vec3(0, 0, 0.75);
+  for (auto _ : state) benchmark::DoNotOptimize(lidar.Scan(T, 0.0));
+  const double rays = static_cast<double>(state.iterations()) * options.RaysPerScan();
+  state.SetItemsProcessed(static_cast<std::int64_t>(rays));
+  state.counters["rays_per_s"] = benchmark::Counter(rays, benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_LidarScan)
+    ->ArgNames({"azimuth", "threads"})
+    ->Args({360, 1})
+    ->Args({360, 2})
+    ->Args({900, 1})
+    ->Args({900, 2})
+    ->Args({1800, 1})
+    ->Args({1800, 2})
+    ->Unit(benchmark::kMillisecond);
+
+}  // namespace
+
+BENCHMARK_MAIN();

@@ -29,6 +29,9 @@ DriveResult RunDrive(const worlds::WorldSpec& world, const Path2& path, const Dr
                        std::to_string(path[i].y()) + ") lies outside the bounds of world '" + world.name + "'");
     }
   }
+  if (!(options.max_sim_time_s >= 0.0) || !std::isfinite(options.max_sim_time_s)) {
+    throw InputError("max_sim_time_s = " + std::to_string(options.max_sim_time_s) + ": must be >= 0 (0 picks a budget)");
+  }
   const int control_steps = StepsPerPeriod(options.physics.step_s, options.control_rate_hz, "control_rate_hz");
   const int lidar_steps = options.lidar_enabled ? StepsPerPeriod(options.physics.step_s, options.lidar.rate_hz, "lidar rate_hz") : 0;
 

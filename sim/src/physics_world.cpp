@@ -14,7 +14,14 @@ PhysicsWorld::PhysicsWorld(const worlds::WorldSpec& world, const PhysicsOptions&
                                                          collision_config_.get());
   dynamics_->setGravity(btVector3(0, 0, static_cast<btScalar>(-options_.gravity_mps2)));
   geometry_->AddTo(*dynamics_, static_objects_);
-  for (auto& object : static_objects_) object->setFriction(static_cast<btScalar>(options_.surface_friction));
+  for (auto& object : static_objects_) {
+    object->setFriction(static_cast<btScalar>(options_.surface_friction));
+    // Static parts never move: keep Bullet from recomputing their bounding boxes every step.
+    object->setActivationState(ISLAND_SLEEPING);
+  }
+  dynamics_->setForceUpdateAllAabbs(false);
+  dynamics_->updateAabbs();
+  broadphase_->optimize();
 }
 
 PhysicsWorld::~PhysicsWorld() {

@@ -41,6 +41,8 @@ expect "unknown world"      2 "unknown world 'mars'; built-in worlds: flat" -- "
 expect "bad lidar option"   2 "azimuth_samples' = 0" -- "$fpas" drive --path "$tmp/short.txt" --lidar-azimuth-samples 0
 expect "unknown vehicle"    2 "unknown vehicle preset 'tank'" -- "$fpas" drive --path "$tmp/short.txt" --vehicle tank
 expect "not a number arg"   2 "speed"                       -- "$fpas" drive --path "$tmp/short.txt" --speed fast
+expect "negative speed"     2 "cruise_speed_mps. = -1"      -- "$fpas" drive --path "$tmp/short.txt" --speed -1
+expect "negative budget"    2 "max_sim_time_s = -5"         -- "$fpas" drive --path "$tmp/short.txt" --max-sim-time -5
 expect "unwritable out"     2 "cannot create output directory" -- "$fpas" drive --path "$tmp/short.txt" --out /proc/nope
 expect "good drive"         0 "reached end +yes"            -- "$fpas" drive --path "$tmp/short.txt" --out "$tmp/run"
 if [ -f "$tmp/run/trajectory.csv" ] && head -1 "$tmp/run/trajectory.csv" | grep -q '^t,x,y,z,yaw,speed$' \

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 
 #include "fpas/app/sim_rig.h"
 #include "fpas/common/error.h"
@@ -105,6 +106,7 @@ TEST_F(VehicleTest, MinimumTurningRadiusMatchesTheGeometry) {
   const Eigen::Vector3d s = A.colPivHouseholderQr().solve(b);
   const double radius = std::sqrt(0.25 * (s(0) * s(0) + s(1) * s(1)) - s(2));
   const double geometric = rig_.vehicle().params().MinTurningRadius();
+  std::printf("turning radius: measured %.3f m, geometric %.3f m\n", radius, geometric);
   EXPECT_NEAR(geometric, 1.039, 0.001);
   EXPECT_NEAR(radius, geometric, 0.1 * geometric);
 }

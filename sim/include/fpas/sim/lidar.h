@@ -19,9 +19,10 @@ struct LidarOptions {
   int rings = 16;
   double lowest_elevation_deg = -15.0;
   double highest_elevation_deg = 15.0;
-  /// Samples per ring over 360 deg. 900 (0.4 deg) resolves a 0.3 m trunk at 30 m with two rays
-  /// yet costs about a quarter of the VLP-16's native 1800 (measured: docs/simulation.md).
-  int azimuth_samples = 900;
+  /// Samples per ring over 360 deg. 360 (1 deg, as AEDE's simulated VLP-16 with 350) costs 2.5x
+  /// less than 900 and 5x less than the real sensor's 1800 (docs/simulation.md); a 0.3 m trunk
+  /// still gets a ray at every ring out to 17 m, and the map accumulates scans.
+  int azimuth_samples = 360;
   double max_range_m = 30.0;
   /// Returns closer than this are dropped (rays start here), as on the real sensor.
   double min_range_m = 0.3;

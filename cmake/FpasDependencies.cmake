@@ -14,3 +14,8 @@ endif()
 if(FPAS_BUILD_BENCHMARKS)
   find_package(benchmark REQUIRED)
 endif()
+# worlds/: mesh import, Gazebo SDF, images (ROS maps, heightmaps), PNG export.
+find_package(assimp REQUIRED)
+find_package(tinyxml2 REQUIRED)
+pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
+pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)

@@ -14,6 +14,7 @@ packages=(
   libassimp-dev          # mesh import (DAE, OBJ, PLY, STL)
   libtinyxml2-dev        # Gazebo SDF world import
   libcairo2-dev          # 2D pictures (PNG)
+  libstb-dev             # image decoding for ROS maps (PGM/PNG) and heightmaps
   libgtest-dev libgmock-dev
   libbenchmark-dev
 )

@@ -1,3 +1,18 @@
 fpas_add_module(worlds
-  SOURCES src/world_spec.cpp src/registry.cpp src/flat_world.cpp
-  PUBLIC_DEPS fpas::common)
+  SOURCES
+    src/world_spec.cpp
+    src/registry.cpp
+    src/flat_world.cpp
+    src/image.cpp
+    src/mesh_import.cpp
+    src/sdf_import.cpp
+    src/occupancy_import.cpp
+    src/yaml_util.cpp
+    src/yaml_world.cpp
+    src/procedural_common.cpp
+    src/forest_world.cpp
+    src/tunnel_world.cpp
+    src/garage_world.cpp
+    src/ground_truth.cpp
+  PUBLIC_DEPS fpas::common
+  PRIVATE_DEPS assimp::assimp tinyxml2::tinyxml2 yaml-cpp PkgConfig::STB)

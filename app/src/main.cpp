@@ -7,6 +7,7 @@
 
 #include "commands.h"
 #include "fpas/common/error.h"
+#include "world_command.h"
 
 int main(int argc, char** argv) {
   CLI::App app{"fpas: frontier-based path planning with adaptive sampling, in a Bullet simulation"};
@@ -15,6 +16,7 @@ int main(int argc, char** argv) {
 
   std::vector<fpas::app::Command> commands;
   // Register commands (one line each).
+  commands.push_back(fpas::app::AddWorldCommand(app));
 
   try {
     app.parse(argc, argv);

@@ -1,8 +1,13 @@
 #include "fpas/worlds/registry.h"
 
+#include <algorithm>
 #include <functional>
 
+#include <yaml-cpp/yaml.h>
+
 #include "fpas/common/error.h"
+#include "fpas/worlds/ground_truth.h"
+#include "fpas/worlds/procedural.h"
 
 namespace fpas::worlds {
 
@@ -15,10 +20,37 @@ struct BuiltinWorld {
 
 const std::vector<BuiltinWorld>& Registry() {
   static const std::vector<BuiltinWorld> registry = {
+      {{"forest", "150 x 150 m seeded forest: ~340 trees with canopies, walls, 3 buildings, gentle hills; 3 goals"},
+       [](std::uint64_t seed) { return MakeForestWorld(seed); }},
+      {{"forest-small", "40 x 40 m seeded forest for quick runs (the README's main job); 3 goals"},
+       [](std::uint64_t seed) {
+         WorldSpec w = MakeForestWorld(seed, SmallForestOptions());
+         w.name = "forest-small";
+         return w;
+       }},
+      {{"tunnel", "~200 x 270 m seeded maze of 3-6 m wide, 2.8 m high corridors with loops and dead ends; 4 goals"},
+       [](std::uint64_t seed) { return MakeTunnelWorld(seed); }},
+      {{"garage", "120 x 80 m seeded garage: pillared hall, ramp to a deck, rooms, a narrow-passage shortcut; 2 goals"},
+       [](std::uint64_t seed) { return MakeGarageWorld(seed); }},
       {{"flat", "empty flat ground, 200 x 200 m, start at the origin facing +x"},
        [](std::uint64_t) { return MakeFlatWorld(); }},
   };
   return registry;
+}
+
+std::string Lower(std::string s) {
+  std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  return s;
+}
+
+/// A ROS map_server YAML has image + resolution + origin at its top level.
+bool IsRosMapYaml(const std::filesystem::path& path) {
+  try {
+    const YAML::Node root = YAML::LoadFile(path.string());
+    return root.IsMap() && root["image"] && root["resolution"] && root["origin"];
+  } catch (const YAML::Exception&) {
+    return false;  // the world-file loader reports the syntax error with its line
+  }
 }
 
 }  // namespace
@@ -34,17 +66,44 @@ WorldSpec MakeBuiltinWorld(const std::string& name, std::uint64_t world_seed) {
   for (const BuiltinWorld& w : Registry()) {
     if (w.info.name == name) {
       WorldSpec world = w.make(world_seed);
+      if (world.description.empty()) world.description = w.info.description;
       ValidateWorldSpec(world);
       return world;
     }
     valid += (valid.empty() ? "" : ", ") + w.info.name;
   }
-  throw InputError("unknown world '" + name + "'; built-in worlds: " + valid);
+  throw InputError("unknown world '" + name + "'; built-in worlds: " + valid +
+                   " (or give a file: .yaml, .world, .sdf, .dae, .obj, .ply, .stl, .map)");
 }
 
-WorldSpec LoadWorld(const std::string& name_or_path, std::uint64_t world_seed) {
-  // World files arrive with the worlds issue; until then only built-in names are accepted.
-  return MakeBuiltinWorld(name_or_path, world_seed);
+WorldSpec LoadWorldUnchecked(const std::string& name_or_path, std::uint64_t world_seed, const WorldFileOptions& options) {
+  const std::filesystem::path path(name_or_path);
+  const std::string ext = Lower(path.extension().string());
+  WorldSpec world;
+  if (ext.empty() && !std::filesystem::exists(path)) {
+    world = MakeBuiltinWorld(name_or_path, world_seed);
+  } else if (!std::filesystem::is_regular_file(path)) {
+    throw InputError("world file '" + name_or_path + "' does not exist");
+  } else if (ext == ".yaml" || ext == ".yml") {
+    world = IsRosMapYaml(path) ? LoadRosMap(path, options.extrusion) : LoadYamlWorld(path, world_seed);
+  } else if (ext == ".world" || ext == ".sdf") {
+    world = LoadSdfWorld(path, options.sdf);
+  } else if (ext == ".dae" || ext == ".obj" || ext == ".ply" || ext == ".stl") {
+    world = LoadMeshWorld(path);
+  } else if (ext == ".map") {
+    world = LoadMovingAiMap(path, options.movingai, options.movingai_scen);
+  } else {
+    throw InputError("world file '" + name_or_path + "': unknown extension '" + ext +
+                     "' (expected .yaml, .yml, .world, .sdf, .dae, .obj, .ply, .stl or .map)");
+  }
+  ValidateWorldSpec(world);
+  return world;
+}
+
+WorldSpec LoadWorld(const std::string& name_or_path, std::uint64_t world_seed, const WorldFileOptions& options) {
+  WorldSpec world = LoadWorldUnchecked(name_or_path, world_seed, options);
+  CheckStartAndGoalsFree(world);
+  return world;
 }
 
 }  // namespace fpas::worlds

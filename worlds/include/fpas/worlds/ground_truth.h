@@ -1,0 +1,98 @@
+#pragma once
+// Ground truth: a world rasterized into a 2D traversability grid at the vehicle's height band,
+// and the omniscient shortest path between consecutive goals on it (any-angle, vehicle radius
+// inflated). It is the lower reference for travel distance (suboptimality = travel / optimum).
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "fpas/common/path.h"
+#include "fpas/worlds/world_spec.h"
+
+namespace fpas::worlds {
+
+/// Default vehicle radius for inflation: half the 0.6 m width plus a 5 cm margin.
+inline constexpr double kDefaultVehicleRadius_m = 0.35;
+
+struct GroundTruthOptions {
+  /// Edge of one grid cell.
+  double cell_size_m = 0.2;
+  /// Geometry lower than terrain + this is a step the vehicle drives over (or the floor).
+  double clearance_m = 0.15;
+  /// Geometry higher than terrain + this passes over the vehicle (ceilings, canopies).
+  double band_top_m = 1.0;
+  /// Terrain steeper than this is untraversable (the vehicle climbs ~10 deg, ramps <= 12 deg).
+  double max_slope_rad = 15.0 * 3.14159265358979323846 / 180.0;
+  /// Obstacles grow by this much before path search (the vehicle's radius).
+  double inflation_radius_m = kDefaultVehicleRadius_m;
+};
+
+/// A 2D grid over a world's bounds; cell (col, row) covers origin + [col, col+1) x [row, row+1) cells.
+struct OccupancyGrid2 {
+  Vec2 origin_m = Vec2::Zero();
+  double cell_size_m = 0.2;
+  int cols = 0;
+  int rows = 0;
+  std::vector<std::uint8_t> occupied;  ///< 1 = blocked; row-major, row 0 at min y
+
+  bool Occupied(int col, int row) const { return occupied[Index(col, row)] != 0; }
+  bool InGrid(int col, int row) const { return col >= 0 && row >= 0 && col < cols && row < rows; }
+  std::size_t Index(int col, int row) const { return static_cast<std::size_t>(row) * cols + col; }
+  Vec2 CellCenter(int col, int row) const {
+    return origin_m + cell_size_m * Vec2(col + 0.5, row + 0.5);
+  }
+  /// The cell containing a point, or nullopt outside the grid.
+  std::optional<std::pair<int, int>> CellOf(const Vec2& p_world) const;
+  /// True outside the grid or on a blocked cell.
+  bool BlockedAt(const Vec2& p_world) const;
+  std::size_t OccupiedCount() const;
+};
+
+/// Cells blocked by geometry in the height band, or by steep terrain, over the world's bounds
+/// (or over `window` when given, for cheap local checks).
+OccupancyGrid2 RasterizeObstacles(const WorldSpec& world, const GroundTruthOptions& options,
+                                  const std::optional<Bounds2>& window = std::nullopt);
+
+/// Every cell within `radius_m` (centre to centre) of a blocked cell becomes blocked.
+OccupancyGrid2 Inflate(const OccupancyGrid2& grid, double radius_m);
+
+struct ShortestPathResult {
+  bool reachable = false;
+  Path2 path;  ///< from `from` to `to`, exact end points, straight segments between cell centres
+  double length_m = 0.0;
+};
+
+/// Any-angle shortest path (Lazy Theta*, straight line-of-sight segments) on a grid whose blocked
+/// cells are already inflated. The exact end points are used; their cells must be free.
+ShortestPathResult ShortestPath(const OccupancyGrid2& inflated, const Vec2& from, const Vec2& to);
+
+/// One leg of the goal sequence: start -> goal 1, goal 1 -> goal 2, ...
+struct GoalLeg {
+  int goal_index = 0;  ///< 1-based goal number at the end of this leg
+  Vec2 from = Vec2::Zero();
+  Vec2 to = Vec2::Zero();
+  ShortestPathResult optimum;
+  std::string problem;  ///< why it is unreachable, empty when reachable
+};
+
+struct GroundTruth {
+  OccupancyGrid2 obstacles;  ///< raw band obstacles
+  OccupancyGrid2 inflated;   ///< obstacles grown by the vehicle radius
+  std::vector<GoalLeg> legs;
+  double total_length_m = 0.0;  ///< sum over reachable legs
+  bool all_reachable = true;
+};
+
+GroundTruth ComputeGroundTruth(const WorldSpec& world, const GroundTruthOptions& options = {});
+
+/// `wanted` if the vehicle fits there, else the centre of the nearest cell where it does (for
+/// loaders whose files carry no start). `wanted` when there is no such cell.
+Vec2 NearestFreePoint(const WorldSpec& world, const Vec2& wanted, const GroundTruthOptions& options = {});
+
+/// Throws InputError when the start or a goal (named by number) lies inside an obstacle of the
+/// height band. Rasterizes only small windows around the points, so it is cheap for any world.
+void CheckStartAndGoalsFree(const WorldSpec& world, const GroundTruthOptions& options = {});
+
+}  // namespace fpas::worlds

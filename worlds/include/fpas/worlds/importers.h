@@ -1,0 +1,69 @@
+#pragma once
+// Loaders that turn files into a WorldSpec: triangle meshes (assimp), Gazebo SDF worlds (tinyxml2),
+// 2D occupancy maps (ROS map_server, MovingAI) extruded to walls, and the fpas YAML world file.
+// Every loader throws InputError naming the file (and line / field where there is one).
+
+#include <cstdint>
+#include <filesystem>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "fpas/worlds/world_spec.h"
+
+namespace fpas::worlds {
+
+/// Reads every triangle of every mesh in the file (node transforms applied, units as stored;
+/// COLLADA unit and up-axis honoured by assimp). Throws InputError for a missing or unreadable
+/// file and for a file with no triangles.
+std::shared_ptr<const TriangleMesh> LoadTriangleMesh(const std::filesystem::path& path);
+
+/// A mesh file as a whole world: the mesh at identity, flat terrain at the mesh's lowest z,
+/// bounds = the mesh's x-y extent, start at the free point nearest the origin (or the mesh's
+/// centre when the origin is outside), no goals.
+WorldSpec LoadMeshWorld(const std::filesystem::path& path);
+
+struct SdfImportOptions {
+  /// Folders searched for mesh URIs (model://a/b/c.dae and relative paths), after the world
+  /// file's own folder. A URI resolves to <dir>/<path after model://>, then <dir>/<file name>.
+  std::vector<std::filesystem::path> mesh_dirs;
+  /// Size of the stand-in box for a mesh that cannot be found (before the SDF scale), e.g. the
+  /// AEDE houses whose meshes are not published.
+  Vec3 stand_in_size_m = Vec3(8.0, 6.0, 4.0);
+};
+
+/// A Gazebo SDF world (subset: models with link/collision geometry box, cylinder, mesh, plane;
+/// model, link and collision poses; the saved <state> poses override the model poses).
+/// Missing meshes become stand-in boxes; `missing_meshes` (if given) receives their URIs.
+WorldSpec LoadSdfWorld(const std::filesystem::path& path, const SdfImportOptions& options = {},
+                       std::vector<std::string>* missing_meshes = nullptr);
+
+struct OccupancyExtrusionOptions {
+  double wall_height_m = 2.0;  ///< height of the boxes occupied cells become
+};
+
+/// A ROS map_server map: the YAML (image, resolution, origin, negate, occupied_thresh,
+/// free_thresh, mode) and its PGM/PNG image. Occupied cells become boxes; unknown cells are
+/// treated as occupied (the vehicle must not drive into them).
+WorldSpec LoadRosMap(const std::filesystem::path& yaml_path, const OccupancyExtrusionOptions& options = {});
+
+struct MovingAiOptions {
+  double cell_size_m = 1.0;  ///< edge of one map cell
+  OccupancyExtrusionOptions extrusion;
+  /// Scenario lines used as goals: start of the first line is the start, then the goal of each.
+  std::size_t max_scenario_goals = 4;
+};
+
+/// A MovingAI benchmark map (.map: type octile, height, width, map). '.', 'G', 'S' are free,
+/// everything else ('@', 'O', 'T', 'W') blocked. If `scen_path` names an existing .scen file
+/// (default: the .map path + ".scen"), its first lines give the start and goal sequence.
+/// Map row 0 is the top (largest y) row; cell (x, y) of the file has its centre at
+/// ((x + 0.5) * cell, (height - y - 0.5) * cell).
+WorldSpec LoadMovingAiMap(const std::filesystem::path& map_path, const MovingAiOptions& options = {},
+                          const std::filesystem::path& scen_path = {});
+
+/// The fpas YAML world file (docs/worlds.md). Relative paths inside resolve against the file's
+/// folder. `world_seed` seeds `terrain: {type: noise}` and `base:` procedural worlds.
+WorldSpec LoadYamlWorld(const std::filesystem::path& path, std::uint64_t world_seed);
+
+}  // namespace fpas::worlds

@@ -1,0 +1,437 @@
+#include "fpas/worlds/ground_truth.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <map>
+#include <queue>
+#include <sstream>
+
+#include "fpas/common/error.h"
+
+namespace fpas::worlds {
+
+std::optional<std::pair<int, int>> OccupancyGrid2::CellOf(const Vec2& p_world) const {
+  const Vec2 g = (p_world - origin_m) / cell_size_m;
+  const int col = static_cast<int>(std::floor(g.x()));
+  const int row = static_cast<int>(std::floor(g.y()));
+  if (!InGrid(col, row)) return std::nullopt;
+  return std::make_pair(col, row);
+}
+
+bool OccupancyGrid2::BlockedAt(const Vec2& p_world) const {
+  const auto cell = CellOf(p_world);
+  return !cell || Occupied(cell->first, cell->second);
+}
+
+std::size_t OccupancyGrid2::OccupiedCount() const {
+  return static_cast<std::size_t>(std::count(occupied.begin(), occupied.end(), std::uint8_t{1}));
+}
+
+namespace {
+
+/// Rasterization state: the grid plus, per cell, the height band [lo, hi] in world z.
+class BandRasterizer {
+ public:
+  BandRasterizer(const WorldSpec& world, const GroundTruthOptions& options, const Bounds2& region) {
+    grid_.origin_m = region.min_m;
+    grid_.cell_size_m = options.cell_size_m;
+    grid_.cols = std::max(1, static_cast<int>(std::ceil(region.Size().x() / options.cell_size_m - 1e-9)));
+    grid_.rows = std::max(1, static_cast<int>(std::ceil(region.Size().y() / options.cell_size_m - 1e-9)));
+    const std::size_t n = static_cast<std::size_t>(grid_.cols) * grid_.rows;
+    grid_.occupied.assign(n, 0);
+    lo_.resize(n);
+    hi_.resize(n);
+    const double h = 0.5 * options.cell_size_m;
+    const double max_gradient = std::tan(options.max_slope_rad);
+    for (int row = 0; row < grid_.rows; ++row) {
+      for (int col = 0; col < grid_.cols; ++col) {
+        const Vec2 c = grid_.CellCenter(col, row);
+        const double z = world.terrain.HeightAt(c);
+        const std::size_t i = grid_.Index(col, row);
+        lo_[i] = z + options.clearance_m;
+        hi_[i] = z + options.band_top_m;
+        band_min_ = std::min(band_min_, lo_[i]);
+        band_max_ = std::max(band_max_, hi_[i]);
+        const double gx = (world.terrain.HeightAt(c + Vec2(h, 0)) - world.terrain.HeightAt(c - Vec2(h, 0))) / (2 * h);
+        const double gy = (world.terrain.HeightAt(c + Vec2(0, h)) - world.terrain.HeightAt(c - Vec2(0, h))) / (2 * h);
+        if (std::hypot(gx, gy) > max_gradient) grid_.occupied[i] = 1;
+      }
+    }
+  }
+
+  /// Marks the cells whose band the triangle passes through (clipped to each cell's square).
+  void Triangle(const Vec3& a, const Vec3& b, const Vec3& c) {
+    const double zmin = std::min({a.z(), b.z(), c.z()}), zmax = std::max({a.z(), b.z(), c.z()});
+    if (zmax < band_min_ || zmin > band_max_) return;
+    int c0, c1, r0, r1;
+    if (!CellRange(std::min({a.x(), b.x(), c.x()}), std::max({a.x(), b.x(), c.x()}),
+                   std::min({a.y(), b.y(), c.y()}), std::max({a.y(), b.y(), c.y()}), c0, c1, r0, r1)) {
+      return;
+    }
+    std::vector<Vec3> poly, next;
+    for (int row = r0; row <= r1; ++row) {
+      for (int col = c0; col <= c1; ++col) {
+        const std::size_t i = grid_.Index(col, row);
+        if (grid_.occupied[i] || zmax < lo_[i] || zmin > hi_[i]) continue;
+        const Vec2 mn = grid_.origin_m + grid_.cell_size_m * Vec2(col, row);
+        const Vec2 mx = mn + Vec2::Constant(grid_.cell_size_m);
+        poly = {a, b, c};
+        // Sutherland-Hodgman against the four sides of the cell square, in x-y, carrying z.
+        for (int side = 0; side < 4 && !poly.empty(); ++side) {
+          const int axis = side / 2;
+          const double bound = side % 2 == 0 ? mn[axis] : mx[axis];
+          const double sign = side % 2 == 0 ? 1.0 : -1.0;
+          next.clear();
+          for (std::size_t k = 0; k < poly.size(); ++k) {
+            const Vec3& p = poly[k];
+            const Vec3& q = poly[(k + 1) % poly.size()];
+            const double dp = sign * (p[axis] - bound), dq = sign * (q[axis] - bound);
+            if (dp >= 0) next.push_back(p);
+            if ((dp >= 0) != (dq >= 0)) next.push_back(p + (q - p) * (dp / (dp - dq)));
+          }
+          poly.swap(next);
+        }
+        if (poly.empty()) continue;
+        double pmin = poly[0].z(), pmax = poly[0].z();
+        for (const Vec3& p : poly) pmin = std::min(pmin, p.z()), pmax = std::max(pmax, p.z());
+        if (pmax >= lo_[i] && pmin <= hi_[i]) grid_.occupied[i] = 1;
+      }
+    }
+  }
+
+  void Box(const BoxObstacle& box) {
+    const Vec3& e = box.half_extents_m;
+    Vec3 corners[8];
+    for (int k = 0; k < 8; ++k) {
+      corners[k] = box.T_world_box * Vec3((k & 1 ? 1 : -1) * e.x(), (k & 2 ? 1 : -1) * e.y(), (k & 4 ? 1 : -1) * e.z());
+    }
+    // Faces as triangles: connected outlines even for thin walls at any angle...
+    static constexpr int kFaces[6][4] = {{0, 1, 3, 2}, {4, 5, 7, 6}, {0, 1, 5, 4}, {2, 3, 7, 6}, {0, 2, 6, 4}, {1, 3, 7, 5}};
+    for (const auto& f : kFaces) {
+      Triangle(corners[f[0]], corners[f[1]], corners[f[2]]);
+      Triangle(corners[f[0]], corners[f[2]], corners[f[3]]);
+    }
+    // ... and the interior by a vertical segment test at each cell centre (slabs in the box frame).
+    double xmin = corners[0].x(), xmax = xmin, ymin = corners[0].y(), ymax = ymin;
+    for (const Vec3& p : corners) {
+      xmin = std::min(xmin, p.x()), xmax = std::max(xmax, p.x());
+      ymin = std::min(ymin, p.y()), ymax = std::max(ymax, p.y());
+    }
+    int c0, c1, r0, r1;
+    if (!CellRange(xmin, xmax, ymin, ymax, c0, c1, r0, r1)) return;
+    const Eigen::Isometry3d T_box_world = box.T_world_box.inverse();
+    for (int row = r0; row <= r1; ++row) {
+      for (int col = c0; col <= c1; ++col) {
+        const std::size_t i = grid_.Index(col, row);
+        if (grid_.occupied[i]) continue;
+        const Vec2 c = grid_.CellCenter(col, row);
+        const Vec3 p0 = T_box_world * Vec3(c.x(), c.y(), lo_[i]);
+        const Vec3 d = T_box_world.linear() * Vec3(0, 0, hi_[i] - lo_[i]);
+        double t0 = 0.0, t1 = 1.0;
+        for (int axis = 0; axis < 3 && t0 <= t1; ++axis) {
+          if (std::abs(d[axis]) < 1e-12) {
+            if (std::abs(p0[axis]) > e[axis]) t0 = 2.0;
+            continue;
+          }
+          double ta = (-e[axis] - p0[axis]) / d[axis], tb = (e[axis] - p0[axis]) / d[axis];
+          if (ta > tb) std::swap(ta, tb);
+          t0 = std::max(t0, ta);
+          t1 = std::min(t1, tb);
+        }
+        if (t0 <= t1) grid_.occupied[i] = 1;
+      }
+    }
+  }
+
+  void Cylinder(const CylinderObstacle& cyl) {
+    int c0, c1, r0, r1;
+    const Vec2 center = cyl.center_m.head<2>();
+    if (!CellRange(center.x() - cyl.radius_m, center.x() + cyl.radius_m, center.y() - cyl.radius_m,
+                   center.y() + cyl.radius_m, c0, c1, r0, r1)) {
+      return;
+    }
+    const double zlo = cyl.center_m.z() - 0.5 * cyl.height_m, zhi = cyl.center_m.z() + 0.5 * cyl.height_m;
+    for (int row = r0; row <= r1; ++row) {
+      for (int col = c0; col <= c1; ++col) {
+        const std::size_t i = grid_.Index(col, row);
+        if (zhi < lo_[i] || zlo > hi_[i]) continue;
+        // Closest point of the cell square to the axis: thin trunks still block their cell.
+        const Vec2 mn = grid_.origin_m + grid_.cell_size_m * Vec2(col, row);
+        const Vec2 closest = center.cwiseMax(mn).cwiseMin(mn + Vec2::Constant(grid_.cell_size_m));
+        if ((closest - center).norm() < cyl.radius_m) grid_.occupied[i] = 1;
+      }
+    }
+  }
+
+  void Mesh(const MeshInstance& instance) {
+    const TriangleMesh& mesh = *instance.mesh;
+    // Cull whole instances by their world box before transforming every vertex.
+    Eigen::AlignedBox3d local;
+    for (const Eigen::Vector3f& v : mesh.vertices_m) local.extend(v.cast<double>().cwiseProduct(instance.scale));
+    Eigen::AlignedBox3d world_box;
+    for (int k = 0; k < 8; ++k) world_box.extend(instance.T_world_mesh * local.corner(static_cast<Eigen::AlignedBox3d::CornerType>(k)));
+    int c0, c1, r0, r1;
+    if (world_box.max().z() < band_min_ || world_box.min().z() > band_max_ ||
+        !CellRange(world_box.min().x(), world_box.max().x(), world_box.min().y(), world_box.max().y(), c0, c1, r0, r1)) {
+      return;
+    }
+    std::vector<Vec3> p_world(mesh.vertices_m.size());
+    for (std::size_t k = 0; k < p_world.size(); ++k) {
+      p_world[k] = instance.T_world_mesh * mesh.vertices_m[k].cast<double>().cwiseProduct(instance.scale);
+    }
+    for (const auto& t : mesh.triangles) Triangle(p_world[t[0]], p_world[t[1]], p_world[t[2]]);
+  }
+
+  OccupancyGrid2 Take() { return std::move(grid_); }
+
+ private:
+  /// Cells overlapping an x-y box, clamped to the grid; false when none.
+  bool CellRange(double xmin, double xmax, double ymin, double ymax, int& c0, int& c1, int& r0, int& r1) const {
+    const double s = grid_.cell_size_m;
+    c0 = std::max(0, static_cast<int>(std::floor((xmin - grid_.origin_m.x()) / s)));
+    r0 = std::max(0, static_cast<int>(std::floor((ymin - grid_.origin_m.y()) / s)));
+    c1 = std::min(grid_.cols - 1, static_cast<int>(std::floor((xmax - grid_.origin_m.x()) / s)));
+    r1 = std::min(grid_.rows - 1, static_cast<int>(std::floor((ymax - grid_.origin_m.y()) / s)));
+    return c0 <= c1 && r0 <= r1;
+  }
+
+  OccupancyGrid2 grid_;
+  std::vector<double> lo_, hi_;
+  double band_min_ = std::numeric_limits<double>::infinity();
+  double band_max_ = -std::numeric_limits<double>::infinity();
+};
+
+/// True if every cell the segment a-b passes through is free (Amanatides-Woo traversal; at an
+/// exact corner crossing both side cells must be free, so paths never squeeze between corners).
+bool LineOfSight(const OccupancyGrid2& grid, const Vec2& a, const Vec2& b) {
+  const Vec2 ga = (a - grid.origin_m) / grid.cell_size_m, gb = (b - grid.origin_m) / grid.cell_size_m;
+  int col = static_cast<int>(std::floor(ga.x())), row = static_cast<int>(std::floor(ga.y()));
+  const int end_col = static_cast<int>(std::floor(gb.x())), end_row = static_cast<int>(std::floor(gb.y()));
+  const Vec2 d = gb - ga;
+  const int step_c = d.x() > 0 ? 1 : -1, step_r = d.y() > 0 ? 1 : -1;
+  const double inf = std::numeric_limits<double>::infinity();
+  const double dt_c = d.x() != 0 ? std::abs(1.0 / d.x()) : inf, dt_r = d.y() != 0 ? std::abs(1.0 / d.y()) : inf;
+  double t_c = d.x() != 0 ? (d.x() > 0 ? (col + 1 - ga.x()) : (ga.x() - col)) * dt_c : inf;
+  double t_r = d.y() != 0 ? (d.y() > 0 ? (row + 1 - ga.y()) : (ga.y() - row)) * dt_r : inf;
+  auto blocked = [&](int c, int r) { return !grid.InGrid(c, r) || grid.Occupied(c, r); };
+  if (blocked(col, row)) return false;
+  const int max_steps = std::abs(end_col - col) + std::abs(end_row - row) + 2;
+  for (int step = 0; step < max_steps && (col != end_col || row != end_row); ++step) {
+    if (std::abs(t_c - t_r) < 1e-12) {
+      if (blocked(col + step_c, row) || blocked(col, row + step_r)) return false;
+      col += step_c, row += step_r, t_c += dt_c, t_r += dt_r;
+    } else if (t_c < t_r) {
+      col += step_c, t_c += dt_c;
+    } else {
+      row += step_r, t_r += dt_r;
+    }
+    if (blocked(col, row)) return false;
+  }
+  return true;
+}
+
+std::string Format(const Vec2& p) {
+  std::ostringstream os;
+  os.precision(6);
+  os << "(" << p.x() << ", " << p.y() << ")";
+  return os.str();
+}
+
+std::string PointName(int index) { return index == 0 ? "the start" : "goal " + std::to_string(index); }
+
+}  // namespace
+
+OccupancyGrid2 RasterizeObstacles(const WorldSpec& world, const GroundTruthOptions& options,
+                                  const std::optional<Bounds2>& window) {
+  if (!(options.cell_size_m > 0.0)) throw InputError("ground truth: cell_size_m must be positive");
+  BandRasterizer raster(world, options, window.value_or(world.bounds));
+  for (const BoxObstacle& box : world.boxes) raster.Box(box);
+  for (const CylinderObstacle& cyl : world.cylinders) raster.Cylinder(cyl);
+  for (const MeshInstance& mesh : world.meshes) raster.Mesh(mesh);
+  return raster.Take();
+}
+
+OccupancyGrid2 Inflate(const OccupancyGrid2& grid, double radius_m) {
+  OccupancyGrid2 out = grid;
+  const int reach = static_cast<int>(std::floor(radius_m / grid.cell_size_m));
+  std::vector<std::pair<int, int>> disc;
+  for (int dr = -reach; dr <= reach; ++dr) {
+    for (int dc = -reach; dc <= reach; ++dc) {
+      if (std::hypot(dc, dr) * grid.cell_size_m <= radius_m + 1e-9) disc.emplace_back(dc, dr);
+    }
+  }
+  for (int row = 0; row < grid.rows; ++row) {
+    for (int col = 0; col < grid.cols; ++col) {
+      if (!grid.Occupied(col, row)) continue;
+      // Only cells on the obstacle boundary can grow it.
+      const bool boundary = (col > 0 && !grid.Occupied(col - 1, row)) || (col + 1 < grid.cols && !grid.Occupied(col + 1, row)) ||
+                            (row > 0 && !grid.Occupied(col, row - 1)) || (row + 1 < grid.rows && !grid.Occupied(col, row + 1));
+      if (!boundary) continue;
+      for (const auto& [dc, dr] : disc) {
+        if (out.InGrid(col + dc, row + dr)) out.occupied[out.Index(col + dc, row + dr)] = 1;
+      }
+    }
+  }
+  return out;
+}
+
+ShortestPathResult ShortestPath(const OccupancyGrid2& grid, const Vec2& from, const Vec2& to) {
+  ShortestPathResult result;
+  const auto s_cell = grid.CellOf(from), t_cell = grid.CellOf(to);
+  if (!s_cell || !t_cell || grid.Occupied(s_cell->first, s_cell->second) || grid.Occupied(t_cell->first, t_cell->second)) {
+    return result;
+  }
+  const auto s = static_cast<std::int64_t>(grid.Index(s_cell->first, s_cell->second));
+  const auto t = static_cast<std::int64_t>(grid.Index(t_cell->first, t_cell->second));
+  auto pos = [&](std::int64_t i) -> Vec2 {
+    if (i == s) return from;
+    if (i == t) return to;
+    return grid.CellCenter(static_cast<int>(i % grid.cols), static_cast<int>(i / grid.cols));
+  };
+  if (s == t || LineOfSight(grid, from, to)) {
+    result.reachable = true;
+    result.path = {from, to};
+    result.length_m = (to - from).norm();
+    return result;
+  }
+  // Lazy Theta*: a neighbour inherits the expanded node's parent without a line-of-sight test;
+  // the test runs once, when the neighbour is expanded, and falls back to its best closed neighbour.
+  const std::size_t n = grid.occupied.size();
+  const double inf = std::numeric_limits<double>::infinity();
+  std::vector<double> g(n, inf);
+  std::vector<std::int64_t> parent(n, -1);
+  std::vector<std::uint8_t> closed(n, 0);
+  using Entry = std::pair<double, std::int64_t>;
+  std::priority_queue<Entry, std::vector<Entry>, std::greater<>> open;
+  g[s] = 0.0;
+  parent[s] = s;
+  open.emplace((to - from).norm(), s);
+  static constexpr int kDc[8] = {1, -1, 0, 0, 1, 1, -1, -1}, kDr[8] = {0, 0, 1, -1, 1, -1, 1, -1};
+  auto free_cell = [&](int c, int r) { return grid.InGrid(c, r) && !grid.Occupied(c, r); };
+  while (!open.empty()) {
+    const auto [f, i] = open.top();
+    open.pop();
+    if (closed[i]) continue;
+    const int col = static_cast<int>(i % grid.cols), row = static_cast<int>(i / grid.cols);
+    const Vec2 p_i = pos(i);
+    if (parent[i] != i && !LineOfSight(grid, pos(parent[i]), p_i)) {
+      g[i] = inf;
+      for (int k = 0; k < 8; ++k) {
+        const int nc = col + kDc[k], nr = row + kDr[k];
+        if (!grid.InGrid(nc, nr)) continue;
+        const auto j = static_cast<std::int64_t>(grid.Index(nc, nr));
+        if (!closed[j]) continue;
+        const double cand = g[j] + (pos(j) - p_i).norm();
+        if (cand < g[i]) g[i] = cand, parent[i] = j;
+      }
+    }
+    closed[i] = 1;
+    if (i == t) break;
+    const std::int64_t p = parent[i];
+    const Vec2 p_parent = pos(p);
+    for (int k = 0; k < 8; ++k) {
+      const int nc = col + kDc[k], nr = row + kDr[k];
+      if (!free_cell(nc, nr)) continue;
+      // A diagonal step needs both orthogonal cells free (no corner cutting).
+      if (k >= 4 && (!free_cell(col + kDc[k], row) || !free_cell(col, row + kDr[k]))) continue;
+      const auto j = static_cast<std::int64_t>(grid.Index(nc, nr));
+      if (closed[j]) continue;
+      const Vec2 p_j = pos(j);
+      const double cand = g[p] + (p_j - p_parent).norm();
+      if (cand < g[j]) {
+        g[j] = cand;
+        parent[j] = p;
+        open.emplace(cand + (to - p_j).norm(), j);
+      }
+    }
+  }
+  if (!closed[t]) return result;
+  result.reachable = true;
+  result.length_m = g[t];
+  for (std::int64_t i = t;; i = parent[i]) {
+    result.path.push_back(pos(i));
+    if (i == s) break;
+  }
+  std::reverse(result.path.begin(), result.path.end());
+  return result;
+}
+
+GroundTruth ComputeGroundTruth(const WorldSpec& world, const GroundTruthOptions& options) {
+  GroundTruth truth;
+  truth.obstacles = RasterizeObstacles(world, options);
+  truth.inflated = Inflate(truth.obstacles, options.inflation_radius_m);
+  std::vector<Vec2> points = {world.start.position_m};
+  points.insert(points.end(), world.goals.begin(), world.goals.end());
+  for (std::size_t k = 1; k < points.size(); ++k) {
+    GoalLeg leg;
+    leg.goal_index = static_cast<int>(k);
+    leg.from = points[k - 1];
+    leg.to = points[k];
+    for (std::size_t e : {k - 1, k}) {
+      if (!leg.problem.empty()) break;
+      const std::string who = PointName(static_cast<int>(e)) + " " + Format(points[e]);
+      if (truth.obstacles.BlockedAt(points[e])) {
+        leg.problem = who + " lies inside an obstacle or outside the bounds";
+      } else if (truth.inflated.BlockedAt(points[e])) {
+        std::ostringstream os;
+        os << who << " is closer than the vehicle radius (" << options.inflation_radius_m << " m) to an obstacle";
+        leg.problem = os.str();
+      }
+    }
+    if (leg.problem.empty()) {
+      leg.optimum = ShortestPath(truth.inflated, leg.from, leg.to);
+      if (!leg.optimum.reachable) {
+        leg.problem = PointName(leg.goal_index) + " " + Format(leg.to) + " cannot be reached from " +
+                      PointName(leg.goal_index - 1) + " even with full knowledge of the world";
+      }
+    }
+    if (leg.optimum.reachable) {
+      truth.total_length_m += leg.optimum.length_m;
+    } else {
+      truth.all_reachable = false;
+    }
+    truth.legs.push_back(std::move(leg));
+  }
+  return truth;
+}
+
+void CheckStartAndGoalsFree(const WorldSpec& world, const GroundTruthOptions& options) {
+  std::vector<Vec2> points = {world.start.position_m};
+  points.insert(points.end(), world.goals.begin(), world.goals.end());
+  for (std::size_t k = 0; k < points.size(); ++k) {
+    const Vec2& p = points[k];
+    if (!world.bounds.Contains(p)) {
+      throw InputError("world '" + world.name + "': " + PointName(static_cast<int>(k)) + " " + Format(p) +
+                       " lies outside the bounds");
+    }
+    const Vec2 half = Vec2::Constant(options.cell_size_m);
+    const OccupancyGrid2 local = RasterizeObstacles(world, options, Bounds2{p - half, p + half});
+    if (local.BlockedAt(p)) {
+      throw InputError("world '" + world.name + "': " + PointName(static_cast<int>(k)) + " " + Format(p) +
+                       " lies inside an obstacle");
+    }
+  }
+}
+
+}  // namespace fpas::worlds
+
+namespace fpas::worlds {
+
+Vec2 NearestFreePoint(const WorldSpec& world, const Vec2& wanted, const GroundTruthOptions& options) {
+  GroundTruthOptions coarse = options;
+  coarse.cell_size_m = std::max(options.cell_size_m, 0.5);  // a start needs no fine grid
+  const OccupancyGrid2 grid = Inflate(RasterizeObstacles(world, coarse), coarse.inflation_radius_m);
+  if (!grid.BlockedAt(wanted)) return wanted;
+  double best = std::numeric_limits<double>::infinity();
+  Vec2 result = wanted;
+  for (int row = 0; row < grid.rows; ++row) {
+    for (int col = 0; col < grid.cols; ++col) {
+      const double d = (grid.CellCenter(col, row) - wanted).squaredNorm();
+      if (!grid.Occupied(col, row) && d < best) best = d, result = grid.CellCenter(col, row);
+    }
+  }
+  return result;
+}
+
+}  // namespace fpas::worlds

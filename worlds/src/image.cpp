@@ -1,0 +1,29 @@
+#include "image.h"
+
+#include <memory>
+#include <string>
+
+#include <stb_image.h>
+
+#include "fpas/common/error.h"
+
+namespace fpas::worlds {
+
+GrayImage LoadGrayImage(const std::filesystem::path& path, const std::string& referred_by) {
+  const std::string where = referred_by.empty() ? "" : " (" + referred_by + ")";
+  if (!std::filesystem::is_regular_file(path)) {
+    throw InputError("image '" + path.string() + "'" + where + " does not exist");
+  }
+  int width = 0, height = 0, channels = 0;
+  std::unique_ptr<stbi_uc, void (*)(void*)> data(stbi_load(path.c_str(), &width, &height, &channels, 1), stbi_image_free);
+  if (!data) {
+    throw InputError("image '" + path.string() + "'" + where + " cannot be read: " + stbi_failure_reason());
+  }
+  GrayImage image;
+  image.width = width;
+  image.height = height;
+  image.pixels.assign(data.get(), data.get() + static_cast<std::size_t>(width) * height);
+  return image;
+}
+
+}  // namespace fpas::worlds

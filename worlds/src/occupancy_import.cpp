@@ -1,0 +1,189 @@
+// 2D occupancy maps (ROS map_server, MovingAI) extruded into wall boxes.
+
+#include <fstream>
+#include <sstream>
+
+#include "fpas/common/error.h"
+#include "fpas/worlds/ground_truth.h"
+#include "fpas/worlds/importers.h"
+#include "grid_extrusion.h"
+#include "image.h"
+#include "yaml_util.h"
+
+namespace fpas::worlds {
+
+std::vector<CellRect> CoverWithRectangles(const std::vector<std::uint8_t>& mask, int cols, int rows) {
+  std::vector<std::uint8_t> used(mask.size(), 0);
+  auto open = [&](int c, int r) {
+    const std::size_t i = static_cast<std::size_t>(r) * cols + c;
+    return mask[i] != 0 && used[i] == 0;
+  };
+  std::vector<CellRect> rects;
+  for (int row = 0; row < rows; ++row) {
+    for (int col = 0; col < cols; ++col) {
+      if (!open(col, row)) continue;
+      CellRect rect{col, row, col, row};
+      while (rect.col1 + 1 < cols && open(rect.col1 + 1, row)) ++rect.col1;
+      for (bool grow = true; grow && rect.row1 + 1 < rows;) {
+        for (int c = rect.col0; c <= rect.col1 && grow; ++c) grow = open(c, rect.row1 + 1);
+        if (grow) ++rect.row1;
+      }
+      for (int r = rect.row0; r <= rect.row1; ++r) {
+        for (int c = rect.col0; c <= rect.col1; ++c) used[static_cast<std::size_t>(r) * cols + c] = 1;
+      }
+      rects.push_back(rect);
+    }
+  }
+  return rects;
+}
+
+void AddExtrudedBoxes(const std::vector<std::uint8_t>& mask, int cols, int rows, const Vec2& origin_m,
+                      double cell_size_m, double yaw_rad, double z_bottom_m, double height_m,
+                      const std::string& name_prefix, WorldSpec& world) {
+  const Eigen::Rotation2Dd R(yaw_rad);
+  for (const CellRect& r : CoverWithRectangles(mask, cols, rows)) {
+    BoxObstacle box;
+    const Vec2 center_map = cell_size_m * Vec2(0.5 * (r.col0 + r.col1 + 1), 0.5 * (r.row0 + r.row1 + 1));
+    const Vec2 center = origin_m + R * center_map;
+    box.T_world_box = Eigen::Translation3d(center.x(), center.y(), z_bottom_m + 0.5 * height_m) *
+                      Eigen::AngleAxisd(yaw_rad, Vec3::UnitZ());
+    box.half_extents_m = 0.5 * Vec3((r.col1 - r.col0 + 1) * cell_size_m, (r.row1 - r.row0 + 1) * cell_size_m, height_m);
+    box.name = name_prefix + std::to_string(world.boxes.size());
+    world.boxes.push_back(box);
+  }
+}
+
+namespace {
+
+/// A world from an occupancy mask (row 0 at min y) with flat ground; start = nearest free point
+/// to the map's centre (the file formats carry none unless a scenario gives it).
+WorldSpec ExtrudedWorld(const std::string& name, const std::string& description, const std::vector<std::uint8_t>& mask,
+                        int cols, int rows, const Vec2& origin_m, double cell_size_m, double yaw_rad,
+                        const OccupancyExtrusionOptions& options) {
+  if (!(options.wall_height_m > 0.0)) throw InputError(name + ": wall height must be positive");
+  WorldSpec world;
+  world.name = name;
+  world.description = description;
+  const Eigen::Rotation2Dd R(yaw_rad);
+  Eigen::AlignedBox2d box;
+  for (const Vec2& corner : {Vec2(0, 0), Vec2(cols, 0), Vec2(0, rows), Vec2(cols, rows)}) {
+    box.extend(origin_m + R * (cell_size_m * corner));
+  }
+  world.bounds = {box.min(), box.max()};
+  world.terrain = HeightGrid::Flat(world.bounds, std::max(cell_size_m, 5.0));
+  AddExtrudedBoxes(mask, cols, rows, origin_m, cell_size_m, yaw_rad, 0.0, options.wall_height_m, "wall ", world);
+  return world;
+}
+
+}  // namespace
+
+WorldSpec LoadRosMap(const std::filesystem::path& yaml_path, const OccupancyExtrusionOptions& options) {
+  const YamlFile file(yaml_path);
+  const YAML::Node& root = file.root();
+  const std::string ctx = "ROS map";
+  file.CheckKeys(root, {"image", "resolution", "origin", "negate", "occupied_thresh", "free_thresh", "mode"}, ctx);
+  const std::filesystem::path image_path = file.PathField(root, "image", ctx);
+  const double resolution_m = file.Require<double>(root, "resolution", ctx);
+  if (!(resolution_m > 0.0)) file.Fail(root["resolution"], "field 'resolution' must be positive");
+  const std::vector<double> origin = file.Require<std::vector<double>>(root, "origin", ctx);
+  if (origin.size() != 3) file.Fail(root["origin"], "field 'origin' must be [x, y, yaw]");
+  const bool negate = file.Get<int>(root, "negate", 0, ctx) != 0;
+  const double occupied_thresh = file.Get<double>(root, "occupied_thresh", 0.65, ctx);
+  const double free_thresh = file.Get<double>(root, "free_thresh", 0.196, ctx);
+  const std::string mode = file.Get<std::string>(root, "mode", "trinary", ctx);
+  if (mode != "trinary" && mode != "scale" && mode != "raw") file.Fail(root["mode"], "field 'mode' must be trinary, scale or raw");
+
+  const GrayImage image = LoadGrayImage(image_path, yaml_path.string() + ": image");
+  std::vector<std::uint8_t> mask(static_cast<std::size_t>(image.width) * image.height, 0);
+  for (int y = 0; y < image.height; ++y) {
+    for (int x = 0; x < image.width; ++x) {
+      const double v = image.At(x, y);
+      // map_server: occupancy probability from the pixel; unknown (between thresholds) blocks.
+      const double p = mode == "raw" ? v / 100.0 : (negate ? v / 255.0 : (255.0 - v) / 255.0);
+      const bool free = mode == "raw" ? v < free_thresh * 100.0 : p < free_thresh;
+      const int row = image.height - 1 - y;  // image row 0 is the top of the map
+      mask[static_cast<std::size_t>(row) * image.width + x] = free ? 0 : 1;
+    }
+  }
+  WorldSpec world = ExtrudedWorld(yaml_path.stem().string(), "ROS map " + yaml_path.filename().string(), mask,
+                                  image.width, image.height, Vec2(origin[0], origin[1]), resolution_m, origin[2], options);
+  (void)occupied_thresh;  // only free vs not-free matters once unknown blocks too
+  world.start.position_m = NearestFreePoint(world, 0.5 * (world.bounds.min_m + world.bounds.max_m));
+  return world;
+}
+
+WorldSpec LoadMovingAiMap(const std::filesystem::path& map_path, const MovingAiOptions& options,
+                          const std::filesystem::path& scen_path) {
+  if (!(options.cell_size_m > 0.0)) throw InputError("MovingAI: cell size must be positive");
+  std::ifstream in(map_path);
+  if (!in) throw InputError("MovingAI map '" + map_path.string() + "' does not exist or cannot be read");
+  int width = -1, height = -1, line_no = 0;
+  std::string line, type;
+  auto fail = [&](const std::string& what) -> void {
+    throw InputError(map_path.string() + ":" + std::to_string(line_no) + ": " + what);
+  };
+  // Header: "type octile", "height H", "width W", "map", in any order before "map".
+  while (std::getline(in, line)) {
+    ++line_no;
+    std::istringstream ls(line);
+    std::string key;
+    if (!(ls >> key)) continue;
+    if (key == "map") break;
+    if (key == "type") ls >> type;
+    else if (key == "height") ls >> height;
+    else if (key == "width") ls >> width;
+    else fail("unknown header line '" + line + "' (expected type, height, width, map)");
+  }
+  if (width <= 0 || height <= 0) fail("header needs positive 'height' and 'width' before 'map'");
+  std::vector<std::uint8_t> mask(static_cast<std::size_t>(width) * height, 0);
+  for (int y = 0; y < height; ++y) {
+    ++line_no;
+    if (!std::getline(in, line)) fail("expected " + std::to_string(height) + " map rows, found " + std::to_string(y));
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    if (static_cast<int>(line.size()) != width) {
+      fail("map row has " + std::to_string(line.size()) + " cells, expected " + std::to_string(width));
+    }
+    for (int x = 0; x < width; ++x) {
+      const char c = line[static_cast<std::size_t>(x)];
+      const bool passable = c == '.' || c == 'G' || c == 'S';
+      mask[static_cast<std::size_t>(height - 1 - y) * width + x] = passable ? 0 : 1;
+    }
+  }
+  const double s = options.cell_size_m;
+  WorldSpec world = ExtrudedWorld(map_path.stem().string(), "MovingAI map " + map_path.filename().string(), mask, width,
+                                  height, Vec2::Zero(), s, 0.0, options.extrusion);
+  auto cell_center = [&](double x, double y) { return Vec2((x + 0.5) * s, (height - y - 0.5) * s); };
+  world.start.position_m = NearestFreePoint(world, 0.5 * (world.bounds.min_m + world.bounds.max_m));
+
+  const std::filesystem::path scen = scen_path.empty() ? std::filesystem::path(map_path.string() + ".scen") : scen_path;
+  if (!scen_path.empty() && !std::filesystem::is_regular_file(scen)) {
+    throw InputError("MovingAI scenario '" + scen.string() + "' does not exist");
+  }
+  std::ifstream sin(scen);
+  if (!sin) return world;
+  int scen_line = 0;
+  bool first = true;
+  while (std::getline(sin, line) && world.goals.size() < options.max_scenario_goals) {
+    ++scen_line;
+    std::istringstream ls(line);
+    std::string head;
+    if (!(ls >> head) || head == "version") continue;
+    // bucket map width height start_x start_y goal_x goal_y optimal_length
+    std::string map_name;
+    int w = 0, h = 0;
+    double sx, sy, gx, gy, optimal;
+    if (!(ls >> map_name >> w >> h >> sx >> sy >> gx >> gy >> optimal)) {
+      throw InputError(scen.string() + ":" + std::to_string(scen_line) + ": expected 'bucket map width height start_x start_y goal_x goal_y optimal_length'");
+    }
+    if (w != width || h != height) {
+      throw InputError(scen.string() + ":" + std::to_string(scen_line) + ": scenario is for a " + std::to_string(w) + " x " +
+                       std::to_string(h) + " map, the map is " + std::to_string(width) + " x " + std::to_string(height));
+    }
+    if (first) world.start = Pose2{cell_center(sx, sy), 0.0};
+    first = false;
+    world.goals.push_back(cell_center(gx, gy));
+  }
+  return world;
+}
+
+}  // namespace fpas::worlds

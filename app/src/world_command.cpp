@@ -142,16 +142,44 @@ int Export(const WorldArgs& args) {
   cairo_translate(c, -world.bounds.min_m.x(), -world.bounds.min_m.y());
   cairo_set_source_rgb(c, 1, 1, 1);
   cairo_paint(c);
-  for (int row = 0; row < raw.rows; ++row) {
-    for (int col = 0; col < raw.cols; ++col) {
-      if (!inflated.Occupied(col, row)) continue;
-      if (raw.Occupied(col, row)) cairo_set_source_rgb(c, 0.15, 0.15, 0.15);
-      else cairo_set_source_rgb(c, 0.75, 0.75, 0.75);
-      const Vec2 p = raw.origin_m + raw.cell_size_m * Vec2(col, row);
-      cairo_rectangle(c, p.x(), p.y(), raw.cell_size_m, raw.cell_size_m);
-      cairo_fill(c);
+  // Free space the vehicle cannot reach from the start (e.g. inside tunnel rock) is tinted, so
+  // the picture reads like a map: dark = obstacle, grey = inflation, tan = unreachable.
+  std::vector<std::uint8_t> reachable(inflated.occupied.size(), 0);
+  if (const auto s = inflated.CellOf(world.start.position_m); s && !inflated.Occupied(s->first, s->second)) {
+    std::vector<std::pair<int, int>> stack = {*s};
+    reachable[inflated.Index(s->first, s->second)] = 1;
+    while (!stack.empty()) {
+      const auto [col, row] = stack.back();
+      stack.pop_back();
+      for (const auto& [dc, dr] : {std::pair{1, 0}, std::pair{-1, 0}, std::pair{0, 1}, std::pair{0, -1}}) {
+        const int nc = col + dc, nr = row + dr;
+        if (!inflated.InGrid(nc, nr) || inflated.Occupied(nc, nr) || reachable[inflated.Index(nc, nr)]) continue;
+        reachable[inflated.Index(nc, nr)] = 1;
+        stack.emplace_back(nc, nr);
+      }
     }
   }
+  // One pixel per grid cell, scaled up with nearest filtering: crisp cells, no seams.
+  std::unique_ptr<cairo_surface_t, void (*)(cairo_surface_t*)> cells(
+      cairo_image_surface_create(CAIRO_FORMAT_RGB24, raw.cols, raw.rows), cairo_surface_destroy);
+  cairo_surface_flush(cells.get());
+  unsigned char* data = cairo_image_surface_get_data(cells.get());
+  const int stride = cairo_image_surface_get_stride(cells.get());
+  for (int row = 0; row < raw.rows; ++row) {
+    auto* line = reinterpret_cast<std::uint32_t*>(data + static_cast<std::ptrdiff_t>(raw.rows - 1 - row) * stride);
+    for (int col = 0; col < raw.cols; ++col) {
+      const std::size_t i = raw.Index(col, row);
+      line[col] = reachable[i] ? 0xffffffu : raw.occupied[i] ? 0x262626u : inflated.occupied[i] ? 0xb3b3b3u : 0xede0c7u;
+    }
+  }
+  cairo_surface_mark_dirty(cells.get());
+  cairo_save(c);
+  cairo_translate(c, raw.origin_m.x(), raw.origin_m.y() + raw.rows * raw.cell_size_m);
+  cairo_scale(c, raw.cell_size_m, -raw.cell_size_m);
+  cairo_set_source_surface(c, cells.get(), 0, 0);
+  cairo_pattern_set_filter(cairo_get_source(c), CAIRO_FILTER_NEAREST);
+  cairo_paint(c);
+  cairo_restore(c);
   const double line_m = 2.0 / scale;
   cairo_set_line_width(c, std::max(line_m, 0.05));
   cairo_set_source_rgb(c, 0.1, 0.4, 0.9);

@@ -66,12 +66,14 @@ WorldSpec MakeTunnelWorld(std::uint64_t seed, const TunnelOptions& options) {
     visited[m] = 1;
     stack.push_back(m);
   }
-  // ... plus a few extra corridors that close loops.
+  // ... plus extra corridors that close loops.
   const int extra = static_cast<int>(std::round(options.loop_fraction * (node_count - 1)));
   for (int k = 0, attempts = 0; k < extra && attempts < 100 * (extra + 1); ++attempts) {
     const int a = static_cast<int>(rng.UniformInt(0, node_count - 1));
     const std::vector<int> nb = neighbours(a);
     const int b = nb[static_cast<std::size_t>(rng.UniformInt(0, static_cast<std::int64_t>(nb.size()) - 1))];
+    // Loops join corridors, never dead ends: the dead ends are what the goals are chosen from.
+    if (adjacent[a].size() < 2 || adjacent[b].size() < 2) continue;
     if (std::find(adjacent[a].begin(), adjacent[a].end(), b) != adjacent[a].end()) continue;
     link(a, b);
     ++k;

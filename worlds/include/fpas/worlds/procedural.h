@@ -33,14 +33,14 @@ ForestOptions SmallForestOptions();
 WorldSpec MakeForestWorld(std::uint64_t seed, const ForestOptions& options = {});
 
 struct TunnelOptions {
-  int nodes_x = 9;             ///< junction columns
-  int nodes_y = 12;            ///< junction rows
+  int nodes_x = 8;             ///< junction columns
+  int nodes_y = 11;            ///< junction rows
   double spacing_min_m = 18.0; ///< distance between neighbouring junction rows / columns
   double spacing_max_m = 30.0;
   double width_min_m = 3.0;    ///< corridor width, per corridor
   double width_max_m = 6.0;
   double height_m = 2.8;       ///< floor to ceiling
-  double loop_fraction = 0.12; ///< extra corridors beyond the spanning tree (loops), as a fraction of it
+  double loop_fraction = 0.2;  ///< extra corridors beyond the spanning tree (loops), as a fraction of it
 };
 /// A maze-like network of axis-aligned corridors (walls and ceilings as boxes), loops and dead
 /// ends; start at junction (0, 0) at the origin, 4 goals at far-apart dead ends.

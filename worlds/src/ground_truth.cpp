@@ -33,71 +33,103 @@ namespace {
 /// Rasterization state: the grid plus, per cell, the height band [lo, hi] in world z.
 class BandRasterizer {
  public:
-  BandRasterizer(const WorldSpec& world, const GroundTruthOptions& options, const Bounds2& region) {
+  BandRasterizer(const WorldSpec& world, const GroundTruthOptions& options, const Bounds2& region) : options_(options) {
     grid_.origin_m = region.min_m;
     grid_.cell_size_m = options.cell_size_m;
     grid_.cols = std::max(1, static_cast<int>(std::ceil(region.Size().x() / options.cell_size_m - 1e-9)));
     grid_.rows = std::max(1, static_cast<int>(std::ceil(region.Size().y() / options.cell_size_m - 1e-9)));
     const std::size_t n = static_cast<std::size_t>(grid_.cols) * grid_.rows;
     grid_.occupied.assign(n, 0);
-    lo_.resize(n);
-    hi_.resize(n);
+    ground_.resize(n);
+    terrain_.resize(n);
     const double h = 0.5 * options.cell_size_m;
     const double max_gradient = std::tan(options.max_slope_rad);
     for (int row = 0; row < grid_.rows; ++row) {
       for (int col = 0; col < grid_.cols; ++col) {
         const Vec2 c = grid_.CellCenter(col, row);
-        const double z = world.terrain.HeightAt(c);
         const std::size_t i = grid_.Index(col, row);
-        lo_[i] = z + options.clearance_m;
-        hi_[i] = z + options.band_top_m;
-        band_min_ = std::min(band_min_, lo_[i]);
-        band_max_ = std::max(band_max_, hi_[i]);
+        terrain_[i] = ground_[i] = world.terrain.HeightAt(c);
         const double gx = (world.terrain.HeightAt(c + Vec2(h, 0)) - world.terrain.HeightAt(c - Vec2(h, 0))) / (2 * h);
         const double gy = (world.terrain.HeightAt(c + Vec2(0, h)) - world.terrain.HeightAt(c - Vec2(0, h))) / (2 * h);
         if (std::hypot(gx, gy) > max_gradient) grid_.occupied[i] = 1;
       }
     }
+    ComputeBands();
   }
 
-  /// Marks the cells whose band the triangle passes through (clipped to each cell's square).
-  void Triangle(const Vec3& a, const Vec3& b, const Vec3& c) {
-    const double zmin = std::min({a.z(), b.z(), c.z()}), zmax = std::max({a.z(), b.z(), c.z()});
-    if (zmax < band_min_ || zmin > band_max_) return;
+  /// Near-horizontal mesh surfaces a little above the terrain (a mesh's own floor, e.g. the
+  /// uneven floor of a tunnel mesh) raise the ground the band is measured from.
+  void RaiseGround(const MeshInstance& instance) {
+    std::vector<Vec3> p_world;
+    if (!Transform(instance, band_min_ - options_.clearance_m, band_min_ - options_.clearance_m + kMaxFloorRise_m, p_world)) return;
+    const double cos_max_tilt = std::cos(options_.max_slope_rad);
+    for (const auto& t : instance.mesh->triangles) {
+      const Vec3 &a = p_world[t[0]], &b = p_world[t[1]], &c = p_world[t[2]];
+      const Vec3 normal = (b - a).cross(c - a);
+      if (normal.norm() == 0.0 || std::abs(normal.z()) < cos_max_tilt * normal.norm()) continue;
+      ForEachCell(a, b, c, [&](std::size_t i, double, double zmax) {
+        if (zmax <= terrain_[i] + kMaxFloorRise_m) ground_[i] = std::max(ground_[i], zmax);
+      });
+    }
+  }
+
+  void ComputeBands() {
+    lo_.resize(ground_.size());
+    hi_.resize(ground_.size());
+    band_min_ = std::numeric_limits<double>::infinity();
+    band_max_ = -std::numeric_limits<double>::infinity();
+    for (std::size_t i = 0; i < ground_.size(); ++i) {
+      lo_[i] = ground_[i] + options_.clearance_m;
+      hi_[i] = ground_[i] + options_.band_top_m;
+      band_min_ = std::min(band_min_, lo_[i]);
+      band_max_ = std::max(band_max_, hi_[i]);
+    }
+  }
+
+  /// Calls fn(cell index, zmin, zmax) for every cell the triangle overlaps, with the z range of
+  /// the part of the triangle over that cell's square.
+  template <typename Fn>
+  void ForEachCell(const Vec3& a, const Vec3& b, const Vec3& c, Fn&& fn) {
     int c0, c1, r0, r1;
     if (!CellRange(std::min({a.x(), b.x(), c.x()}), std::max({a.x(), b.x(), c.x()}),
                    std::min({a.y(), b.y(), c.y()}), std::max({a.y(), b.y(), c.y()}), c0, c1, r0, r1)) {
       return;
     }
-    std::vector<Vec3> poly, next;
     for (int row = r0; row <= r1; ++row) {
       for (int col = c0; col <= c1; ++col) {
-        const std::size_t i = grid_.Index(col, row);
-        if (grid_.occupied[i] || zmax < lo_[i] || zmin > hi_[i]) continue;
         const Vec2 mn = grid_.origin_m + grid_.cell_size_m * Vec2(col, row);
         const Vec2 mx = mn + Vec2::Constant(grid_.cell_size_m);
-        poly = {a, b, c};
+        poly_ = {a, b, c};
         // Sutherland-Hodgman against the four sides of the cell square, in x-y, carrying z.
-        for (int side = 0; side < 4 && !poly.empty(); ++side) {
+        for (int side = 0; side < 4 && !poly_.empty(); ++side) {
           const int axis = side / 2;
           const double bound = side % 2 == 0 ? mn[axis] : mx[axis];
           const double sign = side % 2 == 0 ? 1.0 : -1.0;
-          next.clear();
-          for (std::size_t k = 0; k < poly.size(); ++k) {
-            const Vec3& p = poly[k];
-            const Vec3& q = poly[(k + 1) % poly.size()];
+          next_.clear();
+          for (std::size_t k = 0; k < poly_.size(); ++k) {
+            const Vec3& p = poly_[k];
+            const Vec3& q = poly_[(k + 1) % poly_.size()];
             const double dp = sign * (p[axis] - bound), dq = sign * (q[axis] - bound);
-            if (dp >= 0) next.push_back(p);
-            if ((dp >= 0) != (dq >= 0)) next.push_back(p + (q - p) * (dp / (dp - dq)));
+            if (dp >= 0) next_.push_back(p);
+            if ((dp >= 0) != (dq >= 0)) next_.push_back(p + (q - p) * (dp / (dp - dq)));
           }
-          poly.swap(next);
+          poly_.swap(next_);
         }
-        if (poly.empty()) continue;
-        double pmin = poly[0].z(), pmax = poly[0].z();
-        for (const Vec3& p : poly) pmin = std::min(pmin, p.z()), pmax = std::max(pmax, p.z());
-        if (pmax >= lo_[i] && pmin <= hi_[i]) grid_.occupied[i] = 1;
+        if (poly_.empty()) continue;
+        double pmin = poly_[0].z(), pmax = poly_[0].z();
+        for (const Vec3& p : poly_) pmin = std::min(pmin, p.z()), pmax = std::max(pmax, p.z());
+        fn(grid_.Index(col, row), pmin, pmax);
       }
     }
+  }
+
+  /// Marks the cells whose band the triangle passes through.
+  void Triangle(const Vec3& a, const Vec3& b, const Vec3& c) {
+    const double zmin = std::min({a.z(), b.z(), c.z()}), zmax = std::max({a.z(), b.z(), c.z()});
+    if (zmax < band_min_ || zmin > band_max_) return;
+    ForEachCell(a, b, c, [&](std::size_t i, double pmin, double pmax) {
+      if (pmax >= lo_[i] && pmin <= hi_[i]) grid_.occupied[i] = 1;
+    });
   }
 
   void Box(const BoxObstacle& box) {
@@ -165,22 +197,9 @@ class BandRasterizer {
   }
 
   void Mesh(const MeshInstance& instance) {
-    const TriangleMesh& mesh = *instance.mesh;
-    // Cull whole instances by their world box before transforming every vertex.
-    Eigen::AlignedBox3d local;
-    for (const Eigen::Vector3f& v : mesh.vertices_m) local.extend(v.cast<double>().cwiseProduct(instance.scale));
-    Eigen::AlignedBox3d world_box;
-    for (int k = 0; k < 8; ++k) world_box.extend(instance.T_world_mesh * local.corner(static_cast<Eigen::AlignedBox3d::CornerType>(k)));
-    int c0, c1, r0, r1;
-    if (world_box.max().z() < band_min_ || world_box.min().z() > band_max_ ||
-        !CellRange(world_box.min().x(), world_box.max().x(), world_box.min().y(), world_box.max().y(), c0, c1, r0, r1)) {
-      return;
-    }
-    std::vector<Vec3> p_world(mesh.vertices_m.size());
-    for (std::size_t k = 0; k < p_world.size(); ++k) {
-      p_world[k] = instance.T_world_mesh * mesh.vertices_m[k].cast<double>().cwiseProduct(instance.scale);
-    }
-    for (const auto& t : mesh.triangles) Triangle(p_world[t[0]], p_world[t[1]], p_world[t[2]]);
+    std::vector<Vec3> p_world;
+    if (!Transform(instance, band_min_, band_max_, p_world)) return;
+    for (const auto& t : instance.mesh->triangles) Triangle(p_world[t[0]], p_world[t[1]], p_world[t[2]]);
   }
 
   OccupancyGrid2 Take() { return std::move(grid_); }
@@ -196,8 +215,33 @@ class BandRasterizer {
     return c0 <= c1 && r0 <= r1;
   }
 
+  /// World-frame vertices of an instance; false (and nothing done) when the instance's box misses
+  /// the grid or the z range [zlo, zhi], so far-away instances cost 8 corner transforms only.
+  bool Transform(const MeshInstance& instance, double zlo, double zhi, std::vector<Vec3>& p_world) const {
+    const TriangleMesh& mesh = *instance.mesh;
+    Eigen::AlignedBox3d local;
+    for (const Eigen::Vector3f& v : mesh.vertices_m) local.extend(v.cast<double>().cwiseProduct(instance.scale));
+    Eigen::AlignedBox3d world_box;
+    for (int k = 0; k < 8; ++k) world_box.extend(instance.T_world_mesh * local.corner(static_cast<Eigen::AlignedBox3d::CornerType>(k)));
+    int c0, c1, r0, r1;
+    if (world_box.max().z() < zlo || world_box.min().z() > zhi ||
+        !CellRange(world_box.min().x(), world_box.max().x(), world_box.min().y(), world_box.max().y(), c0, c1, r0, r1)) {
+      return false;
+    }
+    p_world.resize(mesh.vertices_m.size());
+    for (std::size_t k = 0; k < p_world.size(); ++k) {
+      p_world[k] = instance.T_world_mesh * mesh.vertices_m[k].cast<double>().cwiseProduct(instance.scale);
+    }
+    return true;
+  }
+
+  /// How far above the terrain a mesh surface may lie and still be floor rather than obstacle.
+  static constexpr double kMaxFloorRise_m = 0.6;
+
+  const GroundTruthOptions& options_;
   OccupancyGrid2 grid_;
-  std::vector<double> lo_, hi_;
+  std::vector<double> terrain_, ground_, lo_, hi_;
+  std::vector<Vec3> poly_, next_;
   double band_min_ = std::numeric_limits<double>::infinity();
   double band_max_ = -std::numeric_limits<double>::infinity();
 };
@@ -246,6 +290,10 @@ OccupancyGrid2 RasterizeObstacles(const WorldSpec& world, const GroundTruthOptio
                                   const std::optional<Bounds2>& window) {
   if (!(options.cell_size_m > 0.0)) throw InputError("ground truth: cell_size_m must be positive");
   BandRasterizer raster(world, options, window.value_or(world.bounds));
+  if (!world.meshes.empty()) {
+    for (const MeshInstance& mesh : world.meshes) raster.RaiseGround(mesh);
+    raster.ComputeBands();
+  }
   for (const BoxObstacle& box : world.boxes) raster.Box(box);
   for (const CylinderObstacle& cyl : world.cylinders) raster.Cylinder(cyl);
   for (const MeshInstance& mesh : world.meshes) raster.Mesh(mesh);
@@ -418,17 +466,56 @@ void CheckStartAndGoalsFree(const WorldSpec& world, const GroundTruthOptions& op
 
 namespace fpas::worlds {
 
-Vec2 NearestFreePoint(const WorldSpec& world, const Vec2& wanted, const GroundTruthOptions& options) {
+Vec2 NearestFreePoint(const WorldSpec& world, const Vec2& wanted, const GroundTruthOptions& options, bool prefer_enclosed) {
   GroundTruthOptions coarse = options;
   coarse.cell_size_m = std::max(options.cell_size_m, 0.5);  // a start needs no fine grid
   const OccupancyGrid2 grid = Inflate(RasterizeObstacles(world, coarse), coarse.inflation_radius_m);
-  if (!grid.BlockedAt(wanted)) return wanted;
+  // Label the 4-connected free regions; remember which touch the grid's edge and their sizes.
+  std::vector<int> label(grid.occupied.size(), -1);
+  std::vector<std::size_t> size;
+  std::vector<bool> touches_edge;
+  for (int row = 0; row < grid.rows; ++row) {
+    for (int col = 0; col < grid.cols; ++col) {
+      if (grid.Occupied(col, row) || label[grid.Index(col, row)] >= 0) continue;
+      const int id = static_cast<int>(size.size());
+      size.push_back(0);
+      touches_edge.push_back(false);
+      std::vector<std::pair<int, int>> stack = {{col, row}};
+      label[grid.Index(col, row)] = id;
+      while (!stack.empty()) {
+        const auto [c, r] = stack.back();
+        stack.pop_back();
+        ++size[id];
+        if (c == 0 || r == 0 || c == grid.cols - 1 || r == grid.rows - 1) touches_edge[id] = true;
+        for (const auto& [dc, dr] : {std::pair{1, 0}, std::pair{-1, 0}, std::pair{0, 1}, std::pair{0, -1}}) {
+          const int nc = c + dc, nr = r + dr;
+          if (!grid.InGrid(nc, nr) || grid.Occupied(nc, nr) || label[grid.Index(nc, nr)] >= 0) continue;
+          label[grid.Index(nc, nr)] = id;
+          stack.emplace_back(nc, nr);
+        }
+      }
+    }
+  }
+  int wanted_region = -1;  // -1: any free cell
+  if (prefer_enclosed) {
+    for (std::size_t id = 0; id < size.size(); ++id) {
+      if (!touches_edge[id] && (wanted_region < 0 || size[id] > size[static_cast<std::size_t>(wanted_region)])) {
+        wanted_region = static_cast<int>(id);
+      }
+    }
+  }
+  if (const auto cell = grid.CellOf(wanted); cell && !grid.Occupied(cell->first, cell->second) &&
+                                             (wanted_region < 0 || label[grid.Index(cell->first, cell->second)] == wanted_region)) {
+    return wanted;
+  }
   double best = std::numeric_limits<double>::infinity();
   Vec2 result = wanted;
   for (int row = 0; row < grid.rows; ++row) {
     for (int col = 0; col < grid.cols; ++col) {
+      const int id = label[grid.Index(col, row)];
+      if (id < 0 || (wanted_region >= 0 && id != wanted_region)) continue;
       const double d = (grid.CellCenter(col, row) - wanted).squaredNorm();
-      if (!grid.Occupied(col, row) && d < best) best = d, result = grid.CellCenter(col, row);
+      if (d < best) best = d, result = grid.CellCenter(col, row);
     }
   }
   return result;

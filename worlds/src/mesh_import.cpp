@@ -4,6 +4,8 @@
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
 
+#include <algorithm>
+#include <cctype>
 #include <cmath>
 
 #include "fpas/common/error.h"
@@ -45,7 +47,13 @@ std::shared_ptr<const TriangleMesh> LoadTriangleMesh(const std::filesystem::path
   }
   auto mesh = std::make_shared<TriangleMesh>();
   mesh->source = path.string();
-  CollectNode(*scene, *scene->mRootNode, aiMatrix4x4(), *mesh);
+  // assimp turns COLLADA into its Y-up convention whatever the file's <up_axis>; fpas (like
+  // Gazebo) is Z-up, so rotate back: (x, y, z) -> (x, -z, y). Other formats stay as stored.
+  std::string ext = path.extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char ch) { return static_cast<char>(std::tolower(ch)); });
+  aiMatrix4x4 T_root;
+  if (ext == ".dae") T_root = aiMatrix4x4(1, 0, 0, 0, 0, 0, -1, 0, 0, 1, 0, 0, 0, 0, 0, 1);
+  CollectNode(*scene, *scene->mRootNode, T_root, *mesh);
   if (mesh->triangles.empty()) throw InputError("mesh '" + path.string() + "' has no triangles");
   for (const Eigen::Vector3f& v : mesh->vertices_m) {
     if (!v.allFinite()) throw InputError("mesh '" + path.string() + "' has a vertex that is not finite");
@@ -69,7 +77,7 @@ WorldSpec LoadMeshWorld(const std::filesystem::path& path) {
   world.terrain = HeightGrid::Flat(world.bounds, 5.0);
   std::fill(world.terrain.heights_m.begin(), world.terrain.heights_m.end(), box.min().z());
   const Vec2 wanted = world.bounds.Contains(Vec2::Zero()) ? Vec2::Zero() : Vec2(0.5 * (world.bounds.min_m + world.bounds.max_m));
-  world.start.position_m = NearestFreePoint(world, wanted);
+  world.start.position_m = NearestFreePoint(world, wanted, {}, /*prefer_enclosed=*/true);
   return world;
 }
 

@@ -88,8 +88,11 @@ struct GroundTruth {
 GroundTruth ComputeGroundTruth(const WorldSpec& world, const GroundTruthOptions& options = {});
 
 /// `wanted` if the vehicle fits there, else the centre of the nearest cell where it does (for
-/// loaders whose files carry no start). `wanted` when there is no such cell.
-Vec2 NearestFreePoint(const WorldSpec& world, const Vec2& wanted, const GroundTruthOptions& options = {});
+/// loaders whose files carry no start). `wanted` when there is no such cell. With
+/// `prefer_enclosed`, free space enclosed by geometry (not connected to the bounds' edge, e.g.
+/// the inside of a tunnel mesh) wins: the point is taken from the largest enclosed region.
+Vec2 NearestFreePoint(const WorldSpec& world, const Vec2& wanted, const GroundTruthOptions& options = {},
+                      bool prefer_enclosed = false);
 
 /// Throws InputError when the start or a goal (named by number) lies inside an obstacle of the
 /// height band. Rasterizes only small windows around the points, so it is cheap for any world.

@@ -467,9 +467,8 @@ void CheckStartAndGoalsFree(const WorldSpec& world, const GroundTruthOptions& op
 namespace fpas::worlds {
 
 Vec2 NearestFreePoint(const WorldSpec& world, const Vec2& wanted, const GroundTruthOptions& options, bool prefer_enclosed) {
-  GroundTruthOptions coarse = options;
-  coarse.cell_size_m = std::max(options.cell_size_m, 0.5);  // a start needs no fine grid
-  const OccupancyGrid2 grid = Inflate(RasterizeObstacles(world, coarse), coarse.inflation_radius_m);
+  // The full-resolution grid: a coarser one would under-inflate (inflation counts whole cells).
+  const OccupancyGrid2 grid = Inflate(RasterizeObstacles(world, options), options.inflation_radius_m);
   // Label the 4-connected free regions; remember which touch the grid's edge and their sizes.
   std::vector<int> label(grid.occupied.size(), -1);
   std::vector<std::size_t> size;

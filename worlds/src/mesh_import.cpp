@@ -71,7 +71,8 @@ WorldSpec LoadMeshWorld(const std::filesystem::path& path) {
   Eigen::AlignedBox3f box;
   for (const Eigen::Vector3f& v : instance.mesh->vertices_m) box.extend(v);
   world.meshes.push_back(instance);
-  world.bounds = {box.min().head<2>().cast<double>(), box.max().head<2>().cast<double>()};
+  // A 1 m margin: room to drive around a single object, and a valid extent for a flat wall.
+  world.bounds = {box.min().head<2>().cast<double>() - Vec2::Ones(), box.max().head<2>().cast<double>() + Vec2::Ones()};
   // Flat ground at the mesh's floor; a mesh world larger than a few hundred metres needs no
   // finer flat terrain than 5 m cells.
   world.terrain = HeightGrid::Flat(world.bounds, 5.0);

@@ -19,7 +19,7 @@ namespace fpas::worlds {
 std::shared_ptr<const TriangleMesh> LoadTriangleMesh(const std::filesystem::path& path);
 
 /// A mesh file as a whole world: the mesh at identity, flat terrain at the mesh's lowest z,
-/// bounds = the mesh's x-y extent, start at the free point nearest the origin (or the mesh's
+/// bounds = the mesh's x-y extent + 1 m, start at the free point nearest the origin (or the mesh's
 /// centre when the origin is outside), inside the largest region the mesh encloses if it
 /// encloses any (a tunnel or building mesh), no goals.
 WorldSpec LoadMeshWorld(const std::filesystem::path& path);

@@ -1,1 +1,6 @@
 fpas_add_test(world_spec_test SOURCES world_spec_test.cpp DEPS fpas::worlds LABEL unit)
+fpas_add_test(importers_test SOURCES importers_test.cpp DEPS fpas::worlds LABEL unit)
+fpas_add_test(ground_truth_test SOURCES ground_truth_test.cpp DEPS fpas::worlds LABEL unit)
+fpas_add_test(procedural_test SOURCES procedural_test.cpp DEPS fpas::worlds LABEL unit)
+fpas_add_test(aede_test SOURCES aede_test.cpp DEPS fpas::worlds LABEL unit)
+fpas_add_test(bad_input_test SOURCES bad_input_test.cpp DEPS fpas::worlds LABEL unit)

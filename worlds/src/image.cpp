@@ -10,14 +10,14 @@
 namespace fpas::worlds {
 
 GrayImage LoadGrayImage(const std::filesystem::path& path, const std::string& referred_by) {
-  const std::string where = referred_by.empty() ? "" : " (" + referred_by + ")";
+  const std::string where = referred_by.empty() ? "" : " (named in " + referred_by + ")";
   if (!std::filesystem::is_regular_file(path)) {
-    throw InputError("image '" + path.string() + "'" + where + " does not exist");
+    throw InputError("image '" + path.string() + "' does not exist" + where);
   }
   int width = 0, height = 0, channels = 0;
   std::unique_ptr<stbi_uc, void (*)(void*)> data(stbi_load(path.c_str(), &width, &height, &channels, 1), stbi_image_free);
   if (!data) {
-    throw InputError("image '" + path.string() + "'" + where + " cannot be read: " + stbi_failure_reason());
+    throw InputError("image '" + path.string() + "' cannot be read: " + stbi_failure_reason() + where);
   }
   GrayImage image;
   image.width = width;

@@ -1,0 +1,108 @@
+// Every kind of bad input gives a clear InputError naming the file, line and field.
+
+#include <gtest/gtest.h>
+
+#include <fstream>
+
+#include "fpas/common/error.h"
+#include "fpas/worlds/ground_truth.h"
+#include "fpas/worlds/registry.h"
+#include "test_data.h"
+
+namespace fpas::worlds {
+namespace {
+
+using testing::DataFile;
+
+/// Writes a world file into the test's temporary folder (next to copies of the data it needs).
+std::string WriteWorld(const std::string& name, const std::string& text) {
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() / "fpas_bad_input";
+  std::filesystem::create_directories(dir);
+  std::filesystem::copy_file(DataFile("cube.obj"), dir / "cube.obj", std::filesystem::copy_options::overwrite_existing);
+  std::filesystem::copy_file(DataFile("no_triangles.obj"), dir / "no_triangles.obj", std::filesystem::copy_options::overwrite_existing);
+  const std::filesystem::path path = dir / name;
+  std::ofstream(path) << text;
+  return path.string();
+}
+
+std::string ErrorOf(const std::string& path) {
+  try {
+    LoadWorld(path, 1);
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "no error";
+}
+
+void ExpectError(const std::string& path, const std::string& fragment) {
+  const std::string message = ErrorOf(path);
+  EXPECT_NE(message.find(fragment), std::string::npos) << "message: " << message << "\nexpected: " << fragment;
+}
+
+const std::string kBounds = "bounds: {min: [0, 0], max: [10, 10]}\n";
+
+TEST(BadInput, MalformedYamlGivesFileAndLine) {
+  const std::string path = WriteWorld("syntax.yaml", kBounds + "goals: [[1, 2]\nstart: {position: [1, 1]}\n");
+  ExpectError(path, path + ":3:");
+  ExpectError(path, "malformed YAML");
+}
+
+TEST(BadInput, UnknownKeyNamedWithLine) {
+  const std::string path = WriteWorld("unknown.yaml", kBounds + "boxes:\n  - {pose: [1, 1, 1], size: [1, 1, 1], colour: red}\n");
+  ExpectError(path, path + ":3: unknown key 'colour' in boxes[0] (allowed: pose, size, name)");
+  ExpectError(WriteWorld("unknown_top.yaml", kBounds + "gaols: [[1, 1]]\n"), ":2: unknown key 'gaols' in the world file");
+}
+
+TEST(BadInput, WrongTypeNamesTheField) {
+  ExpectError(WriteWorld("type.yaml", kBounds + "cylinders:\n  - {center: [1, 1, 1], radius: wide, height: 1}\n"),
+              ":3: field 'cylinders[0].radius' has the wrong type (value: wide)");
+  ExpectError(WriteWorld("count.yaml", kBounds + "boxes:\n  - {pose: [1, 1], size: [1, 1, 1]}\n"),
+              "boxes[0].pose must be [x, y, z], [x, y, z, yaw] or [x, y, z, roll, pitch, yaw]");
+  ExpectError(WriteWorld("nobounds.yaml", "goals: [[1, 1]]\n"), "missing field 'bounds'");
+}
+
+TEST(BadInput, MissingMeshAndImage) {
+  ExpectError(WriteWorld("nomesh.yaml", kBounds + "meshes:\n  - {file: trees/oak.dae, pose: [5, 5, 0]}\n"),
+              ":3: meshes[0].file: mesh '");
+  ExpectError(WriteWorld("nomesh.yaml", kBounds + "meshes:\n  - {file: trees/oak.dae, pose: [5, 5, 0]}\n"), "oak.dae' does not exist");
+  ExpectError(WriteWorld("noimage.yaml", "terrain: {type: heightmap, image: hills.png}\n"), "hills.png' does not exist");
+  ExpectError(WriteWorld("ros.yaml", "image: missing.pgm\nresolution: 0.05\norigin: [0, 0, 0]\n"), "missing.pgm' does not exist");
+  ExpectError("/nonexistent/forest.world", "world file '/nonexistent/forest.world' does not exist");
+}
+
+TEST(BadInput, MeshWithNoTriangles) {
+  ExpectError(WriteWorld("empty.yaml", kBounds + "meshes:\n  - {file: no_triangles.obj}\n"), "no_triangles.obj' has no triangles");
+  ExpectError(DataFile("no_triangles.obj"), "no_triangles.obj' has no triangles");
+}
+
+TEST(BadInput, StartOrGoalInsideAnObstacleOrOutside) {
+  const std::string box = "boxes:\n  - {pose: [5, 5, 1], size: [2, 2, 2]}\n";
+  ExpectError(WriteWorld("goal_in.yaml", kBounds + box + "start: {position: [1, 1]}\ngoals: [[8, 8], [5, 5.5]]\n"),
+              "goal 2 (5, 5.5) lies inside an obstacle");
+  ExpectError(WriteWorld("start_in.yaml", kBounds + box + "start: {position: [4.5, 5]}\n"), "the start (4.5, 5) lies inside an obstacle");
+  ExpectError(WriteWorld("goal_out.yaml", kBounds + "start: {position: [1, 1]}\ngoals: [[8, 8], [1, 1], [12, 3]]\n"),
+              "goal 3 (12, 3) lies outside the bounds");
+}
+
+TEST(BadInput, UnreachableGoalIsNamed) {
+  // Loads (the goal is free), but ground truth says which goal cannot be reached.
+  const std::string wall = "boxes:\n  - {pose: [5, 5, 1], size: [0.2, 10, 2]}\n";
+  const WorldSpec w = LoadWorld(WriteWorld("unreachable.yaml", kBounds + wall + "start: {position: [1, 1]}\ngoals: [[3, 3], [8, 8]]\n"), 1);
+  const GroundTruth t = ComputeGroundTruth(w);
+  EXPECT_FALSE(t.all_reachable);
+  EXPECT_TRUE(t.legs[0].problem.empty());
+  EXPECT_EQ(t.legs[1].problem, "goal 2 (8, 8) cannot be reached from goal 1 even with full knowledge of the world");
+}
+
+TEST(BadInput, BadMapFiles) {
+  ExpectError(WriteWorld("short.map", "type octile\nheight 3\nwidth 4\nmap\n....\n..\n"), "short.map:6: map row has 2 cells, expected 4");
+  ExpectError(WriteWorld("header.map", "type octile\nheigth 3\nwidth 4\nmap\n"), "header.map:2: unknown header line");
+  ExpectError(WriteWorld("broken.world", "<sdf><world><model name='a'>\n</world></sdf>\n"), "broken.world:");
+  ExpectError(WriteWorld("pose.world", "<sdf><world><model name='a'><pose>1 2 3</pose></model></world></sdf>\n"),
+              "pose.world:1: <pose> needs 6 numbers");
+  ExpectError(WriteWorld("thing.xyz", "hello\n"), "unknown extension '.xyz'");
+  ExpectError("atlantis", "unknown world 'atlantis'; built-in worlds: forest, forest-small, tunnel, garage, flat");
+}
+
+}  // namespace
+}  // namespace fpas::worlds

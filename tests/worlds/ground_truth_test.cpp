@@ -1,0 +1,173 @@
+// Ground truth on tiny hand-made worlds: what is an obstacle at the vehicle's height band, and
+// optimal lengths computed by hand.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "fpas/common/error.h"
+#include "fpas/worlds/ground_truth.h"
+#include "fpas/worlds/registry.h"
+
+namespace fpas::worlds {
+namespace {
+
+WorldSpec Empty(double x, double y) {
+  WorldSpec w;
+  w.name = "test";
+  w.bounds = {Vec2(0, 0), Vec2(x, y)};
+  w.terrain = HeightGrid::Flat(w.bounds, 1.0);
+  w.start = Pose2{Vec2(1, y / 2), 0.0};
+  return w;
+}
+
+BoxObstacle Box(const Vec3& center, const Vec3& size) {
+  BoxObstacle b;
+  b.T_world_box.translation() = center;
+  b.half_extents_m = 0.5 * size;
+  return b;
+}
+
+TEST(Rasterize, HeightBandDecidesWhatBlocks) {
+  WorldSpec w = Empty(10, 10);
+  w.boxes.push_back(Box(Vec3(2, 2, 0.05), Vec3(1, 1, 0.1)));  // a 10 cm step: below the band
+  w.boxes.push_back(Box(Vec3(5, 5, 2.9), Vec3(3, 3, 0.2)));   // a ceiling at 2.8 m: above it
+  w.boxes.push_back(Box(Vec3(8, 8, 1.5), Vec3(1, 1, 3)));     // a wall through it
+  w.cylinders.push_back({Vec3(8, 2, 0.5), 0.3, 1.0, "trunk"});
+  w.cylinders.push_back({Vec3(2, 8, 4.0), 2.0, 3.0, "canopy"});  // 2.5 .. 5.5 m
+  const OccupancyGrid2 grid = RasterizeObstacles(w, GroundTruthOptions{});
+  EXPECT_FALSE(grid.BlockedAt(Vec2(2, 2)));
+  EXPECT_FALSE(grid.BlockedAt(Vec2(5, 5)));
+  EXPECT_TRUE(grid.BlockedAt(Vec2(8, 8)));
+  EXPECT_TRUE(grid.BlockedAt(Vec2(8, 2)));
+  EXPECT_FALSE(grid.BlockedAt(Vec2(2, 8)));
+  // The wall covers exactly its 1 x 1 m (25 cells of 0.2 m), plus the cells its faces touch.
+  EXPECT_TRUE(grid.BlockedAt(Vec2(7.55, 8)));
+  EXPECT_FALSE(grid.BlockedAt(Vec2(7.3, 8)));
+}
+
+TEST(Rasterize, BandFollowsTheTerrain) {
+  WorldSpec w = Empty(10, 10);
+  for (float& h : w.terrain.heights_m) h = 5.0f;  // ground at 5 m
+  w.boxes.push_back(Box(Vec3(5, 5, 0.5), Vec3(1, 1, 1)));   // buried: below the ground
+  w.boxes.push_back(Box(Vec3(2, 2, 5.5), Vec3(1, 1, 1)));   // on the ground
+  const OccupancyGrid2 grid = RasterizeObstacles(w, GroundTruthOptions{});
+  EXPECT_FALSE(grid.BlockedAt(Vec2(5, 5)));
+  EXPECT_TRUE(grid.BlockedAt(Vec2(2, 2)));
+}
+
+TEST(Rasterize, SteepTerrainBlocks) {
+  WorldSpec w = Empty(10, 4);
+  // A 1 m step over one 1 m cell between x = 5 and x = 6 (45 deg); flat elsewhere.
+  for (int row = 0; row < w.terrain.rows; ++row) {
+    for (int col = 6; col < w.terrain.cols; ++col) w.terrain.heights_m[static_cast<std::size_t>(row) * w.terrain.cols + col] = 1.0f;
+  }
+  const OccupancyGrid2 grid = RasterizeObstacles(w, GroundTruthOptions{});
+  EXPECT_TRUE(grid.BlockedAt(Vec2(5.5, 2)));
+  EXPECT_FALSE(grid.BlockedAt(Vec2(4.5, 2)));
+  EXPECT_FALSE(grid.BlockedAt(Vec2(7.5, 2)));
+}
+
+TEST(Inflate, GrowsByTheRadius) {
+  OccupancyGrid2 grid;
+  grid.cell_size_m = 0.1;
+  grid.cols = grid.rows = 21;
+  grid.occupied.assign(21 * 21, 0);
+  grid.occupied[grid.Index(10, 10)] = 1;
+  const OccupancyGrid2 out = Inflate(grid, 0.35);
+  // Centre-to-centre distance <= 0.35 m: (3, 0), (2, 2) (0.283) in; (3, 2) (0.36), (4, 0) out.
+  EXPECT_TRUE(out.Occupied(13, 10));
+  EXPECT_TRUE(out.Occupied(12, 12));
+  EXPECT_FALSE(out.Occupied(13, 12));
+  EXPECT_FALSE(out.Occupied(14, 10));
+  EXPECT_EQ(out.OccupiedCount(), 37u);  // lattice points within radius 3.5 cells
+}
+
+TEST(ShortestPath, OpenGroundIsTheStraightLine) {
+  WorldSpec w = Empty(20, 10);
+  const OccupancyGrid2 grid = Inflate(RasterizeObstacles(w, GroundTruthOptions{}), 0.35);
+  const ShortestPathResult r = ShortestPath(grid, Vec2(1.03, 1.1), Vec2(18.7, 8.25));
+  ASSERT_TRUE(r.reachable);
+  EXPECT_DOUBLE_EQ(r.length_m, (Vec2(18.7, 8.25) - Vec2(1.03, 1.1)).norm());
+  EXPECT_EQ(r.path.size(), 2u);
+}
+
+TEST(ShortestPath, AroundAWallMatchesTheHandComputedLength) {
+  // A wall x in [4, 6], y in [0, 7] in a 10 x 10 m world, from (1, 5) to (9, 5), no inflation:
+  // the taut string touches the corners (4, 7) and (6, 7): 2 * sqrt(3^2 + 2^2) + 2 = 9.2111 m.
+  WorldSpec w = Empty(10, 10);
+  w.boxes.push_back(Box(Vec3(5, 3.5, 1), Vec3(2, 7, 2)));
+  GroundTruthOptions options;
+  options.cell_size_m = 0.1;
+  const OccupancyGrid2 grid = RasterizeObstacles(w, options);
+  const ShortestPathResult r = ShortestPath(grid, Vec2(1, 5), Vec2(9, 5));
+  ASSERT_TRUE(r.reachable);
+  const double exact = 2 * std::sqrt(13.0) + 2;
+  // Paths run through free cell centres, so they pass up to half a cell (plus the touching
+  // cells the conservative raster adds) from each corner: at most 3 cells longer. An
+  // 8-connected grid path would be ~9.8 m.
+  EXPECT_GE(r.length_m, exact);
+  EXPECT_LE(r.length_m, exact + 3 * options.cell_size_m);
+  for (std::size_t k = 1; k < r.path.size(); ++k) EXPECT_GE(std::max(r.path[k].y(), r.path[k - 1].y()), 7.0);
+
+  // Inflated by 0.5 m the corners move to (3.5, 7.5) and (6.5, 7.5) (rounded, so a little less):
+  // 2 * sqrt(2.5^2 + 2.5^2) + 3 = 10.071 m is an upper bound of the exact any-angle length.
+  const ShortestPathResult inflated = ShortestPath(Inflate(grid, 0.5), Vec2(1, 5), Vec2(9, 5));
+  ASSERT_TRUE(inflated.reachable);
+  EXPECT_GT(inflated.length_m, r.length_m + 0.5);
+  EXPECT_LE(inflated.length_m, 2 * std::sqrt(12.5) + 3 + 3 * options.cell_size_m);
+}
+
+TEST(ShortestPath, ClosedWallIsUnreachable) {
+  WorldSpec w = Empty(10, 10);
+  w.boxes.push_back(Box(Vec3(5, 5, 1), Vec3(0.2, 10, 2)));
+  const OccupancyGrid2 grid = Inflate(RasterizeObstacles(w, GroundTruthOptions{}), 0.35);
+  EXPECT_FALSE(ShortestPath(grid, Vec2(1, 5), Vec2(9, 5)).reachable);
+}
+
+TEST(ShortestPath, NarrowGapPassesOnlyAThinVehicle) {
+  // A wall across the world with a 1.0 m gap: a 0.35 m radius fits (0.7 m), a 0.55 m one does not.
+  WorldSpec w = Empty(10, 10);
+  w.boxes.push_back(Box(Vec3(5, 2.25, 1), Vec3(0.2, 4.5, 2)));
+  w.boxes.push_back(Box(Vec3(5, 7.75, 1), Vec3(0.2, 4.5, 2)));
+  GroundTruthOptions options;
+  options.cell_size_m = 0.1;
+  const OccupancyGrid2 grid = RasterizeObstacles(w, options);
+  const ShortestPathResult thin = ShortestPath(Inflate(grid, 0.35), Vec2(1, 5), Vec2(9, 5));
+  ASSERT_TRUE(thin.reachable);
+  EXPECT_NEAR(thin.length_m, 8.0, 1e-9);  // straight through the middle of the gap
+  EXPECT_FALSE(ShortestPath(Inflate(grid, 0.55), Vec2(1, 5), Vec2(9, 5)).reachable);
+}
+
+TEST(GroundTruth, LegsAndTheirProblems) {
+  WorldSpec w = Empty(10, 10);
+  w.boxes.push_back(Box(Vec3(5, 5, 1), Vec3(0.2, 10, 2)));  // splits the world
+  w.goals = {Vec2(3, 8), Vec2(7, 5), Vec2(4.7, 2)};
+  const GroundTruth t = ComputeGroundTruth(w);
+  ASSERT_EQ(t.legs.size(), 3u);
+  EXPECT_TRUE(t.legs[0].optimum.reachable);
+  EXPECT_NEAR(t.legs[0].optimum.length_m, std::hypot(2.0, 3.0), 1e-9);
+  EXPECT_FALSE(t.legs[1].optimum.reachable);
+  EXPECT_EQ(t.legs[1].problem, "goal 2 (7, 5) cannot be reached from goal 1 even with full knowledge of the world");
+  EXPECT_EQ(t.legs[2].problem, "goal 3 (4.7, 2) is closer than the vehicle radius (0.35 m) to an obstacle");
+  EXPECT_FALSE(t.all_reachable);
+  EXPECT_NEAR(t.total_length_m, std::hypot(2.0, 3.0), 1e-9);
+}
+
+TEST(CheckStartAndGoals, NamesThePointInsideAnObstacle) {
+  WorldSpec w = Empty(10, 10);
+  w.boxes.push_back(Box(Vec3(5, 5, 1), Vec3(2, 2, 2)));
+  w.goals = {Vec2(8, 8), Vec2(5.5, 4.5)};
+  try {
+    CheckStartAndGoalsFree(w);
+    FAIL() << "expected InputError";
+  } catch (const InputError& e) {
+    EXPECT_STREQ(e.what(), "world 'test': goal 2 (5.5, 4.5) lies inside an obstacle");
+  }
+  w.goals = {};
+  w.start.position_m = Vec2(4.5, 5);
+  EXPECT_THROW(CheckStartAndGoalsFree(w), InputError);
+}
+
+}  // namespace
+}  // namespace fpas::worlds

@@ -78,6 +78,7 @@ int ReportUnreachable(const worlds::GroundTruth& truth) {
 }
 
 int Show(const WorldArgs& args) {
+  const worlds::GroundTruthOptions options = Truth(args);
   Stopwatch load_clock;
   const worlds::WorldSpec world = Load(args);
   const double load_s = load_clock.ElapsedSeconds();
@@ -101,7 +102,6 @@ int Show(const WorldArgs& args) {
             << "  goals: " << world.goals.size() << "\n";
   for (std::size_t k = 0; k < world.goals.size(); ++k) std::cout << "    " << k + 1 << ": " << Point(world.goals[k]) << "\n";
   Stopwatch truth_clock;
-  const worlds::GroundTruthOptions options = Truth(args);
   const worlds::GroundTruth truth = worlds::ComputeGroundTruth(world, options);
   std::cout << "  omniscient optimum (any-angle on a " << options.cell_size_m << " m grid, band "
             << options.clearance_m << " .. " << options.band_top_m << " m, vehicle radius " << options.inflation_radius_m
@@ -123,8 +123,8 @@ int Show(const WorldArgs& args) {
 int Export(const WorldArgs& args) {
   if (args.png.empty()) throw InputError("world export: --png FILE is required");
   if (args.png_size_px < 16 || args.png_size_px > 16384) throw InputError("--size must be within 16 .. 16384 pixels");
-  const worlds::WorldSpec world = Load(args);
   const worlds::GroundTruthOptions options = Truth(args);
+  const worlds::WorldSpec world = Load(args);
   const worlds::GroundTruth truth = worlds::ComputeGroundTruth(world, options);
   const worlds::OccupancyGrid2& raw = truth.obstacles;
   const worlds::OccupancyGrid2& inflated = truth.inflated;

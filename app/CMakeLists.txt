@@ -6,6 +6,7 @@ fpas_add_module(app
 # The fpas command line: one source file per command, registered in main.cpp.
 add_executable(fpas
   src/main.cpp
-  src/drive_command.cpp)
-target_link_libraries(fpas PRIVATE fpas::app CLI11::CLI11)
+  src/drive_command.cpp
+  src/world_command.cpp)
+target_link_libraries(fpas PRIVATE fpas::app CLI11::CLI11 PkgConfig::CAIRO)
 fpas_set_warnings(fpas)

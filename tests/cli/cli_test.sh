@@ -37,7 +37,7 @@ expect "missing path file"  2 "cannot read path file '$tmp/none.txt'" -- "$fpas"
 expect "unparsable line"    2 "bad.txt:2: 'abc' is not a number" -- "$fpas" drive --path "$tmp/bad.txt"
 expect "nan waypoint"       2 "nan.txt:2: 'nan' is not finite" -- "$fpas" drive --path "$tmp/nan.txt"
 expect "outside world"      2 "waypoint 2 .* outside the bounds of world 'flat'" -- "$fpas" drive --path "$tmp/outside.txt"
-expect "unknown world"      2 "unknown world 'mars'; built-in worlds: flat" -- "$fpas" drive --world mars --path "$tmp/short.txt"
+expect "unknown world"      2 "unknown world 'mars'; built-in worlds: .*flat" -- "$fpas" drive --world mars --path "$tmp/short.txt"
 expect "bad lidar option"   2 "azimuth_samples' = 0" -- "$fpas" drive --path "$tmp/short.txt" --lidar-azimuth-samples 0
 expect "unknown vehicle"    2 "unknown vehicle preset 'tank'" -- "$fpas" drive --path "$tmp/short.txt" --vehicle tank
 expect "not a number arg"   2 "speed"                       -- "$fpas" drive --path "$tmp/short.txt" --speed fast

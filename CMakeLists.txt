@@ -25,9 +25,13 @@ endif()
 
 # Modules, in dependency order (arrows point down only; see docs/architecture.md).
 add_subdirectory(common)
+add_subdirectory(planner)
 add_subdirectory(worlds)
 add_subdirectory(app)
 
 if(FPAS_BUILD_TESTS)
   add_subdirectory(tests)
+endif()
+if(FPAS_BUILD_BENCHMARKS)
+  add_subdirectory(bench)
 endif()

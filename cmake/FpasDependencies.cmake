@@ -8,6 +8,9 @@ pkg_check_modules(BULLET REQUIRED IMPORTED_TARGET bullet)
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(yaml-cpp REQUIRED)
+# OcTree occupancy maps for planner/ (Debian's 1.9.7, single-threaded). Gives OCTOMAP_INCLUDE_DIRS /
+# OCTOMAP_LIBRARIES (targets octomap, octomath; not namespaced).
+find_package(octomap REQUIRED)
 if(FPAS_BUILD_TESTS)
   find_package(GTest REQUIRED)
 endif()

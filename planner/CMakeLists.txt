@@ -1,0 +1,11 @@
+# planner/: the OctoMap map, the 2.5D traversability view, frontiers, graph search and FPAS.
+# Depends on common + OctoMap only (never Bullet, rendering, YAML or the CLI).
+fpas_add_module(planner
+  SOURCES
+    src/traversability_grid.cpp
+    src/occupancy_map.cpp
+  PUBLIC_DEPS fpas::common
+  PRIVATE_DEPS ${OCTOMAP_LIBRARIES} Threads::Threads)
+# OctoMap headers stay private: only occupancy_map.cpp includes them (the public header
+# forward-declares octomap::OcTree), except for users of OccupancyMap::Tree().
+target_include_directories(fpas_planner SYSTEM PUBLIC ${OCTOMAP_INCLUDE_DIRS})

@@ -1,0 +1,112 @@
+#pragma once
+// The planner's map: a real OctoMap OcTree built from LiDAR scans plus the 2.5D traversability
+// view derived from it. Insertion is engineered for the closed loop's budget (see
+// docs/algorithm.md, "Map insertion"): rays are cropped to the vehicle's height band, free space is
+// cleared to a shorter range than hits are kept, ray keys are computed once and deduplicated, the
+// OcTree is updated lazily with change detection, and only the voxel columns whose classification
+// changed are re-derived into the 2.5D grid.
+
+#include <cstddef>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "fpas/common/geometry.h"
+#include "fpas/common/scan.h"
+#include "fpas/planner/traversability_grid.h"
+
+namespace octomap {
+class OcTree;
+}
+
+namespace fpas::planner {
+
+struct MapOptions {
+  /// Voxel edge length. DSVP uses 0.35 m; 0.3 m keeps a 0.8 m wide door 2+ cells wide while the
+  /// cost (distinct voxels touched per scan) stays within the budget.
+  double resolution_m = 0.3;
+  /// OctoMap sensor model (DSVP: 0.65 / 0.4); clamping keeps voxels able to flip back quickly.
+  double prob_hit = 0.7;
+  double prob_miss = 0.4;
+  double clamping_min = 0.12;
+  double clamping_max = 0.97;
+  /// Height of the sensor origin above the ground under the vehicle: the reference ground height
+  /// of a scan is origin.z - sensor_height_m.
+  double sensor_height_m = 0.75;
+  /// Rays clear free space only up to this range (hits are kept out to hit_range_m). The single
+  /// biggest insertion-cost lever; it also sets the "sensor range" of the frontier logic.
+  double free_range_m = 15.0;
+  /// Hits farther than this are ignored (the LiDAR's 30 m).
+  double hit_range_m = 30.0;
+  /// The height band, relative to the reference ground height, that is inserted and classified:
+  /// [-ground_window_m, ground_window_m + clearance_height_m]. Ground is searched within
+  /// +-ground_window_m (slopes / ramps up to that rise stay traversable); anything occupied within
+  /// clearance_height_m above the ground is an obstacle, anything higher (ceiling, canopy) is not.
+  double ground_window_m = 1.0;
+  double clearance_height_m = 1.2;
+  /// Threads computing ray keys (the OcTree update itself is single-threaded). 1 on this shared
+  /// 2-core machine; see the benchmark for the trade-off.
+  int key_threads = 1;
+  /// Every this many scans the inner nodes are refreshed and the tree pruned (memory). 0 = never.
+  int maintenance_every_scans = 100;
+  TraversabilityOptions traversability;
+};
+
+/// Occupancy of one voxel as the planners see it.
+enum class VoxelState : std::uint8_t { kUnknown, kFree, kOccupied };
+
+/// What one insertion did (diagnostics and benchmark counters).
+struct InsertStats {
+  std::size_t rays = 0;
+  std::size_t free_keys = 0;       ///< distinct voxels cleared
+  std::size_t occupied_keys = 0;   ///< distinct voxels marked occupied
+  std::size_t changed_voxels = 0;  ///< voxels whose state (unknown / free / occupied) changed
+  std::size_t changed_columns = 0; ///< 2.5D cells re-derived
+};
+
+class OccupancyMap {
+ public:
+  explicit OccupancyMap(const MapOptions& options = {});
+  ~OccupancyMap();
+  OccupancyMap(const OccupancyMap&) = delete;
+  OccupancyMap& operator=(const OccupancyMap&) = delete;
+
+  /// Inserts one scan: hits mark occupied, every ray (no-returns to max range) clears free space,
+  /// both cropped to the height band around origin.z - sensor_height_m.
+  InsertStats InsertScan(const PointScan& scan);
+
+  /// Direct voxel writes (tests, prior maps): each point gets one hit / miss update; then the
+  /// touched columns are re-derived with reference ground height ground_ref_z_m.
+  void UpdateVoxels(const std::vector<Vec3>& occupied_world, const std::vector<Vec3>& free_world,
+                    double ground_ref_z_m);
+
+  VoxelState Voxel(const Vec3& p_world) const;
+  const TraversabilityGrid& Grid() const { return grid_; }
+  /// For tests and baselines that write the 2.5D view directly.
+  TraversabilityGrid& MutableGrid() { return grid_; }
+  const octomap::OcTree& Tree() const { return *tree_; }
+  const MapOptions& options() const { return options_; }
+
+  /// Reference ground height of the last inserted scan (0 before the first one).
+  double ReferenceGroundZ() const { return reference_ground_z_m_; }
+  std::size_t ScanCount() const { return scan_count_; }
+  std::size_t LeafCount() const;
+
+  /// Writes the OcTree as OctoMap binary (.bt, opens in octovis). Refreshes inner nodes first.
+  /// Throws InputError when the file cannot be written.
+  void WriteBinary(const std::string& path);
+
+ private:
+  void ApplyUpdates(const std::vector<std::uint64_t>& free_keys,
+                    const std::vector<std::uint64_t>& occupied_keys, InsertStats& stats);
+  void ReclassifyColumn(std::uint32_t column, double ground_ref_z_m);
+
+  MapOptions options_;
+  std::unique_ptr<octomap::OcTree> tree_;
+  TraversabilityGrid grid_;
+  double reference_ground_z_m_ = 0.0;
+  std::size_t scan_count_ = 0;
+  std::vector<std::uint32_t> changed_columns_;  // scratch, reused between scans
+};
+
+}  // namespace fpas::planner

@@ -1,0 +1,101 @@
+#pragma once
+// The 2.5D traversability view the planners work on: one cell per OctoMap voxel column (same x-y
+// resolution and alignment as the OcTree), classified free / obstacle / unknown for the vehicle's
+// height band, with the observed ground height. OccupancyMap keeps it in sync with the OcTree;
+// tests build tiny grids by hand with SetCell. Obstacles are inflated incrementally (a per-cell
+// count of obstacle cells within the clearance radius), so an edge check is a walk over cells.
+
+#include <cstdint>
+#include <memory>
+#include <unordered_map>
+#include <vector>
+
+#include "fpas/common/geometry.h"
+
+namespace fpas::planner {
+
+enum class CellState : std::uint8_t { kUnknown = 0, kFree = 1, kObstacle = 2 };
+
+/// Integer cell coordinates: floor(x / resolution), floor(y / resolution). Identical to OctoMap's
+/// key minus its 2^15 offset, so a grid cell is exactly one voxel column.
+struct CellIndex {
+  std::int32_t x = 0;
+  std::int32_t y = 0;
+  friend bool operator==(const CellIndex&, const CellIndex&) = default;
+};
+
+struct GridCell {
+  float ground_z_m = 0.0F;          ///< terrain height under the cell (observed, or the reference)
+  CellState state = CellState::kUnknown;
+  bool ground_observed = false;     ///< true when the ground itself was hit by the LiDAR
+  std::uint16_t obstacles_near = 0; ///< obstacle cells within the inflation radius (incl. itself)
+};
+
+struct TraversabilityOptions {
+  /// Clearance kept from obstacle cells by every edge check: half the 0.8 x 0.6 m footprint's
+  /// length. Cells whose centres lie within this radius (+ half a cell) of an obstacle cell are
+  /// not traversable.
+  double inflation_radius_m = 0.4;
+  /// Largest ground-height difference between two adjacent cells on an edge. One voxel at 0.3 m
+  /// (the ground height is quantised to voxels), i.e. about what the wheels climb.
+  double max_step_m = 0.35;
+  /// Steepest average slope along an edge (start to end ground height over the edge length).
+  double max_slope_deg = 25.0;
+};
+
+class TraversabilityGrid {
+ public:
+  explicit TraversabilityGrid(double resolution_m, TraversabilityOptions options = {});
+
+  double resolution_m() const { return resolution_m_; }
+  const TraversabilityOptions& options() const { return options_; }
+
+  CellIndex IndexOf(const Vec2& p_world) const;
+  Vec2 CenterOf(const CellIndex& index) const;
+
+  /// The cell, or a default (unknown) cell where nothing was ever written.
+  const GridCell& Cell(const CellIndex& index) const;
+  const GridCell& CellAt(const Vec2& p_world) const { return Cell(IndexOf(p_world)); }
+  CellState State(const CellIndex& index) const { return Cell(index).state; }
+
+  /// Writes a cell and keeps the inflation counts of its neighbourhood consistent.
+  void SetCell(const CellIndex& index, CellState state, double ground_z_m, bool ground_observed);
+
+  /// Free and no obstacle within the inflation radius.
+  bool IsTraversable(const CellIndex& index) const;
+  bool IsTraversableAt(const Vec2& p_world) const { return IsTraversable(IndexOf(p_world)); }
+
+  /// Edge check for the planners: every cell under the segment traversable, adjacent ground
+  /// heights within max_step_m and the average slope within max_slope_deg.
+  bool SegmentTraversable(const Vec2& a_world, const Vec2& b_world) const;
+
+  /// Ground height at p (the reference height for cells never observed).
+  double GroundZ(const Vec2& p_world) const { return CellAt(p_world).ground_z_m; }
+
+  /// Free cell with at least one unknown 4-neighbour and no obstacle 4-neighbour.
+  bool IsFrontierCell(const CellIndex& index) const;
+
+  std::size_t TileCount() const { return tiles_.size(); }
+  /// Counts of known cells (free, obstacle), for diagnostics.
+  std::size_t CountState(CellState state) const;
+
+ private:
+  static constexpr int kTileBits = 6;
+  static constexpr int kTileSize = 1 << kTileBits;
+  struct Tile {
+    GridCell cells[kTileSize * kTileSize];
+  };
+  static std::uint64_t TileKey(std::int32_t tx, std::int32_t ty);
+  GridCell& MutableCell(const CellIndex& index);
+
+  double resolution_m_;
+  double inv_resolution_;
+  TraversabilityOptions options_;
+  std::vector<CellIndex> inflation_offsets_;
+  std::unordered_map<std::uint64_t, std::unique_ptr<Tile>> tiles_;
+  // One-entry cache: queries come in spatially coherent runs (edge walks, frontier windows).
+  mutable std::uint64_t cached_key_ = ~std::uint64_t{0};
+  mutable Tile* cached_tile_ = nullptr;
+};
+
+}  // namespace fpas::planner

@@ -1,0 +1,288 @@
+#include "fpas/planner/occupancy_map.h"
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <thread>
+
+#include <octomap/OcTree.h>
+
+#include "fpas/common/error.h"
+
+namespace fpas::planner {
+
+namespace {
+
+// A voxel key packed into 64 bits, column-major: sorting groups a column's voxels together and
+// makes the dedupe a sort + unique (much cheaper than a node-based hash set for ~10^5 keys).
+std::uint64_t Pack(const octomap::OcTreeKey& k) {
+  return (static_cast<std::uint64_t>(k[0]) << 32) | (static_cast<std::uint64_t>(k[1]) << 16) | k[2];
+}
+octomap::OcTreeKey Unpack(std::uint64_t packed) {
+  return octomap::OcTreeKey(static_cast<octomap::key_type>(packed >> 32),
+                            static_cast<octomap::key_type>((packed >> 16) & 0xFFFF),
+                            static_cast<octomap::key_type>(packed & 0xFFFF));
+}
+std::uint32_t ColumnOf(std::uint64_t packed) { return static_cast<std::uint32_t>(packed >> 16); }
+
+constexpr std::int32_t kKeyOffset = 1 << 15;  // OctoMap's tree_max_val for 16 levels
+
+void SortUnique(std::vector<std::uint64_t>& keys) {
+  std::sort(keys.begin(), keys.end());
+  keys.erase(std::unique(keys.begin(), keys.end()), keys.end());
+}
+
+// Clips the segment a + t (b - a), t in [t0, t1], to the slab z in [z_lo, z_hi]. False when empty.
+bool ClipToSlab(const Vec3& a, const Vec3& b, double z_lo, double z_hi, double& t0, double& t1) {
+  const double dz = b.z() - a.z();
+  if (std::abs(dz) < 1e-12) return a.z() >= z_lo && a.z() <= z_hi && t0 < t1;
+  double ta = (z_lo - a.z()) / dz;
+  double tb = (z_hi - a.z()) / dz;
+  if (ta > tb) std::swap(ta, tb);
+  t0 = std::max(t0, ta);
+  t1 = std::min(t1, tb);
+  return t0 < t1;
+}
+
+struct RayBatchResult {
+  std::vector<std::uint64_t> free_keys;
+  std::vector<std::uint64_t> occupied_keys;
+};
+
+}  // namespace
+
+OccupancyMap::OccupancyMap(const MapOptions& options)
+    : options_(options),
+      tree_(std::make_unique<octomap::OcTree>(options.resolution_m)),
+      grid_(options.resolution_m, options.traversability) {
+  if (options.free_range_m <= 0.0 || options.hit_range_m <= 0.0) {
+    throw InputError("MapOptions: free_range_m and hit_range_m must be > 0");
+  }
+  if (options.key_threads < 1) throw InputError("MapOptions: key_threads must be >= 1");
+  tree_->setProbHit(options.prob_hit);
+  tree_->setProbMiss(options.prob_miss);
+  tree_->setClampingThresMin(options.clamping_min);
+  tree_->setClampingThresMax(options.clamping_max);
+}
+
+OccupancyMap::~OccupancyMap() = default;
+
+InsertStats OccupancyMap::InsertScan(const PointScan& scan) {
+  if (scan.is_return.size() != scan.points_world.size()) {
+    throw InputError("PointScan: is_return has " + std::to_string(scan.is_return.size()) +
+                     " entries for " + std::to_string(scan.points_world.size()) + " points");
+  }
+  InsertStats stats;
+  stats.rays = scan.size();
+  const Vec3 origin = scan.origin_world;
+  reference_ground_z_m_ = origin.z() - options_.sensor_height_m;
+  const double z_lo = reference_ground_z_m_ - options_.ground_window_m;
+  const double z_hi = reference_ground_z_m_ + options_.ground_window_m + options_.clearance_height_m;
+
+  auto compute_keys = [&](std::size_t begin, std::size_t end, RayBatchResult& out) {
+    octomap::KeyRay ray;
+    for (std::size_t i = begin; i < end; ++i) {
+      const Vec3 p = scan.points_world[i].cast<double>();
+      const double length_m = (p - origin).norm();
+      if (length_m < 1e-6) continue;
+      const bool hit = scan.is_return[i] != 0 && length_m <= options_.hit_range_m;
+      if (hit && p.z() >= z_lo && p.z() <= z_hi) {
+        octomap::OcTreeKey key;
+        if (tree_->coordToKeyChecked(octomap::point3d(static_cast<float>(p.x()), static_cast<float>(p.y()),
+                                                      static_cast<float>(p.z())),
+                                     key)) {
+          out.occupied_keys.push_back(Pack(key));
+        }
+      }
+      double t0 = 0.0;
+      double t1 = std::min(1.0, options_.free_range_m / length_m);
+      if (!ClipToSlab(origin, p, z_lo, z_hi, t0, t1)) continue;
+      const Vec3 a = origin + (p - origin) * t0;
+      const Vec3 b = origin + (p - origin) * t1;
+      // computeRayKeys excludes the end voxel: right for a hit, a negligible loss otherwise.
+      if (!tree_->computeRayKeys(octomap::point3d(static_cast<float>(a.x()), static_cast<float>(a.y()),
+                                                  static_cast<float>(a.z())),
+                                 octomap::point3d(static_cast<float>(b.x()), static_cast<float>(b.y()),
+                                                  static_cast<float>(b.z())),
+                                 ray)) {
+        continue;
+      }
+      for (const octomap::OcTreeKey& key : ray) out.free_keys.push_back(Pack(key));
+    }
+  };
+
+  const int threads = std::max(1, options_.key_threads);
+  std::vector<RayBatchResult> results(static_cast<std::size_t>(threads));
+  if (threads == 1) {
+    compute_keys(0, scan.size(), results[0]);
+  } else {
+    std::vector<std::thread> workers;
+    const std::size_t chunk = (scan.size() + threads - 1) / threads;
+    for (int t = 0; t < threads; ++t) {
+      const std::size_t begin = std::min(scan.size(), chunk * t);
+      const std::size_t end = std::min(scan.size(), begin + chunk);
+      workers.emplace_back(compute_keys, begin, end, std::ref(results[static_cast<std::size_t>(t)]));
+    }
+    for (std::thread& w : workers) w.join();
+    for (int t = 1; t < threads; ++t) {
+      auto& r = results[static_cast<std::size_t>(t)];
+      results[0].free_keys.insert(results[0].free_keys.end(), r.free_keys.begin(), r.free_keys.end());
+      results[0].occupied_keys.insert(results[0].occupied_keys.end(), r.occupied_keys.begin(),
+                                      r.occupied_keys.end());
+    }
+  }
+  std::vector<std::uint64_t>& free_keys = results[0].free_keys;
+  std::vector<std::uint64_t>& occupied_keys = results[0].occupied_keys;
+  SortUnique(free_keys);
+  SortUnique(occupied_keys);
+  // A voxel both hit and crossed in one scan is occupied (as in OctoMap's insertPointCloud).
+  std::vector<std::uint64_t> free_only;
+  free_only.reserve(free_keys.size());
+  std::set_difference(free_keys.begin(), free_keys.end(), occupied_keys.begin(), occupied_keys.end(),
+                      std::back_inserter(free_only));
+  stats.free_keys = free_only.size();
+  stats.occupied_keys = occupied_keys.size();
+
+  ApplyUpdates(free_only, occupied_keys, stats);
+  for (std::uint32_t column : changed_columns_) ReclassifyColumn(column, reference_ground_z_m_);
+  stats.changed_columns = changed_columns_.size();
+
+  ++scan_count_;
+  if (options_.maintenance_every_scans > 0 &&
+      scan_count_ % static_cast<std::size_t>(options_.maintenance_every_scans) == 0) {
+    tree_->updateInnerOccupancy();
+    tree_->prune();
+  }
+  return stats;
+}
+
+void OccupancyMap::ApplyUpdates(const std::vector<std::uint64_t>& free_keys,
+                                const std::vector<std::uint64_t>& occupied_keys, InsertStats& stats) {
+  changed_columns_.clear();
+  const float clamp_min = tree_->getClampingThresMinLog();
+  const float clamp_max = tree_->getClampingThresMaxLog();
+  auto apply = [&](const std::vector<std::uint64_t>& keys, bool occupied) {
+    for (std::uint64_t packed : keys) {
+      const octomap::OcTreeKey key = Unpack(packed);
+      const octomap::OcTreeNode* before = tree_->search(key);
+      // Saturated in the same direction: nothing changes (OctoMap would search again to find out).
+      if (before != nullptr &&
+          (occupied ? before->getLogOdds() >= clamp_max : before->getLogOdds() <= clamp_min)) {
+        continue;
+      }
+      const VoxelState old_state = before == nullptr ? VoxelState::kUnknown
+                                   : tree_->isNodeOccupied(before) ? VoxelState::kOccupied
+                                                                   : VoxelState::kFree;
+      // Lazy: inner nodes are refreshed only at maintenance / save time; all queries are leaf-level.
+      const octomap::OcTreeNode* after = tree_->updateNode(key, occupied, /*lazy_eval=*/true);
+      const VoxelState new_state = tree_->isNodeOccupied(after) ? VoxelState::kOccupied : VoxelState::kFree;
+      if (new_state != old_state) {
+        ++stats.changed_voxels;
+        changed_columns_.push_back(ColumnOf(packed));
+      }
+    }
+  };
+  apply(free_keys, false);
+  apply(occupied_keys, true);
+  std::sort(changed_columns_.begin(), changed_columns_.end());
+  changed_columns_.erase(std::unique(changed_columns_.begin(), changed_columns_.end()),
+                         changed_columns_.end());
+}
+
+void OccupancyMap::UpdateVoxels(const std::vector<Vec3>& occupied_world,
+                                const std::vector<Vec3>& free_world, double ground_ref_z_m) {
+  std::vector<std::uint32_t> columns;
+  auto apply = [&](const std::vector<Vec3>& points, bool occupied) {
+    for (const Vec3& p : points) {
+      octomap::OcTreeKey key;
+      if (!tree_->coordToKeyChecked(p.x(), p.y(), p.z(), key)) {
+        throw InputError("OccupancyMap::UpdateVoxels: point outside the OcTree's range");
+      }
+      tree_->updateNode(key, occupied, /*lazy_eval=*/true);
+      columns.push_back(ColumnOf(Pack(key)));
+    }
+  };
+  apply(free_world, false);
+  apply(occupied_world, true);
+  std::sort(columns.begin(), columns.end());
+  columns.erase(std::unique(columns.begin(), columns.end()), columns.end());
+  reference_ground_z_m_ = ground_ref_z_m;
+  for (std::uint32_t column : columns) ReclassifyColumn(column, ground_ref_z_m);
+}
+
+// Derives one 2.5D cell from its voxel column; the rules are in docs/algorithm.md ("2.5D view").
+void OccupancyMap::ReclassifyColumn(std::uint32_t column, double ground_ref_z_m) {
+  const auto kx = static_cast<octomap::key_type>(column >> 16);
+  const auto ky = static_cast<octomap::key_type>(column & 0xFFFF);
+  const double res = options_.resolution_m;
+  auto key_z = [&](double z) { return static_cast<int>(std::floor(z / res)) + kKeyOffset; };
+  const int k_lo = key_z(ground_ref_z_m - options_.ground_window_m);
+  const int k_ground_hi = key_z(ground_ref_z_m + options_.ground_window_m);
+  const int clearance_voxels = std::max(1, static_cast<int>(std::lround(options_.clearance_height_m / res)));
+  const int k_hi = k_ground_hi + clearance_voxels;
+
+  // State of each voxel in the band, bottom to top.
+  VoxelState states[64];
+  const int n = std::min(64, k_hi - k_lo + 1);
+  for (int i = 0; i < n; ++i) {
+    const octomap::OcTreeNode* node =
+        tree_->search(octomap::OcTreeKey(kx, ky, static_cast<octomap::key_type>(k_lo + i)));
+    states[i] = node == nullptr ? VoxelState::kUnknown
+                : tree_->isNodeOccupied(node) ? VoxelState::kOccupied
+                                              : VoxelState::kFree;
+  }
+  auto center_z = [&](int i) { return (k_lo + i - kKeyOffset + 0.5) * res; };
+
+  // Ground: an occupied voxel in the ground window with no occupied voxel and at least one
+  // observed free voxel within the clearance above it; the one nearest the reference height.
+  int ground = -1;
+  for (int i = 0; i <= std::min(n - 1, k_ground_hi - k_lo); ++i) {
+    if (states[i] != VoxelState::kOccupied) continue;
+    bool blocked = false;
+    bool seen_free = false;
+    for (int j = i + 1; j <= std::min(n - 1, i + clearance_voxels); ++j) {
+      blocked = blocked || states[j] == VoxelState::kOccupied;
+      seen_free = seen_free || states[j] == VoxelState::kFree;
+    }
+    if (blocked || !seen_free) continue;
+    if (ground < 0 || std::abs(center_z(i) - ground_ref_z_m) < std::abs(center_z(ground) - ground_ref_z_m)) {
+      ground = i;
+    }
+  }
+  const CellIndex index{static_cast<std::int32_t>(kx) - kKeyOffset, static_cast<std::int32_t>(ky) - kKeyOffset};
+  if (ground >= 0) {
+    grid_.SetCell(index, CellState::kFree, center_z(ground), /*ground_observed=*/true);
+    return;
+  }
+  // No ground seen: classify the body band above the reference height.
+  const int body_lo = key_z(ground_ref_z_m + options_.traversability.max_step_m) - k_lo;
+  const int body_hi = std::min(n - 1, key_z(ground_ref_z_m + options_.clearance_height_m) - k_lo);
+  bool any_occupied = false;
+  bool any_free = false;
+  for (int i = std::max(0, body_lo); i <= body_hi; ++i) {
+    any_occupied = any_occupied || states[i] == VoxelState::kOccupied;
+    any_free = any_free || states[i] == VoxelState::kFree;
+  }
+  const CellState state = any_occupied ? CellState::kObstacle
+                          : any_free   ? CellState::kFree
+                                       : CellState::kUnknown;
+  grid_.SetCell(index, state, ground_ref_z_m, /*ground_observed=*/false);
+}
+
+VoxelState OccupancyMap::Voxel(const Vec3& p_world) const {
+  const octomap::OcTreeNode* node = tree_->search(p_world.x(), p_world.y(), p_world.z());
+  if (node == nullptr) return VoxelState::kUnknown;
+  return tree_->isNodeOccupied(node) ? VoxelState::kOccupied : VoxelState::kFree;
+}
+
+std::size_t OccupancyMap::LeafCount() const { return tree_->getNumLeafNodes(); }
+
+void OccupancyMap::WriteBinary(const std::string& path) {
+  tree_->updateInnerOccupancy();
+  std::ofstream out(path, std::ios::binary);
+  if (!out || !tree_->writeBinaryConst(out)) {
+    throw InputError("OccupancyMap::WriteBinary: cannot write '" + path + "'");
+  }
+}
+
+}  // namespace fpas::planner

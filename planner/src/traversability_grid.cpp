@@ -1,0 +1,138 @@
+#include "fpas/planner/traversability_grid.h"
+
+#include <cmath>
+
+#include "fpas/common/error.h"
+
+namespace fpas::planner {
+
+namespace {
+const GridCell kUnknownCell{};
+}  // namespace
+
+TraversabilityGrid::TraversabilityGrid(double resolution_m, TraversabilityOptions options)
+    : resolution_m_(resolution_m), inv_resolution_(1.0 / resolution_m), options_(options) {
+  if (!(resolution_m > 0.0)) throw InputError("TraversabilityGrid: resolution_m must be > 0");
+  // Cells whose centre is within inflation radius + half a cell of the obstacle cell's centre.
+  const double reach_cells = options_.inflation_radius_m * inv_resolution_ + 0.5;
+  const int r = static_cast<int>(std::floor(reach_cells));
+  for (int dy = -r; dy <= r; ++dy) {
+    for (int dx = -r; dx <= r; ++dx) {
+      if (dx * dx + dy * dy <= reach_cells * reach_cells) inflation_offsets_.push_back({dx, dy});
+    }
+  }
+}
+
+CellIndex TraversabilityGrid::IndexOf(const Vec2& p_world) const {
+  return {static_cast<std::int32_t>(std::floor(p_world.x() * inv_resolution_)),
+          static_cast<std::int32_t>(std::floor(p_world.y() * inv_resolution_))};
+}
+
+Vec2 TraversabilityGrid::CenterOf(const CellIndex& index) const {
+  return {(index.x + 0.5) * resolution_m_, (index.y + 0.5) * resolution_m_};
+}
+
+std::uint64_t TraversabilityGrid::TileKey(std::int32_t tx, std::int32_t ty) {
+  return (static_cast<std::uint64_t>(static_cast<std::uint32_t>(tx)) << 32) |
+         static_cast<std::uint32_t>(ty);
+}
+
+const GridCell& TraversabilityGrid::Cell(const CellIndex& index) const {
+  const std::int32_t tx = index.x >> kTileBits;  // arithmetic shift = floor division
+  const std::int32_t ty = index.y >> kTileBits;
+  const std::uint64_t key = TileKey(tx, ty);
+  if (key != cached_key_) {
+    auto it = tiles_.find(key);
+    if (it == tiles_.end()) return kUnknownCell;
+    cached_key_ = key;
+    cached_tile_ = it->second.get();
+  }
+  const int lx = index.x & (kTileSize - 1);
+  const int ly = index.y & (kTileSize - 1);
+  return cached_tile_->cells[ly * kTileSize + lx];
+}
+
+GridCell& TraversabilityGrid::MutableCell(const CellIndex& index) {
+  const std::uint64_t key = TileKey(index.x >> kTileBits, index.y >> kTileBits);
+  if (key != cached_key_) {
+    auto& tile = tiles_[key];
+    if (!tile) tile = std::make_unique<Tile>();
+    cached_key_ = key;
+    cached_tile_ = tile.get();
+  }
+  return cached_tile_->cells[(index.y & (kTileSize - 1)) * kTileSize + (index.x & (kTileSize - 1))];
+}
+
+void TraversabilityGrid::SetCell(const CellIndex& index, CellState state, double ground_z_m,
+                                 bool ground_observed) {
+  GridCell& cell = MutableCell(index);
+  const CellState previous = cell.state;
+  cell.state = state;
+  cell.ground_z_m = static_cast<float>(ground_z_m);
+  cell.ground_observed = ground_observed;
+  const bool was_obstacle = previous == CellState::kObstacle;
+  const bool is_obstacle = state == CellState::kObstacle;
+  if (was_obstacle == is_obstacle) return;
+  for (const CellIndex& offset : inflation_offsets_) {
+    GridCell& near = MutableCell({index.x + offset.x, index.y + offset.y});
+    if (is_obstacle) {
+      ++near.obstacles_near;
+    } else {
+      --near.obstacles_near;
+    }
+  }
+}
+
+bool TraversabilityGrid::IsTraversable(const CellIndex& index) const {
+  const GridCell& cell = Cell(index);
+  return cell.state == CellState::kFree && cell.obstacles_near == 0;
+}
+
+bool TraversabilityGrid::SegmentTraversable(const Vec2& a_world, const Vec2& b_world) const {
+  const Vec2 delta = b_world - a_world;
+  const double length_m = delta.norm();
+  // Half-cell steps so no cell the segment crosses is skipped (corners aside, which the
+  // inflation already covers).
+  const int steps = std::max(1, static_cast<int>(std::ceil(length_m * inv_resolution_ * 2.0)));
+  CellIndex previous_index = IndexOf(a_world);
+  if (!IsTraversable(previous_index)) return false;
+  double previous_z = Cell(previous_index).ground_z_m;
+  const double start_z = previous_z;
+  for (int i = 1; i <= steps; ++i) {
+    const CellIndex index = IndexOf(a_world + delta * (static_cast<double>(i) / steps));
+    if (index == previous_index) continue;
+    if (!IsTraversable(index)) return false;
+    const double z = Cell(index).ground_z_m;
+    if (std::abs(z - previous_z) > options_.max_step_m) return false;
+    previous_index = index;
+    previous_z = z;
+  }
+  if (length_m > resolution_m_) {
+    const double max_rise = std::tan(DegToRad(options_.max_slope_deg)) * length_m;
+    if (std::abs(previous_z - start_z) > max_rise) return false;
+  }
+  return true;
+}
+
+bool TraversabilityGrid::IsFrontierCell(const CellIndex& index) const {
+  if (Cell(index).state != CellState::kFree) return false;
+  bool any_unknown = false;
+  static constexpr int kDx[4] = {1, -1, 0, 0};
+  static constexpr int kDy[4] = {0, 0, 1, -1};
+  for (int k = 0; k < 4; ++k) {
+    const CellState s = Cell({index.x + kDx[k], index.y + kDy[k]}).state;
+    if (s == CellState::kObstacle) return false;
+    any_unknown = any_unknown || s == CellState::kUnknown;
+  }
+  return any_unknown;
+}
+
+std::size_t TraversabilityGrid::CountState(CellState state) const {
+  std::size_t n = 0;
+  for (const auto& [key, tile] : tiles_) {
+    for (const GridCell& cell : tile->cells) n += cell.state == state ? 1 : 0;
+  }
+  return n;
+}
+
+}  // namespace fpas::planner

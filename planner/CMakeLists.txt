@@ -9,3 +9,11 @@ fpas_add_module(planner
 # OctoMap headers stay private: only occupancy_map.cpp includes them (the public header
 # forward-declares octomap::OcTree), except for users of OccupancyMap::Tree().
 target_include_directories(fpas_planner SYSTEM PUBLIC ${OCTOMAP_INCLUDE_DIRS})
+
+# Test / benchmark support (synthetic scans, ASCII maps): never linked into the product.
+if(FPAS_BUILD_TESTS OR FPAS_BUILD_BENCHMARKS)
+  fpas_add_module(planner_testing
+    SOURCES testing/src/synthetic_scan.cpp
+    PUBLIC_DEPS fpas::planner)
+  target_include_directories(fpas_planner_testing PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/testing/include)
+endif()

@@ -1,6 +1,7 @@
 #include "fpas/planner/occupancy_map.h"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <fstream>
 #include <thread>
@@ -8,6 +9,7 @@
 #include <octomap/OcTree.h>
 
 #include "fpas/common/error.h"
+#include "fpas/common/stats.h"
 
 namespace fpas::planner {
 
@@ -27,34 +29,127 @@ std::uint32_t ColumnOf(std::uint64_t packed) { return static_cast<std::uint32_t>
 
 constexpr std::int32_t kKeyOffset = 1 << 15;  // OctoMap's tree_max_val for 16 levels
 
-void SortUnique(std::vector<std::uint64_t>& keys) {
-  std::sort(keys.begin(), keys.end());
-  keys.erase(std::unique(keys.begin(), keys.end()), keys.end());
-}
+// Open-addressing set of packed keys, for deduplicating ~10^5 ray keys per scan: an order of
+// magnitude cheaper than sorting them or than octomap::KeySet (a node-based unordered_set).
+// Generation stamps make Reset O(1), so the table is allocated once, not per scan.
+class FlatKeySet {
+ public:
+  void Reset(std::size_t max_keys) {
+    std::size_t capacity = 1024;
+    while (capacity < max_keys * 2) capacity <<= 1;
+    if (capacity > keys_.size()) {
+      keys_.assign(capacity, 0);
+      stamps_.assign(capacity, 0);
+      generation_ = 0;
+    }
+    mask_ = keys_.size() - 1;
+    if (++generation_ == 0) {  // wrapped: clear the stamps once every 2^32 scans
+      std::fill(stamps_.begin(), stamps_.end(), 0U);
+      generation_ = 1;
+    }
+  }
+  /// True when the key was not in the set yet.
+  bool Insert(std::uint64_t key) {
+    std::size_t i = Hash(key) & mask_;
+    while (stamps_[i] == generation_) {
+      if (keys_[i] == key) return false;
+      i = (i + 1) & mask_;
+    }
+    stamps_[i] = generation_;
+    keys_[i] = key;
+    return true;
+  }
 
-// Clips the segment a + t (b - a), t in [t0, t1], to the slab z in [z_lo, z_hi]. False when empty.
-bool ClipToSlab(const Vec3& a, const Vec3& b, double z_lo, double z_hi, double& t0, double& t1) {
-  const double dz = b.z() - a.z();
-  if (std::abs(dz) < 1e-12) return a.z() >= z_lo && a.z() <= z_hi && t0 < t1;
-  double ta = (z_lo - a.z()) / dz;
-  double tb = (z_hi - a.z()) / dz;
-  if (ta > tb) std::swap(ta, tb);
-  t0 = std::max(t0, ta);
-  t1 = std::min(t1, tb);
-  return t0 < t1;
-}
+ private:
+  static std::size_t Hash(std::uint64_t key) {
+    key ^= key >> 29;
+    key *= 0xbf58476d1ce4e5b9ULL;
+    key ^= key >> 32;
+    return static_cast<std::size_t>(key);
+  }
+  std::vector<std::uint64_t> keys_;
+  std::vector<std::uint32_t> stamps_;
+  std::size_t mask_ = 0;
+  std::uint32_t generation_ = 0;
+};
 
 struct RayBatchResult {
   std::vector<std::uint64_t> free_keys;
   std::vector<std::uint64_t> occupied_keys;
 };
 
+// Keeps the first occurrence of each key, in order.
+void DedupeInPlace(std::vector<std::uint64_t>& keys, FlatKeySet& seen) {
+  std::size_t out = 0;
+  for (std::uint64_t key : keys) {
+    if (seen.Insert(key)) keys[out++] = key;
+  }
+  keys.resize(out);
+}
+
+// Restricts t in [t0, t1] to c * t >= r.
+void KeepHalfLine(double c, double r, double& t0, double& t1) {
+  if (std::abs(c) < 1e-12) {
+    if (r > 0.0) t1 = t0 - 1.0;  // infeasible everywhere
+  } else if (c > 0.0) {
+    t0 = std::max(t0, r / c);
+  } else {
+    t1 = std::min(t1, r / c);
+  }
+}
+
 }  // namespace
+
+// The band is a cone: [ref - window - d s, ref + window + clearance + d s] at horizontal distance
+// d from the sensor, s = tan(band_slope_deg), so terrain sloping up to band_slope_deg stays inside.
+struct OccupancyMap::Band {
+  double ref_z_m;
+  double lo_m;     // ref - ground_window
+  double hi_m;     // ref + ground_window + clearance
+  double slope;    // tan(band_slope_deg)
+  double LoAt(double d_m) const { return lo_m - d_m * slope; }
+  double HiAt(double d_m) const { return hi_m + d_m * slope; }
+  // Clips the segment a + t (b - a), t in [t0, t1] (a = the sensor origin) to the band.
+  bool Clip(const Vec3& a, const Vec3& b, double& t0, double& t1) const {
+    const double dz = b.z() - a.z();
+    const double h = (b - a).head<2>().norm() * slope;
+    KeepHalfLine(dz + h, lo_m - a.z(), t0, t1);   // z(t) >= lo - d(t) s
+    KeepHalfLine(h - dz, a.z() - hi_m, t0, t1);   // z(t) <= hi + d(t) s
+    return t0 < t1;
+  }
+};
+
+namespace {
+
+// Median angle between consecutive rays' directions (the azimuth step for a ring-major scan).
+double MedianConsecutiveAngle(const PointScan& scan) {
+  std::vector<double> angles;
+  const std::size_t stride = std::max<std::size_t>(1, scan.size() / 256);
+  for (std::size_t i = 0; i + 1 < scan.size(); i += stride) {
+    const Vec3 a = scan.points_world[i].cast<double>() - scan.origin_world;
+    const Vec3 b = scan.points_world[i + 1].cast<double>() - scan.origin_world;
+    const double na = a.norm();
+    const double nb = b.norm();
+    if (na < 1e-6 || nb < 1e-6) continue;
+    angles.push_back(std::acos(std::clamp(a.dot(b) / (na * nb), -1.0, 1.0)));
+  }
+  const double median = Median(std::move(angles));
+  return median > 1e-4 ? median : 1e-4;
+}
+
+}  // namespace
+
+// Buffers reused from scan to scan (no per-scan allocation or page faults).
+struct OccupancyMap::Scratch {
+  std::vector<RayBatchResult> batches;
+  FlatKeySet seen;
+};
 
 OccupancyMap::OccupancyMap(const MapOptions& options)
     : options_(options),
       tree_(std::make_unique<octomap::OcTree>(options.resolution_m)),
-      grid_(options.resolution_m, options.traversability) {
+      grid_(options.resolution_m, options.traversability),
+      scratch_(std::make_unique<Scratch>()) {
   if (options.free_range_m <= 0.0 || options.hit_range_m <= 0.0) {
     throw InputError("MapOptions: free_range_m and hit_range_m must be > 0");
   }
@@ -76,9 +171,14 @@ InsertStats OccupancyMap::InsertScan(const PointScan& scan) {
   stats.rays = scan.size();
   const Vec3 origin = scan.origin_world;
   reference_ground_z_m_ = origin.z() - options_.sensor_height_m;
-  const double z_lo = reference_ground_z_m_ - options_.ground_window_m;
-  const double z_hi = reference_ground_z_m_ + options_.ground_window_m + options_.clearance_height_m;
+  const Band band = MakeBand(reference_ground_z_m_);
 
+  // Near the sensor neighbouring rays cross the same voxels, so free space there is cleared by a
+  // thinned subset: ray i starts clearing at full_density_range / 2^min(tz(i), 6) (tz = trailing
+  // zero bits), keeping >= ~2 rays per voxel width at every range. Layout-free: the angular step
+  // is measured between consecutive rays.
+  const double full_density_range_m =
+      options_.thin_near_rays ? 0.5 * options_.resolution_m / MedianConsecutiveAngle(scan) : 0.0;
   auto compute_keys = [&](std::size_t begin, std::size_t end, RayBatchResult& out) {
     octomap::KeyRay ray;
     for (std::size_t i = begin; i < end; ++i) {
@@ -86,7 +186,8 @@ InsertStats OccupancyMap::InsertScan(const PointScan& scan) {
       const double length_m = (p - origin).norm();
       if (length_m < 1e-6) continue;
       const bool hit = scan.is_return[i] != 0 && length_m <= options_.hit_range_m;
-      if (hit && p.z() >= z_lo && p.z() <= z_hi) {
+      const double d_m = (p - origin).head<2>().norm();
+      if (hit && p.z() >= band.LoAt(d_m) && p.z() <= band.HiAt(d_m)) {
         octomap::OcTreeKey key;
         if (tree_->coordToKeyChecked(octomap::point3d(static_cast<float>(p.x()), static_cast<float>(p.y()),
                                                       static_cast<float>(p.z())),
@@ -94,9 +195,10 @@ InsertStats OccupancyMap::InsertScan(const PointScan& scan) {
           out.occupied_keys.push_back(Pack(key));
         }
       }
-      double t0 = 0.0;
+      const int tz = i == 0 ? 6 : std::min(6, std::countr_zero(i));
+      double t0 = full_density_range_m / static_cast<double>(1 << tz) / length_m;
       double t1 = std::min(1.0, options_.free_range_m / length_m);
-      if (!ClipToSlab(origin, p, z_lo, z_hi, t0, t1)) continue;
+      if (!band.Clip(origin, p, t0, t1)) continue;
       const Vec3 a = origin + (p - origin) * t0;
       const Vec3 b = origin + (p - origin) * t1;
       // computeRayKeys excludes the end voxel: right for a hit, a negligible loss otherwise.
@@ -112,7 +214,12 @@ InsertStats OccupancyMap::InsertScan(const PointScan& scan) {
   };
 
   const int threads = std::max(1, options_.key_threads);
-  std::vector<RayBatchResult> results(static_cast<std::size_t>(threads));
+  std::vector<RayBatchResult>& results = scratch_->batches;
+  results.resize(static_cast<std::size_t>(threads));
+  for (RayBatchResult& r : results) {
+    r.free_keys.clear();
+    r.occupied_keys.clear();
+  }
   if (threads == 1) {
     compute_keys(0, scan.size(), results[0]);
   } else {
@@ -133,18 +240,18 @@ InsertStats OccupancyMap::InsertScan(const PointScan& scan) {
   }
   std::vector<std::uint64_t>& free_keys = results[0].free_keys;
   std::vector<std::uint64_t>& occupied_keys = results[0].occupied_keys;
-  SortUnique(free_keys);
-  SortUnique(occupied_keys);
-  // A voxel both hit and crossed in one scan is occupied (as in OctoMap's insertPointCloud).
-  std::vector<std::uint64_t> free_only;
-  free_only.reserve(free_keys.size());
-  std::set_difference(free_keys.begin(), free_keys.end(), occupied_keys.begin(), occupied_keys.end(),
-                      std::back_inserter(free_only));
+  // Occupied first: a voxel both hit and crossed in one scan is occupied (as in OctoMap's
+  // insertPointCloud), so inserting the hits first removes them from the free list too.
+  FlatKeySet& seen = scratch_->seen;
+  seen.Reset(free_keys.size() + occupied_keys.size());
+  DedupeInPlace(occupied_keys, seen);
+  DedupeInPlace(free_keys, seen);
+  const std::vector<std::uint64_t>& free_only = free_keys;
   stats.free_keys = free_only.size();
   stats.occupied_keys = occupied_keys.size();
 
   ApplyUpdates(free_only, occupied_keys, stats);
-  for (std::uint32_t column : changed_columns_) ReclassifyColumn(column, reference_ground_z_m_);
+  for (std::uint32_t column : changed_columns_) ReclassifyColumn(column, band, origin.head<2>());
   stats.changed_columns = changed_columns_.size();
 
   ++scan_count_;
@@ -207,23 +314,34 @@ void OccupancyMap::UpdateVoxels(const std::vector<Vec3>& occupied_world,
   std::sort(columns.begin(), columns.end());
   columns.erase(std::unique(columns.begin(), columns.end()), columns.end());
   reference_ground_z_m_ = ground_ref_z_m;
-  for (std::uint32_t column : columns) ReclassifyColumn(column, ground_ref_z_m);
+  Band band = MakeBand(ground_ref_z_m);
+  band.slope = 0.0;  // no sensor position: a flat band
+  for (std::uint32_t column : columns) ReclassifyColumn(column, band, Vec2::Zero());
+}
+
+OccupancyMap::Band OccupancyMap::MakeBand(double ref_z_m) const {
+  return Band{ref_z_m, ref_z_m - options_.ground_window_m,
+              ref_z_m + options_.ground_window_m + options_.clearance_height_m,
+              std::tan(DegToRad(options_.band_slope_deg))};
 }
 
 // Derives one 2.5D cell from its voxel column; the rules are in docs/algorithm.md ("2.5D view").
-void OccupancyMap::ReclassifyColumn(std::uint32_t column, double ground_ref_z_m) {
+void OccupancyMap::ReclassifyColumn(std::uint32_t column, const Band& band, const Vec2& sensor_xy) {
   const auto kx = static_cast<octomap::key_type>(column >> 16);
   const auto ky = static_cast<octomap::key_type>(column & 0xFFFF);
+  const CellIndex index{static_cast<std::int32_t>(kx) - kKeyOffset, static_cast<std::int32_t>(ky) - kKeyOffset};
   const double res = options_.resolution_m;
+  const double ref_z = band.ref_z_m;
+  const double d_m = (grid_.CenterOf(index) - sensor_xy).norm();
   auto key_z = [&](double z) { return static_cast<int>(std::floor(z / res)) + kKeyOffset; };
-  const int k_lo = key_z(ground_ref_z_m - options_.ground_window_m);
-  const int k_ground_hi = key_z(ground_ref_z_m + options_.ground_window_m);
   const int clearance_voxels = std::max(1, static_cast<int>(std::lround(options_.clearance_height_m / res)));
-  const int k_hi = k_ground_hi + clearance_voxels;
+  constexpr int kMaxVoxels = 64;
+  const int k_lo = key_z(band.LoAt(d_m));
+  const int k_ground_hi = std::min(key_z(band.HiAt(d_m)) - clearance_voxels, k_lo + kMaxVoxels - 1 - clearance_voxels);
+  const int n = k_ground_hi + clearance_voxels - k_lo + 1;
 
   // State of each voxel in the band, bottom to top.
-  VoxelState states[64];
-  const int n = std::min(64, k_hi - k_lo + 1);
+  VoxelState states[kMaxVoxels];
   for (int i = 0; i < n; ++i) {
     const octomap::OcTreeNode* node =
         tree_->search(octomap::OcTreeKey(kx, ky, static_cast<octomap::key_type>(k_lo + i)));
@@ -236,7 +354,7 @@ void OccupancyMap::ReclassifyColumn(std::uint32_t column, double ground_ref_z_m)
   // Ground: an occupied voxel in the ground window with no occupied voxel and at least one
   // observed free voxel within the clearance above it; the one nearest the reference height.
   int ground = -1;
-  for (int i = 0; i <= std::min(n - 1, k_ground_hi - k_lo); ++i) {
+  for (int i = 0; i <= k_ground_hi - k_lo; ++i) {
     if (states[i] != VoxelState::kOccupied) continue;
     bool blocked = false;
     bool seen_free = false;
@@ -245,28 +363,29 @@ void OccupancyMap::ReclassifyColumn(std::uint32_t column, double ground_ref_z_m)
       seen_free = seen_free || states[j] == VoxelState::kFree;
     }
     if (blocked || !seen_free) continue;
-    if (ground < 0 || std::abs(center_z(i) - ground_ref_z_m) < std::abs(center_z(ground) - ground_ref_z_m)) {
-      ground = i;
-    }
+    if (ground < 0 || std::abs(center_z(i) - ref_z) < std::abs(center_z(ground) - ref_z)) ground = i;
   }
-  const CellIndex index{static_cast<std::int32_t>(kx) - kKeyOffset, static_cast<std::int32_t>(ky) - kKeyOffset};
   if (ground >= 0) {
-    grid_.SetCell(index, CellState::kFree, center_z(ground), /*ground_observed=*/true);
+    // The top of a tall occupied run (a wall, a box) is not ground: slopes stack at most ~2 voxels.
+    int run = 1;
+    while (ground - run >= 0 && states[ground - run] == VoxelState::kOccupied) ++run;
+    const bool tall = run * res >= options_.obstacle_run_m;
+    grid_.SetCell(index, tall ? CellState::kObstacle : CellState::kFree, center_z(ground), /*ground_observed=*/true);
     return;
   }
   // No ground seen: classify the body band above the reference height.
-  const int body_lo = key_z(ground_ref_z_m + options_.traversability.max_step_m) - k_lo;
-  const int body_hi = std::min(n - 1, key_z(ground_ref_z_m + options_.clearance_height_m) - k_lo);
+  const int body_lo = std::max(0, key_z(ref_z + options_.traversability.max_step_m) - k_lo);
+  const int body_hi = std::min(n - 1, key_z(ref_z + options_.clearance_height_m) - k_lo);
   bool any_occupied = false;
   bool any_free = false;
-  for (int i = std::max(0, body_lo); i <= body_hi; ++i) {
+  for (int i = body_lo; i <= body_hi; ++i) {
     any_occupied = any_occupied || states[i] == VoxelState::kOccupied;
     any_free = any_free || states[i] == VoxelState::kFree;
   }
   const CellState state = any_occupied ? CellState::kObstacle
                           : any_free   ? CellState::kFree
                                        : CellState::kUnknown;
-  grid_.SetCell(index, state, ground_ref_z_m, /*ground_observed=*/false);
+  grid_.SetCell(index, state, ref_z, /*ground_observed=*/false);
 }
 
 VoxelState OccupancyMap::Voxel(const Vec3& p_world) const {

@@ -44,6 +44,17 @@ struct MapOptions {
   /// clearance_height_m above the ground is an obstacle, anything higher (ceiling, canopy) is not.
   double ground_window_m = 1.0;
   double clearance_height_m = 1.2;
+  /// The band widens by tan(band_slope_deg) per metre of horizontal distance from the sensor, so
+  /// terrain sloping up or down by that much stays inside it (ramps, hills), on top of the
+  /// +-ground_window_m. 5 deg: a 10 deg ramp is classified out to ~11 m (beyond, its cells stay unknown until
+  /// closer); 10 deg costs ~60% more insertion time (bench: BM_InsertScan band_slope_deg).
+  double band_slope_deg = 5.0;
+  /// A vertical run of occupied voxels at least this tall is an obstacle even when its top has
+  /// free space above (a wall seen over its top). Sloped ground stacks at most ~2 voxels.
+  double obstacle_run_m = 0.75;
+  /// Near the sensor, clear free space with a thinned subset of rays (neighbouring rays cross the
+  /// same voxels there anyway): ~30% fewer ray keys at 16 x 360, ~60% at 16 x 900.
+  bool thin_near_rays = true;
   /// Threads computing ray keys (the OcTree update itself is single-threaded). 1 on this shared
   /// 2-core machine; see the benchmark for the trade-off.
   int key_threads = 1;
@@ -99,7 +110,9 @@ class OccupancyMap {
  private:
   void ApplyUpdates(const std::vector<std::uint64_t>& free_keys,
                     const std::vector<std::uint64_t>& occupied_keys, InsertStats& stats);
-  void ReclassifyColumn(std::uint32_t column, double ground_ref_z_m);
+  struct Band;
+  Band MakeBand(double ref_z_m) const;
+  void ReclassifyColumn(std::uint32_t column, const Band& band, const Vec2& sensor_xy);
 
   MapOptions options_;
   std::unique_ptr<octomap::OcTree> tree_;
@@ -107,6 +120,8 @@ class OccupancyMap {
   double reference_ground_z_m_ = 0.0;
   std::size_t scan_count_ = 0;
   std::vector<std::uint32_t> changed_columns_;  // scratch, reused between scans
+  struct Scratch;
+  std::unique_ptr<Scratch> scratch_;
 };
 
 }  // namespace fpas::planner

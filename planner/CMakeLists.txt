@@ -4,6 +4,13 @@ fpas_add_module(planner
   SOURCES
     src/traversability_grid.cpp
     src/occupancy_map.cpp
+    src/frontiers.cpp
+    src/graph.cpp
+    src/gain.cpp
+    src/dynamic_rrt.cpp
+    src/fpas_equations.cpp
+    src/fpas_planner.cpp
+    src/planner.cpp
   PUBLIC_DEPS fpas::common
   PRIVATE_DEPS ${OCTOMAP_LIBRARIES} Threads::Threads)
 # OctoMap headers stay private: only occupancy_map.cpp includes them (the public header

@@ -88,25 +88,34 @@ bool TraversabilityGrid::IsTraversable(const CellIndex& index) const {
   return cell.state == CellState::kFree && cell.obstacles_near == 0;
 }
 
-bool TraversabilityGrid::SegmentTraversable(const Vec2& a_world, const Vec2& b_world) const {
+bool TraversabilityGrid::SegmentTraversable(const Vec2& a_world, const Vec2& b_world, bool escape_from_start) const {
   const Vec2 delta = b_world - a_world;
   const double length_m = delta.norm();
   // Half-cell steps so no cell the segment crosses is skipped (corners aside, which the
   // inflation already covers).
   const int steps = std::max(1, static_cast<int>(std::ceil(length_m * inv_resolution_ * 2.0)));
+  bool escaping = escape_from_start;
+  auto passable = [&](const CellIndex& index) {
+    if (IsTraversable(index)) {
+      escaping = false;
+      return true;
+    }
+    return escaping && Cell(index).state != CellState::kObstacle;
+  };
   CellIndex previous_index = IndexOf(a_world);
-  if (!IsTraversable(previous_index)) return false;
+  if (!passable(previous_index)) return false;
   double previous_z = Cell(previous_index).ground_z_m;
   const double start_z = previous_z;
   for (int i = 1; i <= steps; ++i) {
     const CellIndex index = IndexOf(a_world + delta * (static_cast<double>(i) / steps));
     if (index == previous_index) continue;
-    if (!IsTraversable(index)) return false;
+    if (!passable(index)) return false;
     const double z = Cell(index).ground_z_m;
     if (std::abs(z - previous_z) > options_.max_step_m) return false;
     previous_index = index;
     previous_z = z;
   }
+  if (escaping) return false;  // never left the inflation: not a way out
   if (length_m > resolution_m_) {
     const double max_rise = std::tan(DegToRad(options_.max_slope_deg)) * length_m;
     if (std::abs(previous_z - start_z) > max_rise) return false;

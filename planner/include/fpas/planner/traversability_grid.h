@@ -66,8 +66,11 @@ class TraversabilityGrid {
   bool IsTraversableAt(const Vec2& p_world) const { return IsTraversable(IndexOf(p_world)); }
 
   /// Edge check for the planners: every cell under the segment traversable, adjacent ground
-  /// heights within max_step_m and the average slope within max_slope_deg.
-  bool SegmentTraversable(const Vec2& a_world, const Vec2& b_world) const;
+  /// heights within max_step_m and the average slope within max_slope_deg. With
+  /// escape_from_start, the leading cells may be inflated or unknown (never obstacle)
+  /// until the first traversable cell: the vehicle itself may stand close to a wall and must be
+  /// able to drive away from it.
+  bool SegmentTraversable(const Vec2& a_world, const Vec2& b_world, bool escape_from_start = false) const;
 
   /// Ground height at p (the reference height for cells never observed).
   double GroundZ(const Vec2& p_world) const { return CellAt(p_world).ground_z_m; }

@@ -1,0 +1,48 @@
+#pragma once
+// The FPAS paper's decision rules as pure functions (Alg. 1, Eq. 2-8), so each is unit-tested on
+// its own and reusable by the baselines. docs/algorithm.md maps every equation to these.
+
+#include <optional>
+#include <vector>
+
+#include "fpas/common/geometry.h"
+#include "fpas/planner/frontiers.h"
+
+namespace fpas::planner {
+
+enum class Stage { kNone, kReactive, kReplanning, kDirectToGoal };
+const char* ToString(Stage stage);
+
+/// Eq. 3: S(x) = k1 (1 / (1 + exp(-x / k2)) - 1/2). Rises from 0 at x = 0 to k1 / 2.
+double Sigmoid(double x_m, double k1, double k2_m);
+
+/// Eq. 2: GoalDist(P) = PathLength(P) + dist(n_end, g).
+double GoalDist(double path_length_m, const Vec2& path_end_m, const Vec2& goal_m);
+
+/// Eq. 4: Obj(P) = I(P) S(dist(n0, g)) - GoalDist(P).
+double Objective(double path_gain, double sigmoid_value, double goal_dist_m);
+
+/// Eq. 7: Open = N_local / N_max, clamped to [0, 1] (N_max is a design estimate, not a bound).
+double Openness(std::size_t n_local, double n_max);
+
+/// Eq. 8: a candidate at distance d from its nearest graph node is added iff
+/// delta_min (1 + open) < d < delta_max (1 + open).
+bool AdaptiveSpacingAccepts(double distance_m, double delta_min_m, double delta_max_m, double openness);
+
+/// Alg. 1, exactly as written: replanning when there is no local frontier, or when some global
+/// frontier F_i satisfies dist(F_hat, robot) + beta1 < dist(F_i, robot) and
+/// dist(F_hat, g) + beta2 > dist(F_i, g), where F_hat is the local frontier closest to the goal.
+struct StageDecision {
+  Stage stage = Stage::kReplanning;
+  std::optional<std::size_t> best_local;   ///< index of F_hat in the local set
+  std::optional<std::size_t> trigger_global;  ///< the global frontier that triggered replanning
+};
+StageDecision SelectStage(const Vec2& robot_m, const Vec2& goal_m, const std::vector<Frontier>& local,
+                          const std::vector<Frontier>& global, double beta1_m, double beta2_m);
+
+/// Eq. 6: index of the frontier closest to the goal (nullopt for an empty set); `skip` marks
+/// frontiers already found unreachable this cycle.
+std::optional<std::size_t> ClosestToGoal(const std::vector<Frontier>& frontiers, const Vec2& goal_m,
+                                         const std::vector<bool>& skip = {});
+
+}  // namespace fpas::planner

@@ -1,0 +1,101 @@
+#pragma once
+// FPAS: frontier-based path planning with adaptive sampling (the paper's Alg. 1-3, Eq. 1-8).
+// Every parameter lives in FpasOptions; docs/algorithm.md says how each default was chosen.
+
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <string_view>
+
+#include "fpas/common/rng.h"
+#include "fpas/planner/dynamic_rrt.h"
+#include "fpas/planner/frontiers.h"
+#include "fpas/planner/gain.h"
+#include "fpas/planner/graph.h"
+#include "fpas/planner/planner.h"
+
+namespace fpas::planner {
+
+struct FpasOptions {
+  MapOptions map;
+  FrontierOptions frontiers;
+  RrtOptions rrt;
+  GainOptions gain;
+
+  /// Eq. 3 scale: S saturates at k1 / 2 per gain cell. With paths summing ~10^3 visible unknown
+  /// cells, k1 = 0.01 makes a fully informative path worth at most ~5-15 m of detour.
+  double k1 = 0.01;
+  /// Eq. 3 distance scale: gain's weight is 46% of its maximum k2_m from the goal, 10% at 0.2 k2.
+  double k2_m = 10.0;
+  /// Alg. 1 margins: a global frontier triggers replanning only if it is more than beta1_m farther
+  /// from the robot than F_hat (so near-local ones do not) and less than beta2_m farther from the
+  /// goal than F_hat (literal reading of Alg. 1; see docs/algorithm.md).
+  double beta1_m = 5.0;
+  double beta2_m = 1.0;
+  /// Eq. 8 spacing thresholds: DSVP's graph spacing (1 m) and edge radius (3 m); with
+  /// openness -> 1 they double (2 m / 6 m, DSVP's longest edge).
+  double delta_min_m = 1.0;
+  double delta_max_m = 3.0;
+  /// Eq. 7 N_max: local frontier bins on the sensor-range circle, 2 pi 16 m / 2 m ~ 50.
+  double n_max = 50.0;
+  /// false: openness is ignored (spacing fixed at delta_min / delta_max): the fpas-fixed ablation.
+  bool adaptive_sampling = true;
+  /// A replanning subgoal is served by the graph node nearest it within this radius.
+  double subgoal_connect_radius_m = 8.0;
+  /// Global frontiers tried per cycle (nearest the goal first) before giving up this cycle.
+  int max_subgoal_attempts = 5;
+
+  /// The vehicle is at the goal within this distance.
+  double goal_tolerance_m = 1.0;
+  /// Consecutive cycles without any frontier or path before the goal is declared unreachable
+  /// (3 s at 10 Hz: enough for the map to settle after a turn).
+  int unreachable_after_cycles = 30;
+  /// Returned paths are shortcut (traversable shortcuts only) and resampled to this spacing.
+  double path_spacing_m = 1.0;
+  /// Seed of the planner's only RNG (the RRT's sampling).
+  std::uint64_t seed = 1;
+};
+
+class FpasPlanner final : public Planner {
+ public:
+  explicit FpasPlanner(const FpasOptions& options = {}, std::string name = "fpas");
+
+  void UpdateMap(const PointScan& scan, const Pose2& pose_estimate) override;
+  PlanResult Plan(const Pose2& pose_estimate, const Vec2& goal_m) override;
+  const PlannerDiagnostics& Diagnostics() const override { return diagnostics_; }
+  const OccupancyMap& Map() const override { return map_; }
+  void SaveMap(const std::string& path) override { map_.WriteBinary(path); }
+  std::string_view Name() const override { return name_; }
+
+  /// For tests and prior maps: write the 2.5D view or voxels directly.
+  OccupancyMap& MutableMap() { return map_; }
+  const FrontierDetector& Frontiers() const { return frontiers_; }
+  const DynamicRrt& Tree() const { return tree_; }
+  const Graph& GlobalGraph() const { return graph_; }
+  const FpasOptions& options() const { return options_; }
+
+ private:
+  std::optional<Path2> DirectPath(const Vec2& vehicle_m, const Vec2& goal_m);
+  std::optional<Path2> ReactiveStage(const Vec2& vehicle_m, const Vec2& goal_m);
+  std::optional<Path2> ReplanningStage(const Vec2& vehicle_m, const Vec2& goal_m);
+  void UpdateGlobalGraph(const Vec2& vehicle_m, double openness);
+  void TryAddGraphNode(const Vec3& p, double openness);
+  std::optional<Path2> GraphPath(const Vec2& from_m, const Vec2& to_m, double to_radius_m);
+  Path2 Finish(Path2 path) const;
+  void FillDiagnostics();
+
+  FpasOptions options_;
+  std::string name_;
+  OccupancyMap map_;
+  FrontierDetector frontiers_;
+  DynamicRrt tree_;
+  GainEvaluator gain_;
+  Graph graph_;
+  Rng rng_;
+  PlannerDiagnostics diagnostics_;
+  Path2 previous_path_;
+  Vec2 previous_goal_m_ = Vec2::Constant(std::numeric_limits<double>::quiet_NaN());
+  int cycles_without_path_ = 0;
+};
+
+}  // namespace fpas::planner

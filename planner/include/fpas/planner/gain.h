@@ -1,0 +1,39 @@
+#pragma once
+// Information gain of a viewpoint (paper Eq. 1's Gain(n)): the unknown space newly perceivable
+// from n, counted on the 2.5D grid as unknown cells (voxel columns of the height band) within
+// radius_m that are visible from n: 2D rays from n stop at obstacle cells, unknown cells do not
+// block (DSVP's rule). Cheap enough to evaluate for every tree node every cycle (~5 us per node).
+
+#include <cstdint>
+#include <vector>
+
+#include "fpas/common/geometry.h"
+#include "fpas/planner/traversability_grid.h"
+
+namespace fpas::planner {
+
+struct GainOptions {
+  /// DSVP's gain radius.
+  double radius_m = 5.0;
+  /// Rays cast from the node; 48 keeps the gap between rays at 5 m (0.65 m) near two cells.
+  int rays = 48;
+  /// Below this count the gain is 0 (DSVP: 5-10 voxels), so scraps of unknown space left between
+  /// rays do not make a path "informative".
+  int min_gain_cells = 10;
+};
+
+class GainEvaluator {
+ public:
+  explicit GainEvaluator(GainOptions options = {}) : options_(options) {}
+  /// Visible unknown cells around p (0 when below min_gain_cells).
+  int Gain(const TraversabilityGrid& grid, const Vec2& p_world);
+  const GainOptions& options() const { return options_; }
+
+ private:
+  GainOptions options_;
+  // Stamp bitmap over the node's neighbourhood: each cell is counted once across rays.
+  std::vector<std::uint32_t> stamps_;
+  std::uint32_t stamp_ = 0;
+};
+
+}  // namespace fpas::planner

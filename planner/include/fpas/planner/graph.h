@@ -1,0 +1,48 @@
+#pragma once
+// An undirected, weighted graph of 3D waypoints with Dijkstra search: FPAS's global graph, and
+// reusable by the baselines (DSVP's fixed-spacing graph, visibility graphs).
+
+#include <optional>
+#include <utility>
+#include <vector>
+
+#include "fpas/common/geometry.h"
+
+namespace fpas::planner {
+
+class Graph {
+ public:
+  struct Edge {
+    int to;
+    double cost_m;
+  };
+
+  int AddNode(const Vec3& p_world);
+  /// Undirected edge; a repeated edge updates nothing. Self-edges are ignored.
+  void AddEdge(int a, int b, double cost_m);
+  void RemoveEdge(int a, int b);
+  bool HasEdge(int a, int b) const;
+
+  /// Nearest node in the x-y plane, or -1 for an empty graph. Linear scan: a few thousand nodes
+  /// cost microseconds (DSVP does the same).
+  int NearestNode(const Vec2& p_world) const;
+  /// Nodes within radius_m in the x-y plane, nearest first.
+  std::vector<int> NodesWithin(const Vec2& p_world, double radius_m) const;
+
+  std::size_t NodeCount() const { return nodes_.size(); }
+  std::size_t EdgeCount() const;
+  const Vec3& Node(int i) const { return nodes_[static_cast<std::size_t>(i)]; }
+  const std::vector<Vec3>& Nodes() const { return nodes_; }
+  const std::vector<Edge>& Neighbours(int i) const { return adjacency_[static_cast<std::size_t>(i)]; }
+  /// Each undirected edge once (a < b), for diagnostics and rendering.
+  std::vector<std::pair<int, int>> EdgeList() const;
+
+ private:
+  std::vector<Vec3> nodes_;
+  std::vector<std::vector<Edge>> adjacency_;
+};
+
+/// Shortest path from start to goal (node indices, both included), or nullopt when disconnected.
+std::optional<std::vector<int>> DijkstraPath(const Graph& graph, int start, int goal);
+
+}  // namespace fpas::planner

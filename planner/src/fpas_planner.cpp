@@ -1,0 +1,355 @@
+#include "fpas/planner/fpas_planner.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "fpas/common/error.h"
+#include "fpas/common/stopwatch.h"
+
+namespace fpas::planner {
+
+namespace {
+
+Vec3 Lift(const Vec2& p, double z) { return {p.x(), p.y(), z}; }
+
+}  // namespace
+
+FpasPlanner::FpasPlanner(const FpasOptions& options, std::string name)
+    : options_(options),
+      name_(std::move(name)),
+      map_(options.map),
+      frontiers_(options.frontiers),
+      tree_(options.rrt),
+      gain_(options.gain),
+      rng_(options.seed) {
+  if (options.delta_min_m <= 0.0 || options.delta_max_m <= options.delta_min_m) {
+    throw InputError("FpasOptions: need 0 < delta_min_m < delta_max_m (got " + std::to_string(options.delta_min_m) +
+                     ", " + std::to_string(options.delta_max_m) + ")");
+  }
+  if (options.k2_m <= 0.0) throw InputError("FpasOptions: k2_m must be > 0");
+  if (options.path_spacing_m <= 0.0) throw InputError("FpasOptions: path_spacing_m must be > 0");
+}
+
+void FpasPlanner::UpdateMap(const PointScan& scan, const Pose2& /*pose_estimate*/) {
+  // The scan is world-frame with its own origin; the pose is not needed to insert it.
+  Stopwatch watch;
+  diagnostics_.last_insert = map_.InsertScan(scan);
+  diagnostics_.map_update_ms = watch.ElapsedMilliseconds();
+}
+
+PlanResult FpasPlanner::Plan(const Pose2& pose_estimate, const Vec2& goal_m) {
+  Stopwatch total;
+  const Vec2 vehicle = pose_estimate.position_m;
+  const TraversabilityGrid& grid = map_.Grid();
+  if (!(goal_m - previous_goal_m_).isZero(1e-9)) {  // a new goal: forget the old commitments
+    previous_goal_m_ = goal_m;
+    previous_path_.clear();
+    cycles_without_path_ = 0;
+  }
+  diagnostics_.subgoal.reset();
+  diagnostics_.reused_previous_path = false;
+  diagnostics_.best_objective = 0.0;
+  PlanResult result;
+  auto finish = [&](PlanResult r) {
+    diagnostics_.stage = r.stage;
+    diagnostics_.path = r.path;
+    FillDiagnostics();
+    diagnostics_.plan_ms = total.ElapsedMilliseconds();
+    return r;
+  };
+  if ((vehicle - goal_m).norm() <= options_.goal_tolerance_m) {
+    result.status = PlanStatus::kGoalReached;
+    return finish(result);
+  }
+  if (grid.TileCount() == 0) return finish(result);  // no map yet: kNoPath
+
+  Stopwatch watch;
+  frontiers_.Update(grid, vehicle);
+  diagnostics_.frontier_ms = watch.ElapsedMilliseconds();
+  const auto& local = frontiers_.Local();
+  const double openness = Openness(local.size(), options_.n_max);
+  diagnostics_.openness = openness;
+
+  // Alg. 1 decides the stage; F_hat also steers the tree's sampling.
+  const StageDecision decision =
+      SelectStage(vehicle, goal_m, local, frontiers_.Global(), options_.beta1_m, options_.beta2_m);
+  std::optional<Vec2> bias;
+  if (decision.best_local) bias = local[*decision.best_local].position_m;
+
+  // The dynamic RRT is maintained every cycle: both stages read its paths (Alg. 2 and 3).
+  watch.Restart();
+  tree_.Reroot(grid, vehicle);
+  const std::size_t first_new = tree_.Nodes().size();
+  tree_.Expand(grid, bias, rng_);
+  diagnostics_.tree_ms = watch.ElapsedMilliseconds();
+  watch.Restart();
+  auto& nodes = tree_.MutableNodes();
+  for (std::size_t i = 1; i < nodes.size(); ++i) {
+    // Kept nodes that had no gain stay at 0 (explored space does not become unknown again).
+    if (i >= first_new || nodes[i].gain > 0.0) nodes[i].gain = gain_.Gain(grid, nodes[i].position_m);
+  }
+  tree_.UpdatePathValues();
+  diagnostics_.gain_ms = watch.ElapsedMilliseconds();
+
+  watch.Restart();
+  UpdateGlobalGraph(vehicle, options_.adaptive_sampling ? openness : 0.0);
+
+  std::optional<Path2> path = DirectPath(vehicle, goal_m);
+  result.stage = Stage::kDirectToGoal;
+  if (!path && decision.stage == Stage::kReactive) {
+    result.stage = Stage::kReactive;
+    path = ReactiveStage(vehicle, goal_m);
+    if (!path) {  // no informative path (Eq. 5 is empty): fall back to backtracking
+      result.stage = Stage::kReplanning;
+      path = ReplanningStage(vehicle, goal_m);
+    }
+  } else if (!path) {
+    result.stage = Stage::kReplanning;
+    path = ReplanningStage(vehicle, goal_m);
+    if (!path && !local.empty()) {  // nothing to backtrack to: keep exploring locally
+      result.stage = Stage::kReactive;
+      path = ReactiveStage(vehicle, goal_m);
+    }
+  }
+  diagnostics_.graph_ms = watch.ElapsedMilliseconds();
+
+  if (path) {
+    cycles_without_path_ = 0;
+    result.status = PlanStatus::kPathFound;
+    result.path = Finish(std::move(*path));
+    previous_path_ = result.path;
+    return finish(result);
+  }
+  ++cycles_without_path_;
+  if (cycles_without_path_ >= options_.unreachable_after_cycles) {
+    result.status = PlanStatus::kUnreachable;
+    result.stage = Stage::kNone;
+    return finish(result);
+  }
+  // A transient failure: keep following the previous path while it stays traversable.
+  if (previous_path_.size() >= 2) {
+    std::size_t closest = 0;
+    for (std::size_t i = 0; i < previous_path_.size(); ++i) {
+      if ((previous_path_[i] - vehicle).norm() < (previous_path_[closest] - vehicle).norm()) closest = i;
+    }
+    Path2 rest{vehicle};
+    rest.insert(rest.end(), previous_path_.begin() + static_cast<std::ptrdiff_t>(closest) + 1, previous_path_.end());
+    bool ok = rest.size() >= 2;
+    for (std::size_t i = 1; ok && i < rest.size(); ++i) ok = grid.SegmentTraversable(rest[i - 1], rest[i], i == 1);
+    if (ok) {
+      diagnostics_.reused_previous_path = true;
+      result.status = PlanStatus::kPathFound;
+      result.stage = diagnostics_.stage;
+      result.path = rest;
+      previous_path_ = rest;
+      return finish(result);
+    }
+  }
+  result.status = PlanStatus::kNoPath;
+  result.stage = Stage::kNone;
+  return finish(result);
+}
+
+// Once the goal is known free: straight there, or through the tree, or through the graph.
+std::optional<Path2> FpasPlanner::DirectPath(const Vec2& vehicle_m, const Vec2& goal_m) {
+  const TraversabilityGrid& grid = map_.Grid();
+  if (!grid.IsTraversableAt(goal_m)) return std::nullopt;
+  if (grid.SegmentTraversable(vehicle_m, goal_m, true)) return Path2{vehicle_m, goal_m};
+  const auto& nodes = tree_.Nodes();
+  int best = -1;
+  double best_cost = 0.0;
+  for (std::size_t i = 1; i < nodes.size(); ++i) {
+    const double d = (nodes[i].position_m - goal_m).norm();
+    if (d > 1.5 * options_.rrt.extension_m) continue;
+    const double cost = nodes[i].cost_m + d;
+    if ((best < 0 || cost < best_cost) && grid.SegmentTraversable(nodes[i].position_m, goal_m)) {
+      best = static_cast<int>(i);
+      best_cost = cost;
+    }
+  }
+  if (best >= 0) {
+    Path2 path;
+    for (int v : tree_.PathTo(best)) path.push_back(nodes[static_cast<std::size_t>(v)].position_m);
+    path.front() = vehicle_m;
+    path.push_back(goal_m);
+    return path;
+  }
+  // Through the global graph: only to a node with a traversable edge to the goal.
+  for (int n : graph_.NodesWithin(goal_m, options_.delta_max_m * 2.0)) {
+    if (!grid.SegmentTraversable(graph_.Node(n).head<2>(), goal_m)) continue;
+    auto path = GraphPath(vehicle_m, graph_.Node(n).head<2>(), 0.0);
+    if (path) {
+      path->push_back(goal_m);
+      return path;
+    }
+    break;  // the nearest connectable node is not reachable: the graph is split there
+  }
+  return std::nullopt;
+}
+
+// Alg. 2: the best tree path by Eq. 4 among those with I != 0 (Eq. 5).
+std::optional<Path2> FpasPlanner::ReactiveStage(const Vec2& vehicle_m, const Vec2& goal_m) {
+  const auto& nodes = tree_.Nodes();
+  const double s = Sigmoid((vehicle_m - goal_m).norm(), options_.k1, options_.k2_m);
+  int best = -1;
+  double best_obj = 0.0;
+  for (std::size_t i = 1; i < nodes.size(); ++i) {
+    if (nodes[i].path_gain == 0.0) continue;
+    const double obj = Objective(nodes[i].path_gain, s, GoalDist(nodes[i].cost_m, nodes[i].position_m, goal_m));
+    if (best < 0 || obj > best_obj) {
+      best = static_cast<int>(i);
+      best_obj = obj;
+    }
+  }
+  if (best < 0) return std::nullopt;
+  diagnostics_.best_objective = best_obj;
+  Path2 path;
+  for (int v : tree_.PathTo(best)) path.push_back(nodes[static_cast<std::size_t>(v)].position_m);
+  path.front() = vehicle_m;
+  return path;
+}
+
+// Alg. 3 lines 11-12: the subgoal by Eq. 6, reached by Dijkstra on the global graph. Frontiers the
+// graph cannot reach are dropped (they are "unreachable") and the next one is tried.
+std::optional<Path2> FpasPlanner::ReplanningStage(const Vec2& vehicle_m, const Vec2& goal_m) {
+  std::vector<bool> tried(frontiers_.Global().size(), false);
+  std::vector<std::size_t> unreachable;
+  std::optional<Path2> path;
+  for (int attempt = 0; attempt < options_.max_subgoal_attempts && !path; ++attempt) {
+    const auto index = ClosestToGoal(frontiers_.Global(), goal_m, tried);
+    if (!index) break;
+    tried[*index] = true;
+    const Frontier& subgoal = frontiers_.Global()[*index];
+    if (graph_.NodesWithin(subgoal.position_m, options_.subgoal_connect_radius_m).empty()) {
+      unreachable.push_back(*index);
+      continue;
+    }
+    path = GraphPath(vehicle_m, subgoal.position_m, options_.subgoal_connect_radius_m);
+    if (path) {
+      diagnostics_.subgoal = Lift(subgoal.position_m, subgoal.ground_z_m);
+    } else if (graph_.NodeCount() > 0 && !path) {
+      unreachable.push_back(*index);
+    }
+  }
+  std::sort(unreachable.rbegin(), unreachable.rend());
+  for (std::size_t i : unreachable) frontiers_.DropGlobal(i);
+  return path;
+}
+
+// Dijkstra between the graph node nearest the vehicle (with a traversable way onto it) and the
+// node nearest `to` (within to_radius_m; 0 = exactly the node at `to`). Edges found blocked on
+// the current map are removed and the search repeated ("replan when the path ahead is blocked").
+std::optional<Path2> FpasPlanner::GraphPath(const Vec2& from_m, const Vec2& to_m, double to_radius_m) {
+  const TraversabilityGrid& grid = map_.Grid();
+  int start = -1;
+  for (int n : graph_.NodesWithin(from_m, options_.delta_max_m * 2.0)) {
+    if (grid.SegmentTraversable(from_m, graph_.Node(n).head<2>(), true)) {
+      start = n;
+      break;
+    }
+  }
+  const auto goals = graph_.NodesWithin(to_m, std::max(to_radius_m, 1e-6));
+  if (start < 0 || goals.empty()) return std::nullopt;
+  const int goal = goals.front();
+  for (int repair = 0; repair < 8; ++repair) {
+    auto nodes = DijkstraPath(graph_, start, goal);
+    if (!nodes) return std::nullopt;
+    bool blocked = false;
+    for (std::size_t i = 1; i < nodes->size() && !blocked; ++i) {
+      const int a = (*nodes)[i - 1];
+      const int b = (*nodes)[i];
+      if (!grid.SegmentTraversable(graph_.Node(a).head<2>(), graph_.Node(b).head<2>())) {
+        graph_.RemoveEdge(a, b);
+        blocked = true;
+      }
+    }
+    if (blocked) continue;
+    Path2 path{from_m};
+    for (int n : *nodes) path.push_back(graph_.Node(n).head<2>());
+    return path;
+  }
+  return std::nullopt;
+}
+
+// Alg. 3 lines 4-10, run every cycle: nodes of tree paths with I > 0 (and the vehicle's own
+// position, so the driven route stays connected) join the graph when Eq. 8 accepts their spacing.
+void FpasPlanner::UpdateGlobalGraph(const Vec2& vehicle_m, double openness) {
+  TryAddGraphNode(Lift(vehicle_m, map_.Grid().GroundZ(vehicle_m)), openness);
+  const auto& nodes = tree_.Nodes();
+  std::vector<bool> on_informative_path(nodes.size(), false);
+  for (std::size_t i = nodes.size(); i-- > 1;) {
+    if (nodes[i].path_gain > 0.0) on_informative_path[i] = true;
+    if (on_informative_path[i] && nodes[i].parent > 0) on_informative_path[static_cast<std::size_t>(nodes[i].parent)] = true;
+  }
+  for (std::size_t i = 1; i < nodes.size(); ++i) {  // parents first: the graph grows outward
+    if (on_informative_path[i]) TryAddGraphNode(Lift(nodes[i].position_m, nodes[i].ground_z_m), openness);
+  }
+}
+
+void FpasPlanner::TryAddGraphNode(const Vec3& p, double openness) {
+  const Vec2 xy = p.head<2>();
+  const int nearest = graph_.NearestNode(xy);
+  if (nearest < 0) {
+    graph_.AddNode(p);
+    return;
+  }
+  const double d = (graph_.Node(nearest).head<2>() - xy).norm();
+  if (!AdaptiveSpacingAccepts(d, options_.delta_min_m, options_.delta_max_m, openness)) return;
+  const TraversabilityGrid& grid = map_.Grid();
+  std::vector<int> neighbours;
+  for (int n : graph_.NodesWithin(xy, options_.delta_max_m * (1.0 + openness))) {
+    if (grid.SegmentTraversable(graph_.Node(n).head<2>(), xy, true)) neighbours.push_back(n);
+  }
+  if (neighbours.empty()) return;  // an isolated node would only mislead Dijkstra
+  const int id = graph_.AddNode(p);
+  for (int n : neighbours) graph_.AddEdge(id, n, (graph_.Node(n).head<2>() - xy).norm());
+}
+
+// Greedy traversable shortcuts (look-ahead <= 10 m), then waypoints every path_spacing_m.
+Path2 FpasPlanner::Finish(Path2 path) const {
+  const TraversabilityGrid& grid = map_.Grid();
+  Path2 shortcut{path.front()};
+  std::size_t i = 0;
+  while (i + 1 < path.size()) {
+    std::size_t next = i + 1;
+    double along = (path[i + 1] - path[i]).norm();
+    for (std::size_t j = i + 2; j < path.size(); ++j) {
+      along += (path[j] - path[j - 1]).norm();
+      if (along > 10.0) break;
+      if (grid.SegmentTraversable(path[i], path[j], i == 0)) next = j;
+    }
+    shortcut.push_back(path[next]);
+    i = next;
+  }
+  Path2 out{shortcut.front()};
+  for (std::size_t k = 1; k < shortcut.size(); ++k) {
+    const Vec2 a = shortcut[k - 1];
+    const Vec2 b = shortcut[k];
+    const int pieces = std::max(1, static_cast<int>(std::ceil((b - a).norm() / options_.path_spacing_m)));
+    for (int s = 1; s <= pieces; ++s) out.push_back(a + (b - a) * (static_cast<double>(s) / pieces));
+  }
+  return out;
+}
+
+void FpasPlanner::FillDiagnostics() {
+  auto lift_all = [](const std::vector<Frontier>& fs) {
+    std::vector<Vec3> out;
+    out.reserve(fs.size());
+    for (const Frontier& f : fs) out.push_back(Lift(f.position_m, f.ground_z_m));
+    return out;
+  };
+  diagnostics_.local_frontiers = lift_all(frontiers_.Local());
+  diagnostics_.global_frontiers = lift_all(frontiers_.Global());
+  diagnostics_.tree_nodes.clear();
+  diagnostics_.tree_parents.clear();
+  for (const RrtNode& n : tree_.Nodes()) {
+    diagnostics_.tree_nodes.push_back(Lift(n.position_m, n.ground_z_m));
+    diagnostics_.tree_parents.push_back(n.parent);
+  }
+  diagnostics_.graph_nodes = graph_.Nodes();
+  diagnostics_.graph_edges = graph_.EdgeList();
+  diagnostics_.graph_node_count = graph_.NodeCount();
+  diagnostics_.tree_node_count = tree_.Nodes().size();
+}
+
+}  // namespace fpas::planner

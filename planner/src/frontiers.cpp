@@ -1,0 +1,79 @@
+#include "fpas/planner/frontiers.h"
+
+#include <cmath>
+#include <map>
+
+namespace fpas::planner {
+
+std::vector<Frontier> FrontierDetector::DetectLocal(const TraversabilityGrid& grid, const Vec2& vehicle_m) const {
+  const double r = options_.local_radius_m;
+  const CellIndex lo = grid.IndexOf(vehicle_m - Vec2::Constant(r));
+  const CellIndex hi = grid.IndexOf(vehicle_m + Vec2::Constant(r));
+  // Ordered map: the output order (and so every downstream choice) is deterministic.
+  std::map<std::pair<int, int>, std::vector<CellIndex>> bins;
+  for (std::int32_t y = lo.y; y <= hi.y; ++y) {
+    for (std::int32_t x = lo.x; x <= hi.x; ++x) {
+      const CellIndex c{x, y};
+      const Vec2 p = grid.CenterOf(c);
+      if ((p - vehicle_m).squaredNorm() > r * r) continue;
+      if (!grid.IsFrontierCell(c)) continue;
+      bins[{static_cast<int>(std::floor(p.x() / options_.cluster_size_m)),
+            static_cast<int>(std::floor(p.y() / options_.cluster_size_m))}]
+          .push_back(c);
+    }
+  }
+  std::vector<Frontier> out;
+  for (const auto& [bin, cells] : bins) {
+    if (static_cast<int>(cells.size()) < options_.min_cells_per_cluster) continue;
+    Vec2 mean = Vec2::Zero();
+    for (const CellIndex& c : cells) mean += grid.CenterOf(c);
+    mean /= static_cast<double>(cells.size());
+    const CellIndex* best = &cells.front();
+    for (const CellIndex& c : cells) {
+      if ((grid.CenterOf(c) - mean).squaredNorm() < (grid.CenterOf(*best) - mean).squaredNorm()) best = &c;
+    }
+    out.push_back({grid.CenterOf(*best), grid.Cell(*best).ground_z_m, static_cast<int>(cells.size())});
+  }
+  return out;
+}
+
+bool FrontierDetector::StillFrontier(const TraversabilityGrid& grid, const Frontier& f) const {
+  const double r = options_.validate_radius_m;
+  const CellIndex lo = grid.IndexOf(f.position_m - Vec2::Constant(r));
+  const CellIndex hi = grid.IndexOf(f.position_m + Vec2::Constant(r));
+  for (std::int32_t y = lo.y; y <= hi.y; ++y) {
+    for (std::int32_t x = lo.x; x <= hi.x; ++x) {
+      if ((grid.CenterOf({x, y}) - f.position_m).squaredNorm() > r * r) continue;
+      if (grid.IsFrontierCell({x, y})) return true;
+    }
+  }
+  return false;
+}
+
+void FrontierDetector::Update(const TraversabilityGrid& grid, const Vec2& vehicle_m) {
+  const double r2 = options_.local_radius_m * options_.local_radius_m;
+  auto in_range = [&](const Frontier& f) { return (f.position_m - vehicle_m).squaredNorm() <= r2; };
+  // Previous local frontiers that left the sensor range become global (merged when redundant).
+  for (const Frontier& f : local_) {
+    if (in_range(f)) continue;
+    bool redundant = false;
+    for (const Frontier& g : global_) {
+      redundant = redundant || (g.position_m - f.position_m).norm() < options_.global_merge_radius_m;
+    }
+    if (!redundant) global_.push_back(f);
+  }
+  // Global frontiers back in range are the local detector's business again; stale ones go.
+  std::vector<Frontier> kept;
+  kept.reserve(global_.size());
+  for (const Frontier& g : global_) {
+    if (!in_range(g) && StillFrontier(grid, g)) kept.push_back(g);
+  }
+  global_ = std::move(kept);
+  local_ = DetectLocal(grid, vehicle_m);
+}
+
+void FrontierDetector::DropGlobal(std::size_t index) {
+  if (index < global_.size()) global_.erase(global_.begin() + static_cast<std::ptrdiff_t>(index));
+}
+
+}  // namespace fpas::planner

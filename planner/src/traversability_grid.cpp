@@ -41,7 +41,7 @@ const GridCell& TraversabilityGrid::Cell(const CellIndex& index) const {
   const std::int32_t tx = index.x >> kTileBits;  // arithmetic shift = floor division
   const std::int32_t ty = index.y >> kTileBits;
   const std::uint64_t key = TileKey(tx, ty);
-  if (key != cached_key_) {
+  if (cached_tile_ == nullptr || key != cached_key_) {  // ~0 is a valid key: tile (-1, -1)
     auto it = tiles_.find(key);
     if (it == tiles_.end()) return kUnknownCell;
     cached_key_ = key;
@@ -54,7 +54,7 @@ const GridCell& TraversabilityGrid::Cell(const CellIndex& index) const {
 
 GridCell& TraversabilityGrid::MutableCell(const CellIndex& index) {
   const std::uint64_t key = TileKey(index.x >> kTileBits, index.y >> kTileBits);
-  if (key != cached_key_) {
+  if (cached_tile_ == nullptr || key != cached_key_) {  // ~0 is a valid key: tile (-1, -1)
     auto& tile = tiles_[key];
     if (!tile) tile = std::make_unique<Tile>();
     cached_key_ = key;

@@ -88,4 +88,27 @@ void FillGridFromAscii(TraversabilityGrid& grid, const std::vector<std::string>&
   }
 }
 
+void FillRect(TraversabilityGrid& grid, const Vec2& min_m, const Vec2& max_m, CellState state) {
+  const CellIndex lo = grid.IndexOf(min_m);
+  const CellIndex hi = grid.IndexOf(max_m);
+  for (std::int32_t y = lo.y; y <= hi.y; ++y) {
+    for (std::int32_t x = lo.x; x <= hi.x; ++x) {
+      const Vec2 c = grid.CenterOf({x, y});
+      if ((c.array() >= min_m.array()).all() && (c.array() <= max_m.array()).all()) {
+        grid.SetCell({x, y}, state, 0.0, true);
+      }
+    }
+  }
+}
+
+void FillDisc(TraversabilityGrid& grid, const Vec2& center_m, double radius_m, CellState state) {
+  const CellIndex lo = grid.IndexOf(center_m - Vec2::Constant(radius_m));
+  const CellIndex hi = grid.IndexOf(center_m + Vec2::Constant(radius_m));
+  for (std::int32_t y = lo.y; y <= hi.y; ++y) {
+    for (std::int32_t x = lo.x; x <= hi.x; ++x) {
+      if ((grid.CenterOf({x, y}) - center_m).norm() <= radius_m) grid.SetCell({x, y}, state, 0.0, true);
+    }
+  }
+}
+
 }  // namespace fpas::planner::testing

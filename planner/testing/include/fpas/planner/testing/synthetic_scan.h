@@ -45,4 +45,9 @@ PointScan SimulateScan(const SyntheticWorld& world, const Vec3& origin_world, co
 /// ' ' or '?' unknown. Cell (col, row) gets index (col, rows - 1 - row); ground z = 0.
 void FillGridFromAscii(TraversabilityGrid& grid, const std::vector<std::string>& rows);
 
+/// Sets every cell whose centre lies in the axis-aligned rectangle [min_m, max_m] (ground z = 0).
+void FillRect(TraversabilityGrid& grid, const Vec2& min_m, const Vec2& max_m, CellState state);
+/// Sets every cell whose centre lies within radius_m of center_m (ground z = 0).
+void FillDisc(TraversabilityGrid& grid, const Vec2& center_m, double radius_m, CellState state);
+
 }  // namespace fpas::planner::testing

@@ -1,0 +1,91 @@
+// Alg. 1 and Eq. 2-8 as pure functions, pinned on hand-computed values.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "fpas/planner/fpas_equations.h"
+
+namespace fpas::planner {
+namespace {
+
+Frontier At(double x, double y) { return Frontier{Vec2(x, y), 0.0, 5}; }
+
+TEST(Sigmoid, MatchesEquation3) {
+  EXPECT_DOUBLE_EQ(Sigmoid(0.0, 0.01, 10.0), 0.0);
+  // k1 (1 / (1 + e^-1) - 1/2) = 0.01 * 0.2310585786...
+  EXPECT_NEAR(Sigmoid(10.0, 0.01, 10.0), 0.002310585786300049, 1e-15);
+  EXPECT_NEAR(Sigmoid(1e6, 2.0, 10.0), 1.0, 1e-12);  // saturates at k1 / 2
+  EXPECT_NEAR(Sigmoid(-10.0, 0.01, 10.0), -Sigmoid(10.0, 0.01, 10.0), 1e-15);
+  EXPECT_LT(Sigmoid(5.0, 0.01, 10.0), Sigmoid(20.0, 0.01, 10.0));  // gain fades near the goal
+}
+
+TEST(Objective, GoalDistAndObjMatchEquations2And4) {
+  EXPECT_DOUBLE_EQ(GoalDist(4.0, Vec2(3.0, 0.0), Vec2(3.0, 4.0)), 8.0);
+  EXPECT_DOUBLE_EQ(Objective(200.0, 0.01, 8.0), -6.0);
+}
+
+TEST(Openness, IsTheClampedRatioOfEquation7) {
+  EXPECT_DOUBLE_EQ(Openness(0, 50.0), 0.0);
+  EXPECT_DOUBLE_EQ(Openness(10, 50.0), 0.2);
+  EXPECT_DOUBLE_EQ(Openness(80, 50.0), 1.0);
+  EXPECT_DOUBLE_EQ(Openness(3, 0.0), 0.0);
+}
+
+TEST(AdaptiveSpacing, WindowOfEquation8GrowsWithOpenness) {
+  // delta_min = 1, delta_max = 3: closed space accepts (1, 3), fully open space (2, 6).
+  EXPECT_FALSE(AdaptiveSpacingAccepts(1.0, 1.0, 3.0, 0.0));
+  EXPECT_TRUE(AdaptiveSpacingAccepts(1.5, 1.0, 3.0, 0.0));
+  EXPECT_FALSE(AdaptiveSpacingAccepts(1.5, 1.0, 3.0, 1.0));
+  EXPECT_TRUE(AdaptiveSpacingAccepts(5.0, 1.0, 3.0, 1.0));
+  EXPECT_FALSE(AdaptiveSpacingAccepts(3.0, 1.0, 3.0, 0.0));
+  EXPECT_TRUE(AdaptiveSpacingAccepts(1.6, 1.0, 3.0, 0.5));   // window (1.5, 4.5)
+  EXPECT_FALSE(AdaptiveSpacingAccepts(1.4, 1.0, 3.0, 0.5));
+}
+
+TEST(SelectStage, NoLocalFrontierMeansReplanning) {
+  const auto d = SelectStage(Vec2::Zero(), Vec2(50, 0), {}, {At(-10, 0)}, 5.0, 1.0);
+  EXPECT_EQ(d.stage, Stage::kReplanning);
+  EXPECT_FALSE(d.best_local.has_value());
+}
+
+TEST(SelectStage, NoGlobalFrontierMeansReactiveTowardTheLocalOneClosestToTheGoal) {
+  const auto d = SelectStage(Vec2::Zero(), Vec2(50, 0), {At(0, 15), At(15, 0), At(0, -15)}, {}, 5.0, 1.0);
+  EXPECT_EQ(d.stage, Stage::kReactive);
+  EXPECT_EQ(d.best_local, 1U);
+}
+
+TEST(SelectStage, GlobalFrontierThatWinsByBothMarginsTriggersReplanning) {
+  // F_hat at (15, 0): 15 m from the robot, 35 m from the goal (50, 0). The global frontier at
+  // (30, 20) is 36.1 m from the robot (> 15 + 5) and 28.3 m from the goal (< 35 + 1).
+  const auto d = SelectStage(Vec2::Zero(), Vec2(50, 0), {At(15, 0)}, {At(-20, 0), At(30, 20)}, 5.0, 1.0);
+  EXPECT_EQ(d.stage, Stage::kReplanning);
+  EXPECT_EQ(d.trigger_global, 1U);
+}
+
+TEST(SelectStage, GlobalFrontierTooCloseToTheRobotDoesNotWin) {
+  // (18, 5): 18.7 m from the robot, not beyond 15 + beta1 = 20: reactive, whatever its goal distance.
+  const auto d = SelectStage(Vec2::Zero(), Vec2(50, 0), {At(15, 0)}, {At(18, 5)}, 5.0, 1.0);
+  EXPECT_EQ(d.stage, Stage::kReactive);
+  // With a smaller beta1 the same frontier wins.
+  EXPECT_EQ(SelectStage(Vec2::Zero(), Vec2(50, 0), {At(15, 0)}, {At(18, 5)}, 3.0, 1.0).stage, Stage::kReplanning);
+}
+
+TEST(SelectStage, GlobalFrontierFartherFromTheGoalThanTheMarginDoesNotWin) {
+  // (0, 30): 30 m from the robot (> 20) but 58.3 m from the goal, not < 35 + 1.
+  const auto d = SelectStage(Vec2::Zero(), Vec2(50, 0), {At(15, 0)}, {At(0, 30)}, 5.0, 1.0);
+  EXPECT_EQ(d.stage, Stage::kReactive);
+  // beta2 is the literal "+ beta2 >" of Alg. 1: at (-25, 0) the frontier is 25 m from the robot
+  // (> 20) and 75 m from the goal; a margin of 41 (> 75 - 35) lets it win, 39 does not.
+  EXPECT_EQ(SelectStage(Vec2::Zero(), Vec2(50, 0), {At(15, 0)}, {At(-25, 0)}, 5.0, 41.0).stage, Stage::kReplanning);
+  EXPECT_EQ(SelectStage(Vec2::Zero(), Vec2(50, 0), {At(15, 0)}, {At(-25, 0)}, 5.0, 39.0).stage, Stage::kReactive);
+}
+
+TEST(ClosestToGoal, IsEquation6WithSkips) {
+  const std::vector<Frontier> fs{At(0, 0), At(9, 0), At(5, 5)};
+  EXPECT_EQ(ClosestToGoal(fs, Vec2(10, 0)), 1U);
+  EXPECT_EQ(ClosestToGoal(fs, Vec2(10, 0), {false, true, false}), 2U);
+  EXPECT_FALSE(ClosestToGoal({}, Vec2(10, 0)).has_value());
+}
+
+}  // namespace
+}  // namespace fpas::planner

@@ -1,0 +1,76 @@
+#include <gtest/gtest.h>
+
+#include "fpas/planner/frontiers.h"
+#include "fpas/planner/testing/synthetic_scan.h"
+
+namespace fpas::planner {
+namespace {
+
+
+TEST(FrontierCell, BordersFreeAndUnknownButNotObstacles) {
+  TraversabilityGrid grid(1.0);
+  testing::FillGridFromAscii(grid, {
+      "   ",
+      "...",
+      ".#.",
+  });
+  // Row 1 (y = 1) borders unknown row 2 above it; the middle cell also touches the obstacle.
+  EXPECT_TRUE(grid.IsFrontierCell({0, 1}));
+  EXPECT_FALSE(grid.IsFrontierCell({1, 1}));
+  EXPECT_TRUE(grid.IsFrontierCell({2, 1}));
+  EXPECT_FALSE(grid.IsFrontierCell({1, 2}));  // unknown itself
+  // Bottom row: (0,0) borders unknown at x = -1 but also the obstacle at (1,0).
+  EXPECT_FALSE(grid.IsFrontierCell({0, 0}));
+}
+
+FrontierOptions SmallOptions() {
+  FrontierOptions o;
+  o.local_radius_m = 5.0;
+  o.cluster_size_m = 2.0;
+  o.min_cells_per_cluster = 2;
+  o.global_merge_radius_m = 1.5;
+  o.validate_radius_m = 1.0;
+  return o;
+}
+
+// A 1 m grid: a free corridor along x from 0 to 19 (y = 0..1), unknown around, walls none.
+TraversabilityGrid Corridor() {
+  TraversabilityGrid grid(1.0);
+  testing::FillRect(grid, Vec2(0.0, 0.0), Vec2(20.0, 2.0), CellState::kFree);
+  return grid;
+}
+
+TEST(FrontierDetector, LocalFrontiersAreClusteredInsideTheRange) {
+  const TraversabilityGrid grid = Corridor();
+  FrontierDetector detector(SmallOptions());
+  detector.Update(grid, Vec2(2.5, 1.0));
+  // Free cells x = 0..19, y = 0..1 all border unknown (the corridor is 2 cells wide); within 5 m
+  // of (2.5, 1) the cells x = 0..6 (2 m bins: x 0-1, 2-3, 4-5, 6) -> bins with >= 2 cells.
+  ASSERT_EQ(detector.Local().size(), 4U);
+  EXPECT_EQ(detector.Local()[0].position_m, Vec2(0.5, 0.5));
+  EXPECT_EQ(detector.Local()[3].position_m, Vec2(6.5, 0.5));
+  EXPECT_TRUE(detector.Global().empty());
+}
+
+TEST(FrontierDetector, LocalBecomesGlobalOutOfRangeAndIsDroppedWhenKnown) {
+  TraversabilityGrid grid = Corridor();
+  FrontierDetector detector(SmallOptions());
+  detector.Update(grid, Vec2(2.5, 1.0));
+  detector.Update(grid, Vec2(12.5, 1.0));  // drove 10 m east: the first four are out of range
+  ASSERT_EQ(detector.Global().size(), 4U);
+  EXPECT_EQ(detector.Global()[0].position_m, Vec2(0.5, 0.5));
+  // The area around x = 0..1 gets observed: its unknown border becomes obstacle (walls).
+  testing::FillRect(grid, Vec2(-2.0, -2.0), Vec2(2.0, -0.5), CellState::kObstacle);
+  testing::FillRect(grid, Vec2(-2.0, 2.5), Vec2(2.0, 4.0), CellState::kObstacle);
+  testing::FillRect(grid, Vec2(-2.0, -2.0), Vec2(-0.5, 4.0), CellState::kObstacle);
+  detector.Update(grid, Vec2(12.5, 1.0));
+  ASSERT_EQ(detector.Global().size(), 3U);
+  EXPECT_EQ(detector.Global()[0].position_m, Vec2(2.5, 0.5));
+  // Driving back brings them into range: they are local again, not global.
+  detector.Update(grid, Vec2(4.5, 1.0));
+  EXPECT_TRUE(detector.Global().empty() || detector.Global().front().position_m.x() > 9.0);
+  detector.DropGlobal(0);
+}
+
+}  // namespace
+}  // namespace fpas::planner

@@ -1,0 +1,59 @@
+#include <gtest/gtest.h>
+
+#include "fpas/planner/graph.h"
+
+namespace fpas::planner {
+namespace {
+
+// 0 -- 1 -- 2
+// |         |
+// 3 ------- 4      plus an isolated node 5
+Graph Square() {
+  Graph g;
+  g.AddNode({0, 0, 0});
+  g.AddNode({1, 0, 0});
+  g.AddNode({2, 0, 0});
+  g.AddNode({0, -1, 0});
+  g.AddNode({2, -1, 0});
+  g.AddNode({9, 9, 0});
+  g.AddEdge(0, 1, 1.0);
+  g.AddEdge(1, 2, 1.0);
+  g.AddEdge(0, 3, 1.0);
+  g.AddEdge(3, 4, 2.5);
+  g.AddEdge(4, 2, 1.0);
+  return g;
+}
+
+TEST(Dijkstra, FindsTheShortestPathOnAKnownGraph) {
+  Graph g = Square();
+  EXPECT_EQ(DijkstraPath(g, 0, 4), (std::vector<int>{0, 1, 2, 4}));  // 3 < 1 + 2.5
+  g.RemoveEdge(1, 2);
+  EXPECT_EQ(DijkstraPath(g, 0, 4), (std::vector<int>{0, 3, 4}));
+  EXPECT_EQ(DijkstraPath(g, 2, 2), (std::vector<int>{2}));
+}
+
+TEST(Dijkstra, ReportsDisconnectedAndInvalidNodes) {
+  const Graph g = Square();
+  EXPECT_FALSE(DijkstraPath(g, 0, 5).has_value());
+  EXPECT_FALSE(DijkstraPath(g, 0, 17).has_value());
+  EXPECT_FALSE(DijkstraPath(g, -1, 2).has_value());
+}
+
+TEST(Graph, EdgesAreUndirectedAndUnique) {
+  Graph g = Square();
+  g.AddEdge(1, 0, 5.0);  // already there
+  g.AddEdge(2, 2, 1.0);  // self edge ignored
+  EXPECT_EQ(g.EdgeCount(), 5U);
+  EXPECT_TRUE(g.HasEdge(4, 3));
+  EXPECT_EQ(g.EdgeList().front(), (std::pair<int, int>{0, 1}));
+}
+
+TEST(Graph, NearestAndWithinUseThePlane) {
+  const Graph g = Square();
+  EXPECT_EQ(g.NearestNode(Vec2(1.9, -0.8)), 4);
+  EXPECT_EQ(g.NodesWithin(Vec2(0.1, 0.0), 1.05), (std::vector<int>{0, 1, 3}));
+  EXPECT_EQ(Graph().NearestNode(Vec2::Zero()), -1);
+}
+
+}  // namespace
+}  // namespace fpas::planner

@@ -1,0 +1,160 @@
+// The OctoMap map and its 2.5D view, built from synthetic scans (no Bullet).
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <filesystem>
+
+#include <octomap/OcTree.h>
+
+#include "fpas/common/error.h"
+#include "fpas/planner/occupancy_map.h"
+#include "fpas/planner/testing/synthetic_scan.h"
+
+namespace fpas::planner {
+namespace {
+
+using testing::Box;
+using testing::LidarLayout;
+using testing::SimulateScan;
+using testing::SyntheticWorld;
+
+const Vec3 kSensor(0.15, 0.15, 0.75);  // 0.75 m above flat ground at z = 0, mid-cell
+
+std::unique_ptr<OccupancyMap> MapOf(const SyntheticWorld& world, int scans = 1) {
+  auto map = std::make_unique<OccupancyMap>();
+  LidarLayout layout;
+  layout.azimuth_samples = 900;
+  for (int i = 0; i < scans; ++i) map->InsertScan(SimulateScan(world, kSensor + Vec3(0.1 * i, 0.0, 0.0), layout));
+  return map;
+}
+
+TEST(OccupancyMap, HitsAreOccupiedAndRaysClearFreeSpace) {
+  SyntheticWorld world;
+  world.boxes.push_back(Box{Vec3(6.05, -5.0, 0.0), Vec3(6.35, 5.0, 2.5)});  // a wall 6 m east
+  const auto owned = MapOf(world);
+  const OccupancyMap& map = *owned;
+  EXPECT_EQ(map.Voxel(Vec3(6.1, 0.15, 0.75)), VoxelState::kOccupied);
+  EXPECT_EQ(map.Voxel(Vec3(3.0, 0.15, 0.75)), VoxelState::kFree);
+  EXPECT_EQ(map.Voxel(Vec3(8.0, 0.15, 0.75)), VoxelState::kUnknown);   // behind the wall
+  // No-returns clear free space out to free_range_m (15 m), not beyond. (z = 0.45: the -1 deg
+  // ring crosses it there; no ring is horizontal.)
+  EXPECT_EQ(map.Voxel(Vec3(-14.0, 0.15, 0.45)), VoxelState::kFree);
+  EXPECT_EQ(map.Voxel(Vec3(-16.5, 0.15, 0.45)), VoxelState::kUnknown);
+  // Outside the height band nothing is inserted.
+  EXPECT_EQ(map.Voxel(Vec3(-3.0, 0.15, 3.0)), VoxelState::kUnknown);
+  EXPECT_EQ(map.ReferenceGroundZ(), 0.0);
+}
+
+TEST(OccupancyMap, WallIsObstacleCeilingIsNot) {
+  SyntheticWorld world;
+  world.ceiling_z_m = 2.6;  // a tunnel roof above the vehicle
+  world.boxes.push_back(Box{Vec3(6.05, -5.0, 0.0), Vec3(6.35, 5.0, 2.6)});
+  const auto owned = MapOf(world, 3);
+  const OccupancyMap& map = *owned;
+  const TraversabilityGrid& grid = map.Grid();
+  EXPECT_EQ(grid.CellAt(Vec2(6.1, 0.1)).state, CellState::kObstacle);
+  EXPECT_EQ(grid.CellAt(Vec2(3.0, 0.1)).state, CellState::kFree);
+  EXPECT_EQ(grid.CellAt(Vec2(-8.0, 0.1)).state, CellState::kFree);  // under the roof
+  EXPECT_EQ(grid.CellAt(Vec2(8.0, 0.1)).state, CellState::kUnknown);
+  // Inflation: cells next to the wall are free but not traversable.
+  EXPECT_EQ(grid.CellAt(Vec2(5.8, 0.1)).state, CellState::kFree);
+  EXPECT_FALSE(grid.IsTraversableAt(Vec2(5.8, 0.1)));
+  EXPECT_TRUE(grid.IsTraversableAt(Vec2(5.0, 0.1)));
+  EXPECT_FALSE(grid.SegmentTraversable(Vec2(3.0, 0.1), Vec2(7.0, 0.1)));
+  EXPECT_TRUE(grid.SegmentTraversable(Vec2(3.0, 0.1), Vec2(3.0, 3.1)));
+}
+
+TEST(OccupancyMap, ObservedGroundGivesTheCellItsHeight) {
+  SyntheticWorld world;
+  const auto owned = MapOf(world);
+  const OccupancyMap& map = *owned;
+  // The -15 deg ring hits the ground at ~2.8 m: a ground voxel [-0.3, 0) or [0, 0.3).
+  const GridCell& cell = map.Grid().CellAt(Vec2(2.8, 0.15));
+  EXPECT_EQ(cell.state, CellState::kFree);
+  EXPECT_TRUE(cell.ground_observed);
+  EXPECT_NEAR(cell.ground_z_m, 0.0, 0.16);
+}
+
+TEST(OccupancyMap, LowBoxIsAStepTallBoxAnObstacle) {
+  SyntheticWorld world;
+  world.boxes.push_back(Box{Vec3(3.05, -1.0, 0.0), Vec3(4.0, 1.0, 0.5)});   // a 0.5 m step
+  world.boxes.push_back(Box{Vec3(-4.0, -1.0, 0.0), Vec3(-3.15, 1.0, 1.6)}); // a 1.6 m crate
+  const auto owned = MapOf(world, 3);
+  const OccupancyMap& map = *owned;
+  const TraversabilityGrid& grid = map.Grid();
+  EXPECT_EQ(grid.CellAt(Vec2(-3.1, 0.1)).state, CellState::kObstacle);
+  // The step's top is seen with free space above: free, but too high to drive onto.
+  const GridCell& top = grid.CellAt(Vec2(3.5, 0.1));
+  EXPECT_NE(top.state, CellState::kUnknown);
+  EXPECT_FALSE(grid.SegmentTraversable(Vec2(1.5, 0.1), Vec2(3.6, 0.1)));
+}
+
+TEST(OccupancyMap, UpdateVoxelsDerivesColumnsDirectly) {
+  OccupancyMap map;
+  // A column at (1.05, 1.05): ground voxel occupied, free above -> free ground cell.
+  map.UpdateVoxels({Vec3(1.05, 1.05, -0.15)}, {Vec3(1.05, 1.05, 0.45), Vec3(1.05, 1.05, 0.75)}, 0.0);
+  EXPECT_EQ(map.Grid().CellAt(Vec2(1.05, 1.05)).state, CellState::kFree);
+  EXPECT_TRUE(map.Grid().CellAt(Vec2(1.05, 1.05)).ground_observed);
+  EXPECT_FLOAT_EQ(map.Grid().CellAt(Vec2(1.05, 1.05)).ground_z_m, -0.15F);
+  // A column occupied in the body band -> obstacle.
+  map.UpdateVoxels({Vec3(2.05, 1.05, 0.75)}, {}, 0.0);
+  EXPECT_EQ(map.Grid().CellAt(Vec2(2.05, 1.05)).state, CellState::kObstacle);
+  // Occupied only above the clearance (a canopy at 2 m) -> still unknown, not an obstacle.
+  map.UpdateVoxels({Vec3(3.05, 1.05, 2.05)}, {}, 0.0);
+  EXPECT_EQ(map.Grid().CellAt(Vec2(3.05, 1.05)).state, CellState::kUnknown);
+}
+
+TEST(OccupancyMap, WritesABinaryOctreeOctovisCanOpen) {
+  SyntheticWorld world;
+  world.boxes.push_back(Box{Vec3(6.05, -5.0, 0.0), Vec3(6.35, 5.0, 2.5)});
+  auto owned = MapOf(world);
+  OccupancyMap& map = *owned;
+  const std::string path = (std::filesystem::temp_directory_path() / "fpas_map_test.bt").string();
+  map.WriteBinary(path);
+  octomap::OcTree read(0.1);
+  ASSERT_TRUE(read.readBinary(path));
+  EXPECT_DOUBLE_EQ(read.getResolution(), 0.3);
+  const octomap::OcTreeNode* node = read.search(6.1, 0.15, 0.75);
+  ASSERT_NE(node, nullptr);
+  EXPECT_TRUE(read.isNodeOccupied(node));
+  std::remove(path.c_str());
+  EXPECT_THROW(map.WriteBinary("/nonexistent-dir/x.bt"), InputError);
+}
+
+TEST(OccupancyMap, RejectsMismatchedScan) {
+  OccupancyMap map;
+  PointScan scan;
+  scan.points_world.resize(3);
+  scan.is_return.resize(2);
+  EXPECT_THROW(map.InsertScan(scan), InputError);
+}
+
+TEST(TraversabilityGrid, InflationCountsFollowObstacleFlips) {
+  TraversabilityGrid grid(0.3);
+  testing::FillRect(grid, Vec2(-3, -3), Vec2(3, 3), CellState::kFree);
+  const CellIndex wall{0, 0};
+  grid.SetCell(wall, CellState::kObstacle, 0.0, true);
+  EXPECT_EQ(grid.Cell({1, 1}).obstacles_near, 1);
+  EXPECT_FALSE(grid.IsTraversable({1, 0}));
+  EXPECT_TRUE(grid.IsTraversable({3, 0}));
+  grid.SetCell(wall, CellState::kFree, 0.0, true);
+  EXPECT_EQ(grid.Cell({1, 1}).obstacles_near, 0);
+  EXPECT_TRUE(grid.IsTraversable({1, 0}));
+}
+
+TEST(TraversabilityGrid, StepsAndUnknownBlockEdgesAndTheVehicleCanEscapeAWall) {
+  TraversabilityGrid grid(0.3);
+  testing::FillRect(grid, Vec2(0, 0), Vec2(6, 0.9), CellState::kFree);
+  EXPECT_TRUE(grid.SegmentTraversable(Vec2(0.45, 0.45), Vec2(5.5, 0.45)));
+  grid.SetCell(grid.IndexOf(Vec2(3.0, 0.45)), CellState::kFree, 0.5, true);  // a 0.5 m step
+  EXPECT_FALSE(grid.SegmentTraversable(Vec2(0.45, 0.45), Vec2(5.5, 0.45)));
+  EXPECT_FALSE(grid.SegmentTraversable(Vec2(0.45, 0.45), Vec2(0.45, 3.0)));  // into unknown
+  // Standing next to an obstacle: only escape_from_start lets the vehicle leave.
+  grid.SetCell(grid.IndexOf(Vec2(0.15, 0.45)), CellState::kObstacle, 0.0, true);
+  EXPECT_FALSE(grid.IsTraversableAt(Vec2(0.45, 0.45)));
+  EXPECT_FALSE(grid.SegmentTraversable(Vec2(0.45, 0.45), Vec2(2.5, 0.45)));
+  EXPECT_TRUE(grid.SegmentTraversable(Vec2(0.45, 0.45), Vec2(2.5, 0.45), true));
+}
+
+}  // namespace
+}  // namespace fpas::planner

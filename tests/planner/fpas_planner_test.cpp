@@ -1,2 +1,168 @@
+// FpasPlanner end to end on hand-made 2.5D maps (0.3 m cells, ground z = 0): no Bullet, no scans.
 #include <gtest/gtest.h>
-TEST(Placeholder, Empty) {}
+
+#include <cmath>
+
+#include "fpas/common/error.h"
+#include "fpas/planner/fpas_planner.h"
+#include "fpas/planner/testing/synthetic_scan.h"
+
+namespace fpas::planner {
+namespace {
+
+using testing::FillDisc;
+using testing::FillRect;
+
+Pose2 At(double x, double y) { return Pose2{Vec2(x, y), 0.0}; }
+
+// Open space: a known-free disc of 15 m around the origin, unknown beyond.
+void OpenMap(TraversabilityGrid& grid) { FillDisc(grid, Vec2::Zero(), 15.0, CellState::kFree); }
+
+// A 2.4 m wide corridor along x in [x0, x1] with walls at |y| in [1.2, 1.8]; unknown beyond the
+// open ends; closed_east puts a wall across the east end.
+void Corridor(TraversabilityGrid& grid, double x0, double x1, bool closed_east) {
+  FillRect(grid, Vec2(x0, -1.2), Vec2(x1, 1.2), CellState::kFree);
+  FillRect(grid, Vec2(x0, 1.2), Vec2(x1 + 0.6, 1.8), CellState::kObstacle);
+  FillRect(grid, Vec2(x0, -1.8), Vec2(x1 + 0.6, -1.2), CellState::kObstacle);
+  if (closed_east) FillRect(grid, Vec2(x1, -1.8), Vec2(x1 + 0.6, 1.8), CellState::kObstacle);
+}
+
+double MinPairwiseDistance(const std::vector<Vec3>& nodes) {
+  double best = 1e9;
+  for (std::size_t i = 0; i < nodes.size(); ++i) {
+    for (std::size_t j = i + 1; j < nodes.size(); ++j) best = std::min(best, (nodes[i] - nodes[j]).head<2>().norm());
+  }
+  return best;
+}
+
+void ExpectSpacedAndStartingAt(const Path2& path, const Vec2& start, double spacing_m) {
+  ASSERT_GE(path.size(), 2U);
+  EXPECT_EQ(path.front(), start);
+  for (std::size_t i = 1; i < path.size(); ++i) EXPECT_LE((path[i] - path[i - 1]).norm(), spacing_m + 1e-9);
+}
+
+TEST(FpasPlanner, NoMapMeansNoPathAndAtTheGoalMeansReached) {
+  FpasPlanner planner;
+  EXPECT_EQ(planner.Plan(At(0, 0), Vec2(10, 0)).status, PlanStatus::kNoPath);
+  EXPECT_EQ(planner.Plan(At(0, 0), Vec2(0.5, 0.5)).status, PlanStatus::kGoalReached);
+}
+
+TEST(FpasPlanner, DrivesStraightToAKnownGoal) {
+  FpasPlanner planner;
+  OpenMap(planner.MutableMap().MutableGrid());
+  const PlanResult r = planner.Plan(At(0, 0), Vec2(8, 3));
+  EXPECT_EQ(r.status, PlanStatus::kPathFound);
+  EXPECT_EQ(r.stage, Stage::kDirectToGoal);
+  ExpectSpacedAndStartingAt(r.path, Vec2(0, 0), 1.0);
+  EXPECT_EQ(r.path.back(), Vec2(8, 3));
+  EXPECT_NEAR(PathLength(r.path), std::hypot(8.0, 3.0), 1e-9);
+}
+
+TEST(FpasPlanner, OpennessIsHighInTheOpenAndLowInACorridor) {
+  FpasPlanner open;
+  OpenMap(open.MutableMap().MutableGrid());
+  open.Plan(At(0, 0), Vec2(60, 0));
+  FpasPlanner corridor;
+  Corridor(corridor.MutableMap().MutableGrid(), -12.0, 12.0, false);
+  corridor.Plan(At(0, 0), Vec2(60, 0));
+  // The 15 m ring of 2 m bins vs the corridor's two open ends.
+  EXPECT_EQ(open.Diagnostics().local_frontiers.size(), 52U);
+  EXPECT_EQ(corridor.Diagnostics().local_frontiers.size(), 4U);
+  EXPECT_DOUBLE_EQ(open.Diagnostics().openness, 1.0);
+  EXPECT_DOUBLE_EQ(corridor.Diagnostics().openness, 4.0 / 50.0);
+}
+
+TEST(FpasPlanner, ReactiveStageHeadsForTheFrontierTowardTheGoal) {
+  FpasPlanner planner;
+  OpenMap(planner.MutableMap().MutableGrid());
+  const PlanResult r = planner.Plan(At(0, 0), Vec2(60, 0));
+  EXPECT_EQ(r.status, PlanStatus::kPathFound);
+  EXPECT_EQ(r.stage, Stage::kReactive);
+  ExpectSpacedAndStartingAt(r.path, Vec2(0, 0), 1.0);
+  EXPECT_GT(r.path.back().x(), 8.0);
+  EXPECT_LT(std::abs(r.path.back().y()), 6.0);
+  EXPECT_LT(planner.Diagnostics().best_objective, 0.0);
+  EXPECT_EQ(planner.Diagnostics().tree_node_count, planner.Diagnostics().tree_parents.size());
+}
+
+TEST(FpasPlanner, AdaptiveSamplingSpacesGraphNodesByOpenness) {
+  // Same open map, same seed: with adaptive sampling the spacing is > delta_min (1 + open) = 2 m;
+  // without it (fpas-fixed) only > delta_min = 1 m, so the graph is denser.
+  auto adaptive = MakePlanner("fpas", FpasOptions{});
+  auto fixed = MakePlanner("fpas-fixed", FpasOptions{});
+  for (Planner* p : {adaptive.get(), fixed.get()}) {
+    OpenMap(dynamic_cast<FpasPlanner*>(p)->MutableMap().MutableGrid());
+    // The vehicle stays put, so openness stays 1 (52 local frontiers > N_max) every cycle.
+    for (int i = 0; i < 5; ++i) p->Plan(At(0, 0), Vec2(60, 0));
+  }
+  const auto& a = adaptive->Diagnostics();
+  const auto& f = fixed->Diagnostics();
+  ASSERT_GT(a.graph_node_count, 3U);
+  EXPECT_DOUBLE_EQ(a.openness, 1.0);
+  EXPECT_GT(MinPairwiseDistance(a.graph_nodes), 2.0);
+  EXPECT_GT(MinPairwiseDistance(f.graph_nodes), 1.0);
+  EXPECT_LT(MinPairwiseDistance(f.graph_nodes), 2.0);
+  EXPECT_GT(f.graph_node_count, a.graph_node_count);
+}
+
+TEST(FpasPlanner, DeadEndTriggersReplanningBackToTheGlobalFrontier) {
+  FpasOptions options;
+  FpasPlanner planner(options);
+  // West end open at x = -10, east end closed at x = 20; the goal lies beyond the east wall.
+  Corridor(planner.MutableMap().MutableGrid(), -10.0, 20.0, true);
+  const Vec2 goal(40, 0);
+  for (double x = -4.0; x <= 18.0; x += 0.5) planner.Plan(At(x, 0), goal);
+  const PlanResult r = planner.Plan(At(18.0, 0), goal);
+  EXPECT_TRUE(planner.Diagnostics().local_frontiers.empty());
+  ASSERT_FALSE(planner.Diagnostics().global_frontiers.empty());
+  EXPECT_EQ(r.status, PlanStatus::kPathFound);
+  EXPECT_EQ(r.stage, Stage::kReplanning);
+  ASSERT_TRUE(planner.Diagnostics().subgoal.has_value());
+  EXPECT_LT(planner.Diagnostics().subgoal->x(), -9.0);
+  ExpectSpacedAndStartingAt(r.path, Vec2(18, 0), 1.0);
+  EXPECT_LT(r.path.back().x(), 0.0);  // heads back west along the graph
+  for (std::size_t i = 1; i < r.path.size(); ++i) {
+    EXPECT_TRUE(planner.Map().Grid().SegmentTraversable(r.path[i - 1], r.path[i], i == 1));
+  }
+}
+
+TEST(FpasPlanner, EnclosedRoomWithNoFrontierIsUnreachable) {
+  FpasOptions options;
+  options.unreachable_after_cycles = 3;
+  FpasPlanner planner(options);
+  TraversabilityGrid& grid = planner.MutableMap().MutableGrid();
+  FillRect(grid, Vec2(-5.1, -5.1), Vec2(5.1, 5.1), CellState::kObstacle);
+  FillRect(grid, Vec2(-4.5, -4.5), Vec2(4.5, 4.5), CellState::kFree);
+  EXPECT_EQ(planner.Plan(At(0, 0), Vec2(20, 0)).status, PlanStatus::kNoPath);
+  EXPECT_EQ(planner.Plan(At(0, 0), Vec2(20, 0)).status, PlanStatus::kNoPath);
+  EXPECT_EQ(planner.Plan(At(0, 0), Vec2(20, 0)).status, PlanStatus::kUnreachable);
+  // A new goal inside the room is reached directly: the map persists across goals.
+  const PlanResult r = planner.Plan(At(0, 0), Vec2(3, 3));
+  EXPECT_EQ(r.status, PlanStatus::kPathFound);
+  EXPECT_EQ(r.stage, Stage::kDirectToGoal);
+}
+
+TEST(FpasPlanner, IsDeterministicForASeed) {
+  auto run = [](std::uint64_t seed) {
+    FpasOptions options;
+    options.seed = seed;
+    FpasPlanner planner(options);
+    OpenMap(planner.MutableMap().MutableGrid());
+    planner.Plan(At(0, 0), Vec2(0, 60));
+    return planner.Plan(At(0.5, 0.5), Vec2(0, 60)).path;
+  };
+  EXPECT_EQ(run(4), run(4));
+  EXPECT_NE(run(4), run(5));
+}
+
+TEST(MakePlanner, KnowsItsNamesAndRejectsOthers) {
+  EXPECT_EQ(MakePlanner("fpas", FpasOptions{})->Name(), "fpas");
+  EXPECT_EQ(MakePlanner("fpas-fixed", FpasOptions{})->Name(), "fpas-fixed");
+  EXPECT_THROW(MakePlanner("astar", FpasOptions{}), InputError);
+  FpasOptions bad;
+  bad.delta_max_m = 0.5;
+  EXPECT_THROW(FpasPlanner{bad}, InputError);
+}
+
+}  // namespace
+}  // namespace fpas::planner

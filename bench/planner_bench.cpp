@@ -42,6 +42,7 @@ void BM_InsertScan(benchmark::State& state) {
   options.free_range_m = static_cast<double>(state.range(1));
   options.key_threads = static_cast<int>(state.range(2));
   options.band_slope_deg = static_cast<double>(state.range(3));
+  options.free_space_decimation = static_cast<int>(state.range(4));
   OccupancyMap map(options);
   for (int i = 0; i < 20; ++i) map.InsertScan(scans[static_cast<std::size_t>(i)]);
   std::size_t next = 20;
@@ -54,14 +55,16 @@ void BM_InsertScan(benchmark::State& state) {
   state.counters["changed_cols"] = static_cast<double>(stats.changed_columns);
 }
 BENCHMARK(BM_InsertScan)
-    ->ArgNames({"azimuth", "free_range_m", "threads", "band_slope_deg"})
-    ->Args({360, 15, 1, 5})
-    ->Args({900, 15, 1, 5})
-    ->Args({360, 15, 1, 0})
-    ->Args({360, 15, 1, 10})
-    ->Args({360, 30, 1, 5})
-    ->Args({900, 30, 1, 5})
-    ->Args({900, 15, 2, 5})
+    ->ArgNames({"azimuth", "free_range_m", "threads", "band_slope_deg", "decimation"})
+    ->Args({360, 15, 1, 5, 2})  // the defaults
+    ->Args({900, 15, 1, 5, 2})
+    ->Args({360, 15, 1, 5, 1})
+    ->Args({900, 15, 1, 5, 1})
+    ->Args({360, 15, 1, 0, 2})
+    ->Args({360, 15, 1, 10, 2})
+    ->Args({360, 30, 1, 5, 2})
+    ->Args({900, 30, 1, 5, 2})
+    ->Args({900, 15, 2, 5, 2})
     ->Unit(benchmark::kMillisecond);
 
 // The naive reference: the same scans through OctoMap's own insertPointCloud would be the

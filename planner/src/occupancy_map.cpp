@@ -154,6 +154,7 @@ OccupancyMap::OccupancyMap(const MapOptions& options)
     throw InputError("MapOptions: free_range_m and hit_range_m must be > 0");
   }
   if (options.key_threads < 1) throw InputError("MapOptions: key_threads must be >= 1");
+  if (options.free_space_decimation < 1) throw InputError("MapOptions: free_space_decimation must be >= 1");
   tree_->setProbHit(options.prob_hit);
   tree_->setProbMiss(options.prob_miss);
   tree_->setClampingThresMin(options.clamping_min);
@@ -177,8 +178,14 @@ InsertStats OccupancyMap::InsertScan(const PointScan& scan) {
   // thinned subset: ray i starts clearing at full_density_range / 2^min(tz(i), 6) (tz = trailing
   // zero bits), keeping >= ~2 rays per voxel width at every range. Layout-free: the angular step
   // is measured between consecutive rays.
+  // With free_space_decimation D, scan k clears free space with the rays i = k (mod D) only (the
+  // others still insert their hits): the interleaved subsets cover the same space over D scans.
+  const auto decimation = static_cast<std::size_t>(options_.free_space_decimation);
+  const std::size_t phase = scan_count_ % decimation;
   const double full_density_range_m =
-      options_.thin_near_rays ? 0.5 * options_.resolution_m / MedianConsecutiveAngle(scan) : 0.0;
+      options_.thin_near_rays
+          ? 0.5 * options_.resolution_m / (MedianConsecutiveAngle(scan) * static_cast<double>(decimation))
+          : 0.0;
   auto compute_keys = [&](std::size_t begin, std::size_t end, RayBatchResult& out) {
     octomap::KeyRay ray;
     for (std::size_t i = begin; i < end; ++i) {
@@ -195,7 +202,9 @@ InsertStats OccupancyMap::InsertScan(const PointScan& scan) {
           out.occupied_keys.push_back(Pack(key));
         }
       }
-      const int tz = i == 0 ? 6 : std::min(6, std::countr_zero(i));
+      if (i % decimation != phase) continue;
+      const std::size_t j = i / decimation;  // index within this scan's free-space subset
+      const int tz = j == 0 ? 6 : std::min(6, std::countr_zero(j));
       double t0 = full_density_range_m / static_cast<double>(1 << tz) / length_m;
       double t1 = std::min(1.0, options_.free_range_m / length_m);
       if (!band.Clip(origin, p, t0, t1)) continue;

@@ -32,40 +32,14 @@ Vec2 TraversabilityGrid::CenterOf(const CellIndex& index) const {
   return {(index.x + 0.5) * resolution_m_, (index.y + 0.5) * resolution_m_};
 }
 
-std::uint64_t TraversabilityGrid::TileKey(std::int32_t tx, std::int32_t ty) {
-  return (static_cast<std::uint64_t>(static_cast<std::uint32_t>(tx)) << 32) |
-         static_cast<std::uint32_t>(ty);
-}
-
 const GridCell& TraversabilityGrid::Cell(const CellIndex& index) const {
-  const std::int32_t tx = index.x >> kTileBits;  // arithmetic shift = floor division
-  const std::int32_t ty = index.y >> kTileBits;
-  const std::uint64_t key = TileKey(tx, ty);
-  if (cached_tile_ == nullptr || key != cached_key_) {  // ~0 is a valid key: tile (-1, -1)
-    auto it = tiles_.find(key);
-    if (it == tiles_.end()) return kUnknownCell;
-    cached_key_ = key;
-    cached_tile_ = it->second.get();
-  }
-  const int lx = index.x & (kTileSize - 1);
-  const int ly = index.y & (kTileSize - 1);
-  return cached_tile_->cells[ly * kTileSize + lx];
-}
-
-GridCell& TraversabilityGrid::MutableCell(const CellIndex& index) {
-  const std::uint64_t key = TileKey(index.x >> kTileBits, index.y >> kTileBits);
-  if (cached_tile_ == nullptr || key != cached_key_) {  // ~0 is a valid key: tile (-1, -1)
-    auto& tile = tiles_[key];
-    if (!tile) tile = std::make_unique<Tile>();
-    cached_key_ = key;
-    cached_tile_ = tile.get();
-  }
-  return cached_tile_->cells[(index.y & (kTileSize - 1)) * kTileSize + (index.x & (kTileSize - 1))];
+  const GridCell* cell = cells_.Find(index);
+  return cell == nullptr ? kUnknownCell : *cell;
 }
 
 void TraversabilityGrid::SetCell(const CellIndex& index, CellState state, double ground_z_m,
                                  bool ground_observed) {
-  GridCell& cell = MutableCell(index);
+  GridCell& cell = cells_.Mutable(index);
   const CellState previous = cell.state;
   cell.state = state;
   cell.ground_z_m = static_cast<float>(ground_z_m);
@@ -74,7 +48,7 @@ void TraversabilityGrid::SetCell(const CellIndex& index, CellState state, double
   const bool is_obstacle = state == CellState::kObstacle;
   if (was_obstacle == is_obstacle) return;
   for (const CellIndex& offset : inflation_offsets_) {
-    GridCell& near = MutableCell({index.x + offset.x, index.y + offset.y});
+    GridCell& near = cells_.Mutable({index.x + offset.x, index.y + offset.y});
     if (is_obstacle) {
       ++near.obstacles_near;
     } else {
@@ -138,9 +112,7 @@ bool TraversabilityGrid::IsFrontierCell(const CellIndex& index) const {
 
 std::size_t TraversabilityGrid::CountState(CellState state) const {
   std::size_t n = 0;
-  for (const auto& [key, tile] : tiles_) {
-    for (const GridCell& cell : tile->cells) n += cell.state == state ? 1 : 0;
-  }
+  cells_.ForEachCell([&](const GridCell& cell) { n += cell.state == state ? 1 : 0; });
   return n;
 }
 

@@ -6,23 +6,14 @@
 // count of obstacle cells within the clearance radius), so an edge check is a walk over cells.
 
 #include <cstdint>
-#include <memory>
-#include <unordered_map>
 #include <vector>
 
 #include "fpas/common/geometry.h"
+#include "fpas/planner/tiled_grid.h"
 
 namespace fpas::planner {
 
 enum class CellState : std::uint8_t { kUnknown = 0, kFree = 1, kObstacle = 2 };
-
-/// Integer cell coordinates: floor(x / resolution), floor(y / resolution). Identical to OctoMap's
-/// key minus its 2^15 offset, so a grid cell is exactly one voxel column.
-struct CellIndex {
-  std::int32_t x = 0;
-  std::int32_t y = 0;
-  friend bool operator==(const CellIndex&, const CellIndex&) = default;
-};
 
 struct GridCell {
   float ground_z_m = 0.0F;          ///< terrain height under the cell (observed, or the reference)
@@ -78,27 +69,16 @@ class TraversabilityGrid {
   /// Free cell with at least one unknown 4-neighbour and no obstacle 4-neighbour.
   bool IsFrontierCell(const CellIndex& index) const;
 
-  std::size_t TileCount() const { return tiles_.size(); }
+  std::size_t TileCount() const { return cells_.TileCount(); }
   /// Counts of known cells (free, obstacle), for diagnostics.
   std::size_t CountState(CellState state) const;
 
  private:
-  static constexpr int kTileBits = 6;
-  static constexpr int kTileSize = 1 << kTileBits;
-  struct Tile {
-    GridCell cells[kTileSize * kTileSize];
-  };
-  static std::uint64_t TileKey(std::int32_t tx, std::int32_t ty);
-  GridCell& MutableCell(const CellIndex& index);
-
   double resolution_m_;
   double inv_resolution_;
   TraversabilityOptions options_;
   std::vector<CellIndex> inflation_offsets_;
-  std::unordered_map<std::uint64_t, std::unique_ptr<Tile>> tiles_;
-  // One-entry cache: queries come in spatially coherent runs (edge walks, frontier windows).
-  mutable std::uint64_t cached_key_ = ~std::uint64_t{0};
-  mutable Tile* cached_tile_ = nullptr;
+  TiledGrid<GridCell> cells_;
 };
 
 }  // namespace fpas::planner

@@ -1,0 +1,107 @@
+// The planner in a kinematic loop on synthetic scans (no Bullet, no dynamics): a point vehicle
+// moves 0.2 m per 10 Hz cycle along the returned path. Checks the pieces work together: map
+// insertion -> frontiers -> stages -> paths that reach the goal without touching obstacles.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+
+#include "fpas/common/rng.h"
+#include "fpas/planner/fpas_planner.h"
+#include "fpas/planner/testing/synthetic_scan.h"
+
+namespace fpas::planner {
+namespace {
+
+using testing::Box;
+using testing::Cylinder;
+using testing::SyntheticWorld;
+
+struct LoopOutcome {
+  PlanStatus final_status = PlanStatus::kNoPath;
+  int cycles = 0;
+  double travelled_m = 0.0;
+  double min_clearance_m = 1e9;
+  int replanning_cycles = 0;
+  double map_ms = 0.0;   // summed; steady-clock, for the printed summary only (never asserted)
+  double plan_ms = 0.0;
+  std::size_t graph_nodes = 0;
+  void Print(const char* name) const {
+    std::printf("%s: %d cycles, %.1f m, min clearance %.2f m, %d replanning cycles, graph %zu nodes, "
+                "map %.2f ms/scan, plan %.2f ms/cycle\n",
+                name, cycles, travelled_m, min_clearance_m, replanning_cycles, graph_nodes, map_ms / cycles,
+                plan_ms / cycles);
+  }
+};
+
+double Clearance(const SyntheticWorld& world, const Vec2& p) {
+  double c = 1e9;
+  for (const Cylinder& cyl : world.cylinders) c = std::min(c, (p - cyl.center_m).norm() - cyl.radius_m);
+  for (const Box& b : world.boxes) {
+    const Vec2 lo = b.min_m.head<2>();
+    const Vec2 hi = b.max_m.head<2>();
+    const Vec2 q = p.cwiseMax(lo).cwiseMin(hi);
+    c = std::min(c, (p - q).norm());
+  }
+  return c;
+}
+
+LoopOutcome Drive(const SyntheticWorld& world, const Vec2& start, const Vec2& goal, int max_cycles) {
+  FpasPlanner planner;
+  Pose2 pose{start, 0.0};
+  LoopOutcome out;
+  for (out.cycles = 0; out.cycles < max_cycles; ++out.cycles) {
+    planner.UpdateMap(testing::SimulateScan(world, Vec3(pose.position_m.x(), pose.position_m.y(), 0.75)), pose);
+    const PlanResult r = planner.Plan(pose, goal);
+    out.map_ms += planner.Diagnostics().map_update_ms;
+    out.plan_ms += planner.Diagnostics().plan_ms;
+    out.graph_nodes = planner.Diagnostics().graph_node_count;
+    out.final_status = r.status;
+    if (r.status == PlanStatus::kGoalReached || r.status == PlanStatus::kUnreachable) break;
+    if (r.status != PlanStatus::kPathFound) continue;
+    out.replanning_cycles += r.stage == Stage::kReplanning ? 1 : 0;
+    // Move 0.2 m along the path (a perfect follower).
+    double budget = 0.2;
+    Vec2 p = pose.position_m;
+    for (std::size_t i = 1; i < r.path.size() && budget > 1e-9; ++i) {
+      const Vec2 d = r.path[i] - p;
+      const double step = std::min(budget, d.norm());
+      if (d.norm() > 1e-9) p += d / d.norm() * step;
+      budget -= step;
+    }
+    out.travelled_m += (p - pose.position_m).norm();
+    pose.position_m = p;
+    out.min_clearance_m = std::min(out.min_clearance_m, Clearance(world, p));
+  }
+  return out;
+}
+
+TEST(SyntheticLoop, CrossesAForestToTheGoal) {
+  SyntheticWorld world;
+  Rng rng(21);
+  while (world.cylinders.size() < 60) {
+    const Vec2 c(rng.Uniform(-10.0, 50.0), rng.Uniform(-20.0, 20.0));
+    if ((c - Vec2(0, 0)).norm() < 3.0 || (c - Vec2(40, 0)).norm() < 3.0) continue;
+    world.cylinders.push_back({c, 0.3, 6.0});
+  }
+  const LoopOutcome out = Drive(world, Vec2(0, 0), Vec2(40, 0), 600);
+  out.Print("forest");
+  EXPECT_EQ(out.final_status, PlanStatus::kGoalReached) << "after " << out.cycles << " cycles";
+  EXPECT_GT(out.min_clearance_m, 0.25);
+  EXPECT_LT(out.travelled_m, 60.0);
+}
+
+TEST(SyntheticLoop, BacksOutOfAUShapedTrap) {
+  SyntheticWorld world;
+  // A U open toward the start: the goal is straight behind its closed end.
+  world.boxes.push_back(Box{Vec3(10.0, -6.0, 0.0), Vec3(10.4, 6.0, 2.5)});
+  world.boxes.push_back(Box{Vec3(2.0, 5.6, 0.0), Vec3(10.4, 6.0, 2.5)});
+  world.boxes.push_back(Box{Vec3(2.0, -6.0, 0.0), Vec3(10.4, -5.6, 2.5)});
+  const LoopOutcome out = Drive(world, Vec2(4, 0), Vec2(25, 0), 1200);
+  out.Print("u-trap");
+  EXPECT_EQ(out.final_status, PlanStatus::kGoalReached) << "after " << out.cycles << " cycles";
+  EXPECT_GT(out.min_clearance_m, 0.25);
+}
+
+}  // namespace
+}  // namespace fpas::planner

@@ -25,6 +25,7 @@ endif()
 
 # Modules, in dependency order (arrows point down only; see docs/architecture.md).
 add_subdirectory(common)
+add_subdirectory(planner)
 add_subdirectory(worlds)
 add_subdirectory(sim)
 add_subdirectory(vehicles)

@@ -1,0 +1,26 @@
+# planner/: the OctoMap map, the 2.5D traversability view, frontiers, graph search and FPAS.
+# Depends on common + OctoMap only (never Bullet, rendering, YAML or the CLI).
+fpas_add_module(planner
+  SOURCES
+    src/traversability_grid.cpp
+    src/occupancy_map.cpp
+    src/frontiers.cpp
+    src/graph.cpp
+    src/gain.cpp
+    src/dynamic_rrt.cpp
+    src/fpas_equations.cpp
+    src/fpas_planner.cpp
+    src/planner.cpp
+  PUBLIC_DEPS fpas::common
+  PRIVATE_DEPS ${OCTOMAP_LIBRARIES} Threads::Threads)
+# OctoMap headers stay private: only occupancy_map.cpp includes them (the public header
+# forward-declares octomap::OcTree), except for users of OccupancyMap::Tree().
+target_include_directories(fpas_planner SYSTEM PUBLIC ${OCTOMAP_INCLUDE_DIRS})
+
+# Test / benchmark support (synthetic scans, ASCII maps): never linked into the product.
+if(FPAS_BUILD_TESTS OR FPAS_BUILD_BENCHMARKS)
+  fpas_add_module(planner_testing
+    SOURCES testing/src/synthetic_scan.cpp
+    PUBLIC_DEPS fpas::planner)
+  target_include_directories(fpas_planner_testing PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/testing/include)
+endif()

@@ -1,0 +1,416 @@
+#include "fpas/planner/occupancy_map.h"
+
+#include <algorithm>
+#include <bit>
+#include <cmath>
+#include <fstream>
+#include <thread>
+
+#include <octomap/OcTree.h>
+
+#include "fpas/common/error.h"
+#include "fpas/common/stats.h"
+
+namespace fpas::planner {
+
+namespace {
+
+// A voxel key packed into 64 bits, column-major: sorting groups a column's voxels together and
+// makes the dedupe a sort + unique (much cheaper than a node-based hash set for ~10^5 keys).
+std::uint64_t Pack(const octomap::OcTreeKey& k) {
+  return (static_cast<std::uint64_t>(k[0]) << 32) | (static_cast<std::uint64_t>(k[1]) << 16) | k[2];
+}
+octomap::OcTreeKey Unpack(std::uint64_t packed) {
+  return octomap::OcTreeKey(static_cast<octomap::key_type>(packed >> 32),
+                            static_cast<octomap::key_type>((packed >> 16) & 0xFFFF),
+                            static_cast<octomap::key_type>(packed & 0xFFFF));
+}
+std::uint32_t ColumnOf(std::uint64_t packed) { return static_cast<std::uint32_t>(packed >> 16); }
+
+constexpr std::int32_t kKeyOffset = 1 << 15;  // OctoMap's tree_max_val for 16 levels
+
+// Open-addressing set of packed keys, for deduplicating ~10^5 ray keys per scan: an order of
+// magnitude cheaper than sorting them or than octomap::KeySet (a node-based unordered_set).
+// Generation stamps make Reset O(1), so the table is allocated once, not per scan.
+class FlatKeySet {
+ public:
+  void Reset(std::size_t max_keys) {
+    std::size_t capacity = 1024;
+    while (capacity < max_keys * 2) capacity <<= 1;
+    if (capacity > keys_.size()) {
+      keys_.assign(capacity, 0);
+      stamps_.assign(capacity, 0);
+      generation_ = 0;
+    }
+    mask_ = keys_.size() - 1;
+    if (++generation_ == 0) {  // wrapped: clear the stamps once every 2^32 scans
+      std::fill(stamps_.begin(), stamps_.end(), 0U);
+      generation_ = 1;
+    }
+  }
+  /// True when the key was not in the set yet.
+  bool Insert(std::uint64_t key) {
+    std::size_t i = Hash(key) & mask_;
+    while (stamps_[i] == generation_) {
+      if (keys_[i] == key) return false;
+      i = (i + 1) & mask_;
+    }
+    stamps_[i] = generation_;
+    keys_[i] = key;
+    return true;
+  }
+
+ private:
+  static std::size_t Hash(std::uint64_t key) {
+    key ^= key >> 29;
+    key *= 0xbf58476d1ce4e5b9ULL;
+    key ^= key >> 32;
+    return static_cast<std::size_t>(key);
+  }
+  std::vector<std::uint64_t> keys_;
+  std::vector<std::uint32_t> stamps_;
+  std::size_t mask_ = 0;
+  std::uint32_t generation_ = 0;
+};
+
+struct RayBatchResult {
+  std::vector<std::uint64_t> free_keys;
+  std::vector<std::uint64_t> occupied_keys;
+};
+
+// Keeps the first occurrence of each key, in order.
+void DedupeInPlace(std::vector<std::uint64_t>& keys, FlatKeySet& seen) {
+  std::size_t out = 0;
+  for (std::uint64_t key : keys) {
+    if (seen.Insert(key)) keys[out++] = key;
+  }
+  keys.resize(out);
+}
+
+// Restricts t in [t0, t1] to c * t >= r.
+void KeepHalfLine(double c, double r, double& t0, double& t1) {
+  if (std::abs(c) < 1e-12) {
+    if (r > 0.0) t1 = t0 - 1.0;  // infeasible everywhere
+  } else if (c > 0.0) {
+    t0 = std::max(t0, r / c);
+  } else {
+    t1 = std::min(t1, r / c);
+  }
+}
+
+}  // namespace
+
+// The band is a cone: [ref - window - d s, ref + window + clearance + d s] at horizontal distance
+// d from the sensor, s = tan(band_slope_deg), so terrain sloping up to band_slope_deg stays inside.
+struct OccupancyMap::Band {
+  double ref_z_m;
+  double lo_m;     // ref - ground_window
+  double hi_m;     // ref + ground_window + clearance
+  double slope;    // tan(band_slope_deg)
+  double LoAt(double d_m) const { return lo_m - d_m * slope; }
+  double HiAt(double d_m) const { return hi_m + d_m * slope; }
+  // Clips the segment a + t (b - a), t in [t0, t1] (a = the sensor origin) to the band.
+  bool Clip(const Vec3& a, const Vec3& b, double& t0, double& t1) const {
+    const double dz = b.z() - a.z();
+    const double h = (b - a).head<2>().norm() * slope;
+    KeepHalfLine(dz + h, lo_m - a.z(), t0, t1);   // z(t) >= lo - d(t) s
+    KeepHalfLine(h - dz, a.z() - hi_m, t0, t1);   // z(t) <= hi + d(t) s
+    return t0 < t1;
+  }
+};
+
+namespace {
+
+// Median angle between consecutive rays' directions (the azimuth step for a ring-major scan).
+double MedianConsecutiveAngle(const PointScan& scan) {
+  std::vector<double> angles;
+  const std::size_t stride = std::max<std::size_t>(1, scan.size() / 256);
+  for (std::size_t i = 0; i + 1 < scan.size(); i += stride) {
+    const Vec3 a = scan.points_world[i].cast<double>() - scan.origin_world;
+    const Vec3 b = scan.points_world[i + 1].cast<double>() - scan.origin_world;
+    const double na = a.norm();
+    const double nb = b.norm();
+    if (na < 1e-6 || nb < 1e-6) continue;
+    angles.push_back(std::acos(std::clamp(a.dot(b) / (na * nb), -1.0, 1.0)));
+  }
+  const double median = Median(std::move(angles));
+  return median > 1e-4 ? median : 1e-4;
+}
+
+}  // namespace
+
+// Buffers reused from scan to scan (no per-scan allocation or page faults).
+struct OccupancyMap::Scratch {
+  std::vector<RayBatchResult> batches;
+  FlatKeySet seen;
+};
+
+OccupancyMap::OccupancyMap(const MapOptions& options)
+    : options_(options),
+      tree_(std::make_unique<octomap::OcTree>(options.resolution_m)),
+      grid_(options.resolution_m, options.traversability),
+      scratch_(std::make_unique<Scratch>()) {
+  if (options.free_range_m <= 0.0 || options.hit_range_m <= 0.0) {
+    throw InputError("MapOptions: free_range_m and hit_range_m must be > 0");
+  }
+  if (options.key_threads < 1) throw InputError("MapOptions: key_threads must be >= 1");
+  if (options.free_space_decimation < 1) throw InputError("MapOptions: free_space_decimation must be >= 1");
+  tree_->setProbHit(options.prob_hit);
+  tree_->setProbMiss(options.prob_miss);
+  tree_->setClampingThresMin(options.clamping_min);
+  tree_->setClampingThresMax(options.clamping_max);
+}
+
+OccupancyMap::~OccupancyMap() = default;
+
+InsertStats OccupancyMap::InsertScan(const PointScan& scan) {
+  if (scan.is_return.size() != scan.points_world.size()) {
+    throw InputError("PointScan: is_return has " + std::to_string(scan.is_return.size()) +
+                     " entries for " + std::to_string(scan.points_world.size()) + " points");
+  }
+  InsertStats stats;
+  stats.rays = scan.size();
+  const Vec3 origin = scan.origin_world;
+  reference_ground_z_m_ = origin.z() - options_.sensor_height_m;
+  const Band band = MakeBand(reference_ground_z_m_);
+
+  // Near the sensor neighbouring rays cross the same voxels, so free space there is cleared by a
+  // thinned subset: ray i starts clearing at full_density_range / 2^min(tz(i), 6) (tz = trailing
+  // zero bits), keeping >= ~2 rays per voxel width at every range. Layout-free: the angular step
+  // is measured between consecutive rays.
+  // With free_space_decimation D, scan k clears free space with the rays i = k (mod D) only (the
+  // others still insert their hits): the interleaved subsets cover the same space over D scans.
+  const auto decimation = static_cast<std::size_t>(options_.free_space_decimation);
+  const std::size_t phase = scan_count_ % decimation;
+  const double full_density_range_m =
+      options_.thin_near_rays
+          ? 0.5 * options_.resolution_m / (MedianConsecutiveAngle(scan) * static_cast<double>(decimation))
+          : 0.0;
+  auto compute_keys = [&](std::size_t begin, std::size_t end, RayBatchResult& out) {
+    octomap::KeyRay ray;
+    for (std::size_t i = begin; i < end; ++i) {
+      const Vec3 p = scan.points_world[i].cast<double>();
+      const double length_m = (p - origin).norm();
+      if (length_m < 1e-6) continue;
+      const bool hit = scan.is_return[i] != 0 && length_m <= options_.hit_range_m;
+      const double d_m = (p - origin).head<2>().norm();
+      if (hit && p.z() >= band.LoAt(d_m) && p.z() <= band.HiAt(d_m)) {
+        octomap::OcTreeKey key;
+        if (tree_->coordToKeyChecked(octomap::point3d(static_cast<float>(p.x()), static_cast<float>(p.y()),
+                                                      static_cast<float>(p.z())),
+                                     key)) {
+          out.occupied_keys.push_back(Pack(key));
+        }
+      }
+      if (i % decimation != phase) continue;
+      const std::size_t j = i / decimation;  // index within this scan's free-space subset
+      const int tz = j == 0 ? 6 : std::min(6, std::countr_zero(j));
+      double t0 = full_density_range_m / static_cast<double>(1 << tz) / length_m;
+      double t1 = std::min(1.0, options_.free_range_m / length_m);
+      if (!band.Clip(origin, p, t0, t1)) continue;
+      const Vec3 a = origin + (p - origin) * t0;
+      const Vec3 b = origin + (p - origin) * t1;
+      // computeRayKeys excludes the end voxel: right for a hit, a negligible loss otherwise.
+      if (!tree_->computeRayKeys(octomap::point3d(static_cast<float>(a.x()), static_cast<float>(a.y()),
+                                                  static_cast<float>(a.z())),
+                                 octomap::point3d(static_cast<float>(b.x()), static_cast<float>(b.y()),
+                                                  static_cast<float>(b.z())),
+                                 ray)) {
+        continue;
+      }
+      for (const octomap::OcTreeKey& key : ray) out.free_keys.push_back(Pack(key));
+    }
+  };
+
+  const int threads = std::max(1, options_.key_threads);
+  std::vector<RayBatchResult>& results = scratch_->batches;
+  results.resize(static_cast<std::size_t>(threads));
+  for (RayBatchResult& r : results) {
+    r.free_keys.clear();
+    r.occupied_keys.clear();
+  }
+  if (threads == 1) {
+    compute_keys(0, scan.size(), results[0]);
+  } else {
+    std::vector<std::thread> workers;
+    const std::size_t chunk = (scan.size() + threads - 1) / threads;
+    for (int t = 0; t < threads; ++t) {
+      const std::size_t begin = std::min(scan.size(), chunk * t);
+      const std::size_t end = std::min(scan.size(), begin + chunk);
+      workers.emplace_back(compute_keys, begin, end, std::ref(results[static_cast<std::size_t>(t)]));
+    }
+    for (std::thread& w : workers) w.join();
+    for (int t = 1; t < threads; ++t) {
+      auto& r = results[static_cast<std::size_t>(t)];
+      results[0].free_keys.insert(results[0].free_keys.end(), r.free_keys.begin(), r.free_keys.end());
+      results[0].occupied_keys.insert(results[0].occupied_keys.end(), r.occupied_keys.begin(),
+                                      r.occupied_keys.end());
+    }
+  }
+  std::vector<std::uint64_t>& free_keys = results[0].free_keys;
+  std::vector<std::uint64_t>& occupied_keys = results[0].occupied_keys;
+  // Occupied first: a voxel both hit and crossed in one scan is occupied (as in OctoMap's
+  // insertPointCloud), so inserting the hits first removes them from the free list too.
+  FlatKeySet& seen = scratch_->seen;
+  seen.Reset(free_keys.size() + occupied_keys.size());
+  DedupeInPlace(occupied_keys, seen);
+  DedupeInPlace(free_keys, seen);
+  const std::vector<std::uint64_t>& free_only = free_keys;
+  stats.free_keys = free_only.size();
+  stats.occupied_keys = occupied_keys.size();
+
+  ApplyUpdates(free_only, occupied_keys, stats);
+  for (std::uint32_t column : changed_columns_) ReclassifyColumn(column, band, origin.head<2>());
+  stats.changed_columns = changed_columns_.size();
+
+  ++scan_count_;
+  if (options_.maintenance_every_scans > 0 &&
+      scan_count_ % static_cast<std::size_t>(options_.maintenance_every_scans) == 0) {
+    tree_->updateInnerOccupancy();
+    tree_->prune();
+  }
+  return stats;
+}
+
+void OccupancyMap::ApplyUpdates(const std::vector<std::uint64_t>& free_keys,
+                                const std::vector<std::uint64_t>& occupied_keys, InsertStats& stats) {
+  changed_columns_.clear();
+  const float clamp_min = tree_->getClampingThresMinLog();
+  const float clamp_max = tree_->getClampingThresMaxLog();
+  auto apply = [&](const std::vector<std::uint64_t>& keys, bool occupied) {
+    for (std::uint64_t packed : keys) {
+      const octomap::OcTreeKey key = Unpack(packed);
+      const octomap::OcTreeNode* before = tree_->search(key);
+      // Saturated in the same direction: nothing changes (OctoMap would search again to find out).
+      if (before != nullptr &&
+          (occupied ? before->getLogOdds() >= clamp_max : before->getLogOdds() <= clamp_min)) {
+        continue;
+      }
+      const VoxelState old_state = before == nullptr ? VoxelState::kUnknown
+                                   : tree_->isNodeOccupied(before) ? VoxelState::kOccupied
+                                                                   : VoxelState::kFree;
+      // Lazy: inner nodes are refreshed only at maintenance / save time; all queries are leaf-level.
+      const octomap::OcTreeNode* after = tree_->updateNode(key, occupied, /*lazy_eval=*/true);
+      const VoxelState new_state = tree_->isNodeOccupied(after) ? VoxelState::kOccupied : VoxelState::kFree;
+      if (new_state != old_state) {
+        ++stats.changed_voxels;
+        changed_columns_.push_back(ColumnOf(packed));
+      }
+    }
+  };
+  apply(free_keys, false);
+  apply(occupied_keys, true);
+  std::sort(changed_columns_.begin(), changed_columns_.end());
+  changed_columns_.erase(std::unique(changed_columns_.begin(), changed_columns_.end()),
+                         changed_columns_.end());
+}
+
+void OccupancyMap::UpdateVoxels(const std::vector<Vec3>& occupied_world,
+                                const std::vector<Vec3>& free_world, double ground_ref_z_m) {
+  std::vector<std::uint32_t> columns;
+  auto apply = [&](const std::vector<Vec3>& points, bool occupied) {
+    for (const Vec3& p : points) {
+      octomap::OcTreeKey key;
+      if (!tree_->coordToKeyChecked(p.x(), p.y(), p.z(), key)) {
+        throw InputError("OccupancyMap::UpdateVoxels: point outside the OcTree's range");
+      }
+      tree_->updateNode(key, occupied, /*lazy_eval=*/true);
+      columns.push_back(ColumnOf(Pack(key)));
+    }
+  };
+  apply(free_world, false);
+  apply(occupied_world, true);
+  std::sort(columns.begin(), columns.end());
+  columns.erase(std::unique(columns.begin(), columns.end()), columns.end());
+  reference_ground_z_m_ = ground_ref_z_m;
+  Band band = MakeBand(ground_ref_z_m);
+  band.slope = 0.0;  // no sensor position: a flat band
+  for (std::uint32_t column : columns) ReclassifyColumn(column, band, Vec2::Zero());
+}
+
+OccupancyMap::Band OccupancyMap::MakeBand(double ref_z_m) const {
+  return Band{ref_z_m, ref_z_m - options_.ground_window_m,
+              ref_z_m + options_.ground_window_m + options_.clearance_height_m,
+              std::tan(DegToRad(options_.band_slope_deg))};
+}
+
+// Derives one 2.5D cell from its voxel column; the rules are in docs/algorithm.md ("2.5D view").
+void OccupancyMap::ReclassifyColumn(std::uint32_t column, const Band& band, const Vec2& sensor_xy) {
+  const auto kx = static_cast<octomap::key_type>(column >> 16);
+  const auto ky = static_cast<octomap::key_type>(column & 0xFFFF);
+  const CellIndex index{static_cast<std::int32_t>(kx) - kKeyOffset, static_cast<std::int32_t>(ky) - kKeyOffset};
+  const double res = options_.resolution_m;
+  const double ref_z = band.ref_z_m;
+  const double d_m = (grid_.CenterOf(index) - sensor_xy).norm();
+  auto key_z = [&](double z) { return static_cast<int>(std::floor(z / res)) + kKeyOffset; };
+  const int clearance_voxels = std::max(1, static_cast<int>(std::lround(options_.clearance_height_m / res)));
+  constexpr int kMaxVoxels = 64;
+  const int k_lo = key_z(band.LoAt(d_m));
+  const int k_ground_hi = std::min(key_z(band.HiAt(d_m)) - clearance_voxels, k_lo + kMaxVoxels - 1 - clearance_voxels);
+  const int n = k_ground_hi + clearance_voxels - k_lo + 1;
+
+  // State of each voxel in the band, bottom to top.
+  VoxelState states[kMaxVoxels];
+  for (int i = 0; i < n; ++i) {
+    const octomap::OcTreeNode* node =
+        tree_->search(octomap::OcTreeKey(kx, ky, static_cast<octomap::key_type>(k_lo + i)));
+    states[i] = node == nullptr ? VoxelState::kUnknown
+                : tree_->isNodeOccupied(node) ? VoxelState::kOccupied
+                                              : VoxelState::kFree;
+  }
+  auto center_z = [&](int i) { return (k_lo + i - kKeyOffset + 0.5) * res; };
+
+  // Ground: an occupied voxel in the ground window with no occupied voxel and at least one
+  // observed free voxel within the clearance above it; the one nearest the reference height.
+  int ground = -1;
+  for (int i = 0; i <= k_ground_hi - k_lo; ++i) {
+    if (states[i] != VoxelState::kOccupied) continue;
+    bool blocked = false;
+    bool seen_free = false;
+    for (int j = i + 1; j <= std::min(n - 1, i + clearance_voxels); ++j) {
+      blocked = blocked || states[j] == VoxelState::kOccupied;
+      seen_free = seen_free || states[j] == VoxelState::kFree;
+    }
+    if (blocked || !seen_free) continue;
+    if (ground < 0 || std::abs(center_z(i) - ref_z) < std::abs(center_z(ground) - ref_z)) ground = i;
+  }
+  if (ground >= 0) {
+    // The top of a tall occupied run (a wall, a box) is not ground: slopes stack at most ~2 voxels.
+    int run = 1;
+    while (ground - run >= 0 && states[ground - run] == VoxelState::kOccupied) ++run;
+    const bool tall = run * res >= options_.obstacle_run_m;
+    grid_.SetCell(index, tall ? CellState::kObstacle : CellState::kFree, center_z(ground), /*ground_observed=*/true);
+    return;
+  }
+  // No ground seen: classify the body band above the reference height.
+  const int body_lo = std::max(0, key_z(ref_z + options_.traversability.max_step_m) - k_lo);
+  const int body_hi = std::min(n - 1, key_z(ref_z + options_.clearance_height_m) - k_lo);
+  bool any_occupied = false;
+  bool any_free = false;
+  for (int i = body_lo; i <= body_hi; ++i) {
+    any_occupied = any_occupied || states[i] == VoxelState::kOccupied;
+    any_free = any_free || states[i] == VoxelState::kFree;
+  }
+  const CellState state = any_occupied ? CellState::kObstacle
+                          : any_free   ? CellState::kFree
+                                       : CellState::kUnknown;
+  grid_.SetCell(index, state, ref_z, /*ground_observed=*/false);
+}
+
+VoxelState OccupancyMap::Voxel(const Vec3& p_world) const {
+  const octomap::OcTreeNode* node = tree_->search(p_world.x(), p_world.y(), p_world.z());
+  if (node == nullptr) return VoxelState::kUnknown;
+  return tree_->isNodeOccupied(node) ? VoxelState::kOccupied : VoxelState::kFree;
+}
+
+std::size_t OccupancyMap::LeafCount() const { return tree_->getNumLeafNodes(); }
+
+void OccupancyMap::WriteBinary(const std::string& path) {
+  tree_->updateInnerOccupancy();
+  std::ofstream out(path, std::ios::binary);
+  if (!out || !tree_->writeBinaryConst(out)) {
+    throw InputError("OccupancyMap::WriteBinary: cannot write '" + path + "'");
+  }
+}
+
+}  // namespace fpas::planner

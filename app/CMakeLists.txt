@@ -1,12 +1,14 @@
 # The closed loops and their file formats, as a library the tests can drive.
 fpas_add_module(app
-  SOURCES src/sim_rig.cpp src/drive_episode.cpp src/io.cpp
-  PUBLIC_DEPS fpas::vehicles fpas::sim fpas::worlds fpas::common)
+  SOURCES src/sim_rig.cpp src/drive_episode.cpp src/episode.cpp src/io.cpp
+  PUBLIC_DEPS fpas::planner fpas::vehicles fpas::sim fpas::worlds fpas::common
+  PRIVATE_DEPS nlohmann_json::nlohmann_json)
 
 # The fpas command line: one source file per command, registered in main.cpp.
 add_executable(fpas
   src/main.cpp
   src/drive_command.cpp
+  src/run_command.cpp
   src/world_command.cpp)
 target_link_libraries(fpas PRIVATE fpas::app CLI11::CLI11 PkgConfig::CAIRO)
 fpas_set_warnings(fpas)

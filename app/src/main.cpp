@@ -7,6 +7,7 @@
 
 #include "commands.h"
 #include "drive_command.h"
+#include "run_command.h"
 #include "fpas/common/error.h"
 #include "world_command.h"
 
@@ -17,6 +18,7 @@ int main(int argc, char** argv) {
 
   std::vector<fpas::app::Command> commands;
   // Register commands (one line each).
+  commands.push_back(fpas::app::AddRunCommand(app));
   commands.push_back(fpas::app::AddDriveCommand(app));
   commands.push_back(fpas::app::AddWorldCommand(app));
 

@@ -1,2 +1,3 @@
 fpas_add_test(io_test SOURCES io_test.cpp DEPS fpas::app LABEL unit)
 fpas_add_test(drive_test SOURCES drive_test.cpp DEPS fpas::app LABEL loop)
+fpas_add_test(episode_test SOURCES episode_test.cpp DEPS fpas::app nlohmann_json::nlohmann_json LABEL loop TIMEOUT 600)

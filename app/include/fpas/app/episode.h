@@ -1,0 +1,89 @@
+#pragma once
+// One planner episode: LiDAR -> planner map -> planner -> pure pursuit -> Bullet vehicle, over a
+// sequence of goals, on simulated time. The map and the planner's graph persist across goals.
+// Metrics per goal and per episode as in the paper, plus collisions, success and suboptimality.
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "fpas/app/drive_episode.h"
+#include "fpas/planner/fpas_planner.h"
+#include "fpas/worlds/world_spec.h"
+
+namespace fpas::app {
+
+/// Dead-reckoning drift injected into the pose the planner and follower see ("planner against
+/// physics drift"). The estimate integrates the true motion with a scale error and a heading
+/// error growing with distance; scans are registered with the estimate, as a real robot would.
+struct OdometryDriftOptions {
+  double scale_error = 0.0;            ///< fraction of distance travelled (0.01 = 1 % too long)
+  double yaw_drift_rad_per_m = 0.0;    ///< heading error accumulated per metre travelled
+  bool enabled() const { return scale_error != 0.0 || yaw_drift_rad_per_m != 0.0; }
+};
+
+struct EpisodeOptions {
+  sim::PhysicsOptions physics;
+  vehicles::VehicleParams vehicle;
+  vehicles::PurePursuitOptions follower;
+  vehicles::SpeedControllerOptions speed_controller;
+  sim::LidarOptions lidar;
+  std::string planner = "fpas";
+  planner::FpasOptions planner_options;
+  OdometryDriftOptions drift;
+  /// Follower rate; the planner runs once per LiDAR scan.
+  double control_rate_hz = 50.0;
+  /// Sim-time budget for the whole episode; 0 picks 4 x (optimal length / cruise speed) + 60 s per goal.
+  double max_sim_time_s = 0.0;
+  /// Keep the whole trajectory (trajectory.csv) at the control rate.
+  bool record_trajectory = true;
+  /// When set, the planner's final OctoMap is written here (.bt).
+  std::string save_map_path;
+};
+
+struct GoalMetrics {
+  int index = 0;  ///< 1-based
+  Vec2 goal_m = Vec2::Zero();
+  bool reached = false;
+  std::string status;  ///< reached | unreachable | timeout | not attempted
+  double travel_distance_m = 0.0;
+  double optimal_distance_m = 0.0;  ///< omniscient optimum of this leg (0 if unknown)
+  double planner_time_ms_mean = 0.0;
+  double planner_time_ms_median = 0.0;
+  double map_update_ms_mean = 0.0;
+  double map_update_ms_median = 0.0;
+  int planner_cycles = 0;
+  int replanning_cycles = 0;  ///< cycles in which the replanning stage ran
+  std::size_t graph_nodes = 0;  ///< global-graph size when the leg ended
+  int collisions = 0;
+  double sim_time_s = 0.0;  ///< duration of this leg
+  double final_distance_to_goal_m = 0.0;  ///< true distance when the leg ended
+};
+
+struct EpisodeResult {
+  std::string world;
+  std::uint64_t world_seed = 0;
+  std::string planner;
+  std::uint64_t seed = 0;
+  std::vector<GoalMetrics> goals;
+  bool success = false;  ///< every goal reached
+  int collisions = 0;
+  std::vector<sim::ContactEvent> collision_events;
+  double travel_distance_m = 0.0;
+  double optimal_distance_m = 0.0;
+  double sim_time_s = 0.0;
+  double wall_time_s = 0.0;
+  double real_time_factor = 0.0;
+  double lidar_ms_median = 0.0;
+  std::string end_reason;  ///< all goals reached | goal N unreachable | sim-time budget ran out
+  std::vector<TrajectorySample> trajectory;
+};
+
+/// Runs the episode. `optimal_leg_lengths_m` (one per goal, may be empty) fills optimal_distance_m.
+EpisodeResult RunEpisode(const worlds::WorldSpec& world, const EpisodeOptions& options,
+                         const std::vector<double>& optimal_leg_lengths_m = {});
+
+/// metrics.json (schema: docs/metrics.md).
+std::string MetricsJson(const EpisodeResult& result);
+
+}  // namespace fpas::app

@@ -1,0 +1,260 @@
+#include "fpas/app/episode.h"
+
+#include <cmath>
+#include <cstdio>
+#include <nlohmann/json.hpp>
+
+#include "fpas/app/sim_rig.h"
+#include "fpas/common/error.h"
+#include "fpas/common/stats.h"
+#include "fpas/common/stopwatch.h"
+
+namespace fpas::app {
+
+namespace {
+
+/// The pose the robot believes in: true motion increments integrated with the drift errors.
+class PoseEstimator {
+ public:
+  PoseEstimator(const OdometryDriftOptions& drift, const Pose2& start) : drift_(drift), estimate_(start), last_true_(start) {}
+
+  void Update(const Pose2& truth) {
+    const Vec2 delta_world = truth.position_m - last_true_.position_m;
+    const double distance = delta_world.norm();
+    const Eigen::Rotation2Dd true_to_estimate(estimate_.yaw_rad - last_true_.yaw_rad);
+    estimate_.position_m += (1.0 + drift_.scale_error) * (true_to_estimate * delta_world);
+    estimate_.yaw_rad = WrapAngle(estimate_.yaw_rad + WrapAngle(truth.yaw_rad - last_true_.yaw_rad) + drift_.yaw_drift_rad_per_m * distance);
+    last_true_ = truth;
+  }
+
+  const Pose2& estimate() const { return estimate_; }
+
+  /// Maps a true world point into the estimated frame (what the robot would register it as).
+  Eigen::Vector3d ToEstimate(const Eigen::Vector3d& p_true) const {
+    const Eigen::Rotation2Dd R(estimate_.yaw_rad - last_true_.yaw_rad);
+    const Vec2 xy = estimate_.position_m + R * (p_true.head<2>() - last_true_.position_m);
+    return {xy.x(), xy.y(), p_true.z()};
+  }
+
+  PointScan ToEstimate(PointScan scan) const {
+    if (!drift_.enabled()) return scan;
+    scan.origin_world = ToEstimate(scan.origin_world);
+    for (Eigen::Vector3f& p : scan.points_world) p = ToEstimate(p.cast<double>()).cast<float>();
+    return scan;
+  }
+
+ private:
+  OdometryDriftOptions drift_;
+  Pose2 estimate_;
+  Pose2 last_true_;
+};
+
+}  // namespace
+
+EpisodeResult RunEpisode(const worlds::WorldSpec& world, const EpisodeOptions& options,
+                         const std::vector<double>& optimal_leg_lengths_m) {
+  if (world.goals.empty()) throw InputError("world '" + world.name + "' has no goals to reach (give --goals)");
+  if (!(options.max_sim_time_s >= 0.0) || !std::isfinite(options.max_sim_time_s)) {
+    throw InputError("max_sim_time_s = " + std::to_string(options.max_sim_time_s) + ": must be >= 0 (0 picks a budget)");
+  }
+  const int control_steps = StepsPerPeriod(options.physics.step_s, options.control_rate_hz, "control_rate_hz");
+  const int scan_steps = StepsPerPeriod(options.physics.step_s, options.lidar.rate_hz, "lidar rate_hz");
+
+  SimRig rig(world, {options.physics, options.vehicle, options.lidar});
+
+  // The planner's map must agree with the robot it serves.
+  planner::FpasOptions planner_options = options.planner_options;
+  planner_options.map.sensor_height_m = options.vehicle.lidar_height_m;
+  planner_options.map.hit_range_m = std::min(planner_options.map.hit_range_m, options.lidar.max_range_m);
+  const std::unique_ptr<planner::Planner> planner = planner::MakePlanner(options.planner, planner_options);
+
+  vehicles::PurePursuitOptions follower_options = options.follower;
+  follower_options.wheelbase_m = options.vehicle.wheelbase_m;
+  follower_options.max_steering_rad = options.vehicle.max_steering_rad;
+  vehicles::PurePursuit follower(follower_options);
+  vehicles::SpeedController speed_controller(options.speed_controller);
+  PoseEstimator estimator(options.drift, rig.vehicle().State().pose);
+
+  double optimal_total_m = 0.0;
+  for (double length : optimal_leg_lengths_m) optimal_total_m += length;
+  double budget_s = options.max_sim_time_s;
+  if (budget_s == 0.0) {
+    double reference_m = optimal_total_m;
+    if (reference_m == 0.0) {  // no ground truth: straight lines between the goals
+      Vec2 from = world.start.position_m;
+      for (const Vec2& goal : world.goals) reference_m += (goal - std::exchange(from, goal)).norm();
+    }
+    budget_s = 4.0 * reference_m / follower_options.cruise_speed_mps + 60.0 * static_cast<double>(world.goals.size());
+  }
+
+  EpisodeResult result;
+  result.world = world.name;
+  result.planner = options.planner;
+  result.seed = planner_options.seed;
+  for (std::size_t i = 0; i < world.goals.size(); ++i) {
+    GoalMetrics goal;
+    goal.index = static_cast<int>(i + 1);
+    goal.goal_m = world.goals[i];
+    goal.status = "not attempted";
+    if (i < optimal_leg_lengths_m.size()) goal.optimal_distance_m = optimal_leg_lengths_m[i];
+    result.goals.push_back(goal);
+  }
+
+  std::size_t goal_index = 0;
+  std::vector<double> plan_ms, map_ms, scan_ms;
+  double leg_start_s = 0.0;
+  std::size_t leg_start_collisions = 0;
+  bool have_path = false;
+  Vec3 last_position = rig.vehicle().State().T_world_chassis.translation();
+  const Stopwatch wall;
+
+  auto finish_leg = [&](const std::string& status) {
+    GoalMetrics& g = result.goals[goal_index];
+    g.status = status;
+    g.reached = status == "reached";
+    g.planner_cycles = static_cast<int>(plan_ms.size());
+    g.planner_time_ms_mean = Mean(plan_ms);
+    g.planner_time_ms_median = Median(plan_ms);
+    g.map_update_ms_mean = Mean(map_ms);
+    g.map_update_ms_median = Median(map_ms);
+    g.graph_nodes = planner->Diagnostics().graph_node_count;
+    g.collisions = static_cast<int>(rig.contacts().events().size() - leg_start_collisions);
+    g.sim_time_s = rig.time_s() - leg_start_s;
+    g.final_distance_to_goal_m = (rig.vehicle().State().pose.position_m - g.goal_m).norm();
+    plan_ms.clear();
+    map_ms.clear();
+    leg_start_s = rig.time_s();
+    leg_start_collisions = rig.contacts().events().size();
+    have_path = false;
+  };
+
+  for (std::int64_t step = 0;; ++step) {
+    if (step % control_steps == 0) {
+      const vehicles::VehicleState state = rig.vehicle().State();
+      const Vec3 position = state.T_world_chassis.translation();
+      const double moved_m = (position - last_position).norm();
+      result.goals[goal_index].travel_distance_m += moved_m;
+      last_position = position;
+      estimator.Update(state.pose);
+      if (options.record_trajectory) result.trajectory.push_back({rig.time_s(), position, state.pose.yaw_rad, state.speed_mps});
+      // The world ends at its bounds (the terrain stops there): driving off it ends the run.
+      if (!world.bounds.Contains(state.pose.position_m) || position.z() < world.terrain.HeightAt(state.pose.position_m) - 1.0) {
+        finish_leg("left the world");
+        char where[64];
+        std::snprintf(where, sizeof where, "(%.1f, %.1f)", position.x(), position.y());
+        result.end_reason = "the vehicle left the world at " + std::string(where);
+        break;
+      }
+    }
+
+    if (step % scan_steps == 0) {
+      const Stopwatch scan_timer;
+      const PointScan scan = estimator.ToEstimate(rig.lidar()->Scan(rig.vehicle().T_world_lidar(), rig.time_s()));
+      scan_ms.push_back(scan_timer.ElapsedMilliseconds());
+      const Pose2 pose = estimator.estimate();
+      const Stopwatch map_timer;
+      planner->UpdateMap(scan, pose);
+      map_ms.push_back(map_timer.ElapsedMilliseconds());
+      const Stopwatch plan_timer;
+      const planner::PlanResult plan = planner->Plan(pose, world.goals[goal_index]);
+      plan_ms.push_back(plan_timer.ElapsedMilliseconds());
+      if (plan.stage == planner::Stage::kReplanning) ++result.goals[goal_index].replanning_cycles;
+
+      if (plan.status == planner::PlanStatus::kPathFound && !plan.path.empty()) {
+        follower.SetPath(plan.path);
+        have_path = true;
+      } else if (plan.status == planner::PlanStatus::kGoalReached) {
+        finish_leg("reached");
+        if (++goal_index == world.goals.size()) {
+          result.end_reason = "all goals reached";
+          break;
+        }
+      } else if (plan.status == planner::PlanStatus::kUnreachable) {
+        finish_leg("unreachable");
+        result.end_reason = "goal " + std::to_string(goal_index + 1) + " unreachable";
+        break;
+      } else {
+        have_path = false;  // kNoPath: hold position until the planner has something
+      }
+    }
+
+    if (step % control_steps == 0) {
+      const vehicles::VehicleState state = rig.vehicle().State();
+      const Pose2& estimate = estimator.estimate();
+      const Pose2 rear_axle{estimate.position_m - 0.5 * options.vehicle.wheelbase_m * HeadingVector(estimate.yaw_rad), estimate.yaw_rad};
+      vehicles::FollowerCommand command;
+      if (have_path) command = follower.Update(rear_axle, state.speed_mps, rig.time_s());
+      const double control_dt_s = control_steps * options.physics.step_s;
+      const vehicles::DriveCommand drive = speed_controller.Update(command.speed_mps, state.speed_mps, control_dt_s);
+      rig.vehicle().SetControls({drive.throttle, drive.brake, command.steering_rad / options.vehicle.max_steering_rad});
+    }
+
+    if (rig.time_s() >= budget_s) {
+      finish_leg("timeout");
+      result.end_reason = "sim-time budget of " + std::to_string(static_cast<int>(budget_s)) + " s ran out";
+      break;
+    }
+    rig.Step();
+  }
+
+  result.wall_time_s = wall.ElapsedSeconds();
+  result.sim_time_s = rig.time_s();
+  result.real_time_factor = result.wall_time_s > 0.0 ? result.sim_time_s / result.wall_time_s : 0.0;
+  result.collision_events = rig.contacts().events();
+  result.collisions = static_cast<int>(result.collision_events.size());
+  result.success = true;
+  for (const GoalMetrics& g : result.goals) {
+    result.success = result.success && g.reached;
+    result.travel_distance_m += g.travel_distance_m;
+  }
+  result.optimal_distance_m = optimal_total_m;
+  result.lidar_ms_median = Median(scan_ms);
+  if (!options.save_map_path.empty()) planner->SaveMap(options.save_map_path);
+  return result;
+}
+
+std::string MetricsJson(const EpisodeResult& r) {
+  nlohmann::ordered_json goals = nlohmann::ordered_json::array();
+  for (const GoalMetrics& g : r.goals) {
+    goals.push_back({{"index", g.index},
+                     {"goal", {g.goal_m.x(), g.goal_m.y()}},
+                     {"reached", g.reached},
+                     {"status", g.status},
+                     {"travel_distance_m", g.travel_distance_m},
+                     {"optimal_distance_m", g.optimal_distance_m},
+                     {"suboptimality", g.optimal_distance_m > 0.0 && g.reached ? g.travel_distance_m / g.optimal_distance_m : 0.0},
+                     {"planner_time_ms_mean", g.planner_time_ms_mean},
+                     {"planner_time_ms_median", g.planner_time_ms_median},
+                     {"map_update_ms_mean", g.map_update_ms_mean},
+                     {"map_update_ms_median", g.map_update_ms_median},
+                     {"planner_cycles", g.planner_cycles},
+                     {"replanning_cycles", g.replanning_cycles},
+                     {"graph_nodes", g.graph_nodes},
+                     {"collisions", g.collisions},
+                     {"sim_time_s", g.sim_time_s},
+                     {"final_distance_to_goal_m", g.final_distance_to_goal_m}});
+  }
+  nlohmann::ordered_json collisions = nlohmann::ordered_json::array();
+  for (const sim::ContactEvent& c : r.collision_events) {
+    collisions.push_back({{"time_s", c.start_time_s}, {"obstacle", c.obstacle_name}, {"position", {c.position_world.x(), c.position_world.y()}}});
+  }
+  const nlohmann::ordered_json json = {{"schema", "fpas.metrics/1"},
+                                       {"world", r.world},
+                                       {"world_seed", r.world_seed},
+                                       {"planner", r.planner},
+                                       {"seed", r.seed},
+                                       {"success", r.success},
+                                       {"end_reason", r.end_reason},
+                                       {"collisions", r.collisions},
+                                       {"travel_distance_m", r.travel_distance_m},
+                                       {"optimal_distance_m", r.optimal_distance_m},
+                                       {"sim_time_s", r.sim_time_s},
+                                       {"wall_time_s", r.wall_time_s},
+                                       {"real_time_factor", r.real_time_factor},
+                                       {"lidar_scan_ms_median", r.lidar_ms_median},
+                                       {"goals", goals},
+                                       {"collision_events", collisions}};
+  return json.dump(2) + "\n";
+}
+
+}  // namespace fpas::app

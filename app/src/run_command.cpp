@@ -1,0 +1,128 @@
+#include "run_command.h"
+
+#include <cstdio>
+#include <iostream>
+#include <memory>
+#include <sstream>
+
+#include "fpas/app/episode.h"
+#include "fpas/app/io.h"
+#include "fpas/common/error.h"
+#include "fpas/planner/planner.h"
+#include "fpas/worlds/ground_truth.h"
+#include "fpas/worlds/registry.h"
+
+namespace fpas::app {
+
+namespace {
+
+struct RunArguments {
+  std::string world = "forest-small";
+  std::uint64_t world_seed = 1;
+  std::uint64_t seed = 1;
+  std::string goals;
+  std::string out_dir;
+  std::string save_map;
+  EpisodeOptions options;
+};
+
+/// "x,y;x,y;..." -> goals. Throws InputError naming the bad item.
+std::vector<Vec2> ParseGoals(const std::string& text) {
+  std::vector<Vec2> goals;
+  std::stringstream items(text);
+  std::string item;
+  int number = 0;
+  while (std::getline(items, item, ';')) {
+    ++number;
+    double x = 0.0, y = 0.0;
+    char comma = 0, extra = 0;
+    std::istringstream fields(item);
+    if (!(fields >> x >> comma >> y) || comma != ',' || (fields >> extra) || !std::isfinite(x) || !std::isfinite(y)) {
+      throw InputError("--goals: item " + std::to_string(number) + " '" + item + "' is not 'x,y' with finite numbers");
+    }
+    goals.emplace_back(x, y);
+  }
+  if (goals.empty()) throw InputError("--goals: give at least one 'x,y'");
+  return goals;
+}
+
+void PrintTable(const EpisodeResult& r) {
+  std::printf("fpas run: world %s (seed %llu), planner %s (seed %llu)\n", r.world.c_str(),
+              static_cast<unsigned long long>(r.world_seed), r.planner.c_str(), static_cast<unsigned long long>(r.seed));
+  std::printf("%-5s %-14s %9s %9s %8s %8s %8s %7s %6s %8s %s\n", "goal", "position", "travel_m", "optimal_m", "plan_ms", "plan_med",
+              "map_med", "nodes", "coll", "sim_s", "result");
+  for (const GoalMetrics& g : r.goals) {
+    char position[32];
+    std::snprintf(position, sizeof position, "(%.1f, %.1f)", g.goal_m.x(), g.goal_m.y());
+    std::printf("%-5d %-14s %9.2f %9.2f %8.2f %8.2f %8.2f %7zu %6d %8.1f %s\n", g.index, position, g.travel_distance_m,
+                g.optimal_distance_m, g.planner_time_ms_mean, g.planner_time_ms_median, g.map_update_ms_median, g.graph_nodes,
+                g.collisions, g.sim_time_s, g.status.c_str());
+  }
+  std::printf("total: travel %.2f m (optimal %.2f m), %d collisions, sim %.1f s, wall %.2f s, real-time factor %.1fx, lidar %.2f ms/scan\n",
+              r.travel_distance_m, r.optimal_distance_m, r.collisions, r.sim_time_s, r.wall_time_s, r.real_time_factor,
+              r.lidar_ms_median);
+  std::printf("result: %s (%s)\n", r.success ? "success" : "failure", r.end_reason.c_str());
+}
+
+}  // namespace
+
+Command AddRunCommand(CLI::App& app) {
+  auto args = std::make_shared<RunArguments>();
+  CLI::App* cmd = app.add_subcommand("run", "Run one closed-loop planner episode over a world's goal sequence");
+  cmd->add_option("--world", args->world, "Built-in world name or world file")->capture_default_str();
+  cmd->add_option("--world-seed", args->world_seed, "Seed of a procedural world")->capture_default_str();
+  cmd->add_option("--seed", args->seed, "Seed of the planner and the sensor noise")->capture_default_str();
+  cmd->add_option("--planner", args->options.planner, "Planner: " + [] {
+    std::string names;
+    for (const std::string& n : planner::PlannerNames()) names += (names.empty() ? "" : ", ") + n;
+    return names;
+  }())->capture_default_str();
+  cmd->add_option("--goals", args->goals, "Goal sequence 'x,y;x,y;...' (default: the world's own)");
+  cmd->add_option("--max-sim-time", args->options.max_sim_time_s, "Sim-time budget in seconds (0: 4 x optimal time + 60 s per goal)")
+      ->capture_default_str();
+  cmd->add_option("--out", args->out_dir, "Write metrics.json and trajectory.csv into this directory");
+  cmd->add_option("--save-map", args->save_map, "Write the final OctoMap (.bt, opens in octovis)");
+  cmd->add_option("--speed", args->options.follower.cruise_speed_mps, "Cruise speed (m/s)")->capture_default_str();
+  cmd->add_option("--lidar-azimuth-samples", args->options.lidar.azimuth_samples, "LiDAR samples per ring")->capture_default_str();
+  cmd->add_option("--lidar-noise", args->options.lidar.range_noise_stddev_m, "LiDAR range noise std dev (m)")->capture_default_str();
+  cmd->add_option("--odometry-scale-error", args->options.drift.scale_error, "Injected odometry scale error (fraction)")
+      ->capture_default_str();
+  cmd->add_option("--odometry-yaw-drift", args->options.drift.yaw_drift_rad_per_m, "Injected heading drift (rad per m)")
+      ->capture_default_str();
+
+  return {cmd, [args]() {
+            EpisodeOptions options = args->options;
+            options.planner_options.seed = args->seed;
+            options.lidar.noise_seed = args->seed;
+            options.save_map_path = args->save_map;
+            worlds::WorldSpec world = worlds::LoadWorld(args->world, args->world_seed);
+            const worlds::GroundTruthOptions truth_options;
+            if (!args->goals.empty()) {
+              world.goals = ParseGoals(args->goals);
+              worlds::ValidateWorldSpec(world);
+              worlds::CheckStartAndGoalsFree(world, truth_options);
+            }
+            if (!args->out_dir.empty()) PrepareOutputDirectory(args->out_dir);
+            if (!args->save_map.empty()) PrepareOutputDirectory(std::filesystem::absolute(args->save_map).parent_path());
+
+            const worlds::GroundTruth truth = worlds::ComputeGroundTruth(world, truth_options);
+            std::vector<double> optimal;
+            for (const worlds::GoalLeg& leg : truth.legs) {
+              if (!leg.problem.empty()) std::cerr << "fpas: warning: " << leg.problem << "\n";
+              optimal.push_back(leg.optimum.reachable ? leg.optimum.length_m : 0.0);
+            }
+
+            EpisodeResult result = RunEpisode(world, options, optimal);
+            result.world_seed = args->world_seed;
+            PrintTable(result);
+            if (!args->out_dir.empty()) {
+              const std::filesystem::path dir(args->out_dir);
+              WriteFileAtomically(dir / "metrics.json", MetricsJson(result));
+              WriteFileAtomically(dir / "trajectory.csv", TrajectoryCsv(result.trajectory));
+              std::printf("wrote %s and %s\n", (dir / "metrics.json").c_str(), (dir / "trajectory.csv").c_str());
+            }
+            return result.success ? 0 : 1;
+          }};
+}
+
+}  // namespace fpas::app

@@ -1,0 +1,95 @@
+// Planner episodes on the real Bullet vehicle ("planner against physics drift"), in small worlds.
+
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+
+#include "../support/test_worlds.h"
+#include "fpas/app/episode.h"
+#include "fpas/common/error.h"
+#include "fpas/worlds/registry.h"
+
+namespace fpas::app {
+namespace {
+
+/// Flat ground with a 10 m wall across the straight line to the goal.
+worlds::WorldSpec WallWorld() {
+  worlds::WorldSpec world = worlds::MakeFlatWorld();
+  world.name = "wall";
+  testing::AddBox(world, Vec3(10, -5, 0), Vec3(10.4, 5, 2.5), "wall");
+  world.goals = {Vec2(20, 0)};
+  return world;
+}
+
+EpisodeOptions ShortEpisode() {
+  EpisodeOptions o;
+  o.max_sim_time_s = 90.0;
+  return o;
+}
+
+TEST(Episode, GoesAroundAWallToTheGoalWithoutCollision) {
+  const EpisodeResult r = RunEpisode(WallWorld(), ShortEpisode(), {22.0});
+  ASSERT_EQ(r.goals.size(), 1u);
+  EXPECT_TRUE(r.success) << r.end_reason;
+  EXPECT_EQ(r.collisions, 0);
+  EXPECT_GT(r.goals[0].travel_distance_m, 20.0);  // the wall forces a detour
+  EXPECT_LT(r.goals[0].travel_distance_m, 2.0 * 22.0);
+  EXPECT_GT(r.goals[0].planner_cycles, 10);
+  EXPECT_EQ(r.goals[0].optimal_distance_m, 22.0);
+}
+
+TEST(Episode, SameSeedSameMetrics) {
+  worlds::WorldSpec world = worlds::MakeFlatWorld();
+  world.goals = {Vec2(12, 4)};
+  EpisodeOptions o = ShortEpisode();
+  o.lidar.range_noise_stddev_m = 0.01;
+  const EpisodeResult a = RunEpisode(world, o), b = RunEpisode(world, o);
+  ASSERT_TRUE(a.success) << a.end_reason;
+  EXPECT_EQ(a.travel_distance_m, b.travel_distance_m);
+  EXPECT_EQ(a.sim_time_s, b.sim_time_s);
+  EXPECT_EQ(a.goals[0].graph_nodes, b.goals[0].graph_nodes);
+  ASSERT_EQ(a.trajectory.size(), b.trajectory.size());
+  EXPECT_EQ(a.trajectory.back().position_m, b.trajectory.back().position_m);
+}
+
+TEST(Episode, ReachesTheGoalWithInjectedOdometryDrift) {
+  worlds::WorldSpec world = worlds::MakeFlatWorld();
+  world.goals = {Vec2(15, 5)};
+  EpisodeOptions o = ShortEpisode();
+  o.drift.scale_error = 0.02;           // 2 % odometry scale error
+  o.drift.yaw_drift_rad_per_m = 0.002;  // ~0.1 deg of heading error per metre
+  const EpisodeResult r = RunEpisode(world, o);
+  ASSERT_TRUE(r.success) << r.end_reason;
+  // The planner believes it is within 1 m of the goal; the truth is off by the accumulated drift
+  // (~2 % of 16 m plus the heading error's sweep): within 1.5 m.
+  EXPECT_LT(r.goals[0].final_distance_to_goal_m, 1.5);
+}
+
+TEST(Episode, MetricsJsonCarriesTheDocumentedFields) {
+  worlds::WorldSpec world = worlds::MakeFlatWorld();
+  world.goals = {Vec2(6, 0)};
+  const EpisodeResult r = RunEpisode(world, ShortEpisode(), {6.0});
+  const nlohmann::json json = nlohmann::json::parse(MetricsJson(r));
+  for (const char* key : {"world", "planner", "seed", "collisions", "success", "wall_time_s", "sim_time_s"}) {
+    EXPECT_TRUE(json.contains(key)) << key;
+  }
+  ASSERT_EQ(json["goals"].size(), 1u);
+  for (const char* key : {"reached", "travel_distance_m", "planner_time_ms_mean", "planner_time_ms_median",
+                          "map_update_ms_median", "graph_nodes", "sim_time_s", "optimal_distance_m"}) {
+    EXPECT_TRUE(json["goals"][0].contains(key)) << key;
+  }
+  EXPECT_EQ(json["goals"][0]["reached"], true);
+  EXPECT_EQ(json["world"], "flat");
+}
+
+TEST(Episode, RejectsAWorldWithoutGoalsAndAnUnknownPlanner) {
+  EXPECT_THROW(RunEpisode(worlds::MakeFlatWorld(), ShortEpisode()), InputError);
+  worlds::WorldSpec world = worlds::MakeFlatWorld();
+  world.goals = {Vec2(5, 0)};
+  EpisodeOptions o = ShortEpisode();
+  o.planner = "astar-magic";
+  EXPECT_THROW(RunEpisode(world, o), InputError);
+}
+
+}  // namespace
+}  // namespace fpas::app

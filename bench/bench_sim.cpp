@@ -64,6 +64,25 @@ BENCHMARK(BM_LidarScan)
     ->Args({1800, 2})
     ->Unit(benchmark::kMillisecond);
 
+/// Default LiDAR (16 x 360, 2 threads) from the start pose of each built-in world.
+void BM_LidarScanWorld(benchmark::State& state, const std::string& name) {
+  const worlds::WorldSpec world = worlds::MakeBuiltinWorld(name, 1);
+  sim::PhysicsWorld physics(world);
+  sim::RayCastLidar lidar(physics.geometry(), sim::LidarOptions{});
+  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+  T.translation() = Vec3(world.start.position_m.x(), world.start.position_m.y(),
+                         world.terrain.HeightAt(world.start.position_m) + 0.75);
+  T.linear() = Eigen::AngleAxisd(world.start.yaw_rad, Vec3::UnitZ()).toRotationMatrix();
+  for (auto _ : state) benchmark::DoNotOptimize(lidar.Scan(T, 0.0));
+  const double rays = static_cast<double>(state.iterations()) * lidar.options().RaysPerScan();
+  state.counters["rays_per_s"] = benchmark::Counter(rays, benchmark::Counter::kIsRate);
+  state.counters["triangles"] = static_cast<double>(physics.geometry().TriangleCount());
+}
+BENCHMARK_CAPTURE(BM_LidarScanWorld, forest_small, std::string("forest-small"))->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_LidarScanWorld, forest, std::string("forest"))->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_LidarScanWorld, tunnel, std::string("tunnel"))->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_LidarScanWorld, garage, std::string("garage"))->Unit(benchmark::kMillisecond);
+
 }  // namespace
 
 BENCHMARK_MAIN();

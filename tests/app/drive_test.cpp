@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include "../support/test_paths.h"
+
 #include <cmath>
 #include <cstdio>
 
@@ -12,15 +14,6 @@
 
 namespace fpas::app {
 namespace {
-
-Path2 Circle(const Vec2& center, double radius, double start_angle, double sweep, int points) {
-  Path2 path;
-  for (int i = 0; i <= points; ++i) {
-    const double a = start_angle + sweep * i / points;
-    path.emplace_back(center.x() + radius * std::cos(a), center.y() + radius * std::sin(a));
-  }
-  return path;
-}
 
 DriveOptions NoLidar() {
   DriveOptions o;
@@ -43,7 +36,7 @@ TEST(DriveLoop, TracksAStraightLine) {
 
 TEST(DriveLoop, TracksACircleOfRadiusFiveAtCruiseSpeed) {
   // Start at the bottom of a circle centred at (kStartX, 5), counter-clockwise, one full turn.
-  const Path2 path = Circle(Vec2(kStartX, 5), 5.0, -kPi / 2, 2 * kPi, 120);
+  const Path2 path = testing::CircleArc(Vec2(kStartX, 5), 5.0, -kPi / 2, 2 * kPi, 120);
   const DriveResult r = RunDrive(worlds::MakeFlatWorld(), path, NoLidar());
   ASSERT_TRUE(r.reached_end);
   std::printf("circle r=5: max %.4f m, RMS %.4f m\n", r.max_cross_track_error_m, r.rms_cross_track_error_m);
@@ -56,8 +49,8 @@ TEST(DriveLoop, TracksACircleOfRadiusFiveAtCruiseSpeed) {
 }
 
 TEST(DriveLoop, TracksAFigureEight) {
-  Path2 path = Circle(Vec2(kStartX, 5), 5.0, -kPi / 2, 2 * kPi, 120);
-  const Path2 lower = Circle(Vec2(kStartX, -5), 5.0, kPi / 2, -2 * kPi, 120);
+  Path2 path = testing::CircleArc(Vec2(kStartX, 5), 5.0, -kPi / 2, 2 * kPi, 120);
+  const Path2 lower = testing::CircleArc(Vec2(kStartX, -5), 5.0, kPi / 2, -2 * kPi, 120);
   path.insert(path.end(), lower.begin() + 1, lower.end());
   const DriveResult r = RunDrive(worlds::MakeFlatWorld(), path, NoLidar());
   ASSERT_TRUE(r.reached_end);
@@ -98,7 +91,7 @@ TEST(DriveLoop, IdenticalRunsGiveIdenticalTrajectories) {
   DriveOptions o;  // LiDAR on, with noise, to cover the sensor path too
   o.lidar.range_noise_stddev_m = 0.02;
   o.lidar.azimuth_samples = 180;
-  const Path2 path = Circle(Vec2(kStartX, 5), 5.0, -kPi / 2, kPi, 60);
+  const Path2 path = testing::CircleArc(Vec2(kStartX, 5), 5.0, -kPi / 2, kPi, 60);
   const DriveResult a = RunDrive(world, path, o);
   const DriveResult b = RunDrive(world, path, o);
   ASSERT_TRUE(a.reached_end);

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include "../support/test_paths.h"
+
 #include <cmath>
 
 #include "fpas/common/error.h"
@@ -20,15 +22,6 @@ struct Bicycle {
     pose.yaw_rad = WrapAngle(pose.yaw_rad + speed_mps * std::tan(c.steering_rad) / wheelbase_m * dt_s);
   }
 };
-
-Path2 Circle(const Vec2& center, double radius, double start_angle, double sweep, int points) {
-  Path2 path;
-  for (int i = 0; i <= points; ++i) {
-    const double a = start_angle + sweep * i / points;
-    path.emplace_back(center.x() + radius * std::cos(a), center.y() + radius * std::sin(a));
-  }
-  return path;
-}
 
 TEST(PurePursuit, GoesStraightForATargetStraightAhead) {
   PurePursuit follower;
@@ -87,7 +80,7 @@ TEST(PurePursuit, SlowsNearTheEndAndForSharpTurns) {
   follower.SetPath({Vec2(0, 0), Vec2(1.0, 0)});
   const double near_end = follower.Update({Vec2(0, 0), 0.0}, 1.0, 0.0).speed_mps;
   EXPECT_NEAR(near_end, std::sqrt(2.0 * 1.0 * 1.0), 1e-9);  // v = sqrt(2 a d)
-  follower.SetPath(Circle(Vec2(0, 1.5), 1.5, -kPi / 2, kPi, 30));  // radius 1.5 m
+  follower.SetPath(testing::CircleArc(Vec2(0, 1.5), 1.5, -kPi / 2, kPi, 30));  // radius 1.5 m
   const FollowerCommand sharp = follower.Update({Vec2(0, 0), 0.0}, 1.0, 0.0);
   EXPECT_LT(sharp.speed_mps, 2.0);
   EXPECT_NEAR(sharp.speed_mps, std::sqrt(1.5 / std::abs(sharp.curvature_per_m)), 1e-9);
@@ -123,8 +116,8 @@ TEST(PurePursuit, ReportsStuckWithoutMotion) {
 }
 
 TEST(PurePursuit, FigureEightKeepsItsBranchAtTheCrossing) {
-  Path2 path = Circle(Vec2(0, 5), 5, -kPi / 2, 2 * kPi, 72);
-  const Path2 lower = Circle(Vec2(0, -5), 5, kPi / 2, -2 * kPi, 72);
+  Path2 path = testing::CircleArc(Vec2(0, 5), 5, -kPi / 2, 2 * kPi, 72);
+  const Path2 lower = testing::CircleArc(Vec2(0, -5), 5, kPi / 2, -2 * kPi, 72);
   path.insert(path.end(), lower.begin() + 1, lower.end());
   PurePursuit follower;
   follower.SetPath(path);

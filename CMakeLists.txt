@@ -29,6 +29,7 @@ add_subdirectory(planner)
 add_subdirectory(worlds)
 add_subdirectory(sim)
 add_subdirectory(vehicles)
+add_subdirectory(render)
 add_subdirectory(app)
 
 if(FPAS_BUILD_TESTS)

@@ -22,3 +22,6 @@ find_package(assimp REQUIRED)
 find_package(tinyxml2 REQUIRED)
 pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
 pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
+# Offscreen OpenGL (link OSMesa only, never libGL) and the FFmpeg libraries for H.264 MP4.
+pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+pkg_check_modules(LIBAV REQUIRED IMPORTED_TARGET libavcodec libavformat libavutil libswscale)

@@ -13,7 +13,9 @@ packages=(
   libyaml-cpp-dev        # world files, options
   libassimp-dev          # mesh import (DAE, OBJ, PLY, STL)
   libtinyxml2-dev        # Gazebo SDF world import
-  libcairo2-dev          # 2D pictures (PNG)
+  libcairo2-dev          # 2D pictures (PNG), HUD text
+  libosmesa6-dev         # offscreen OpenGL rendering
+  libavcodec-dev libavformat-dev libavutil-dev libswscale-dev  # H.264 MP4 encoding
   libstb-dev             # image decoding for ROS maps (PGM/PNG) and heightmaps
   libgtest-dev libgmock-dev
   libbenchmark-dev

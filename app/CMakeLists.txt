@@ -1,7 +1,7 @@
 # The closed loops and their file formats, as a library the tests can drive.
 fpas_add_module(app
-  SOURCES src/sim_rig.cpp src/drive_episode.cpp src/episode.cpp src/io.cpp
-  PUBLIC_DEPS fpas::planner fpas::vehicles fpas::sim fpas::worlds fpas::common
+  SOURCES src/sim_rig.cpp src/drive_episode.cpp src/episode.cpp src/episode_video.cpp src/io.cpp
+  PUBLIC_DEPS fpas::render fpas::planner fpas::vehicles fpas::sim fpas::worlds fpas::common
   PRIVATE_DEPS nlohmann_json::nlohmann_json)
 
 # The fpas command line: one source file per command, registered in main.cpp.

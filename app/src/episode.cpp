@@ -52,7 +52,7 @@ class PoseEstimator {
 }  // namespace
 
 EpisodeResult RunEpisode(const worlds::WorldSpec& world, const EpisodeOptions& options,
-                         const std::vector<double>& optimal_leg_lengths_m) {
+                         const std::vector<double>& optimal_leg_lengths_m, EpisodeObserver* observer) {
   if (world.goals.empty()) throw InputError("world '" + world.name + "' has no goals to reach (give --goals)");
   if (!(options.max_sim_time_s >= 0.0) || !std::isfinite(options.max_sim_time_s)) {
     throw InputError("max_sim_time_s = " + std::to_string(options.max_sim_time_s) + ": must be >= 0 (0 picks a budget)");
@@ -106,6 +106,11 @@ EpisodeResult RunEpisode(const worlds::WorldSpec& world, const EpisodeOptions& o
   std::size_t leg_start_collisions = 0;
   bool have_path = false;
   Vec3 last_position = rig.vehicle().State().T_world_chassis.translation();
+  PointScan last_scan;
+  double last_plan_ms = 0.0;
+  double total_travel_m = 0.0;
+  std::int64_t frames = 0;
+  const bool record_trajectory = options.record_trajectory || observer != nullptr;
   const Stopwatch wall;
 
   auto finish_leg = [&](const std::string& status) {
@@ -134,9 +139,10 @@ EpisodeResult RunEpisode(const worlds::WorldSpec& world, const EpisodeOptions& o
       const Vec3 position = state.T_world_chassis.translation();
       const double moved_m = (position - last_position).norm();
       result.goals[goal_index].travel_distance_m += moved_m;
+      total_travel_m += moved_m;
       last_position = position;
       estimator.Update(state.pose);
-      if (options.record_trajectory) result.trajectory.push_back({rig.time_s(), position, state.pose.yaw_rad, state.speed_mps});
+      if (record_trajectory) result.trajectory.push_back({rig.time_s(), position, state.pose.yaw_rad, state.speed_mps});
       // The world ends at its bounds (the terrain stops there): driving off it ends the run.
       if (!world.bounds.Contains(state.pose.position_m) || position.z() < world.terrain.HeightAt(state.pose.position_m) - 1.0) {
         finish_leg("left the world");
@@ -149,7 +155,7 @@ EpisodeResult RunEpisode(const worlds::WorldSpec& world, const EpisodeOptions& o
 
     if (step % scan_steps == 0) {
       const Stopwatch scan_timer;
-      const PointScan scan = estimator.ToEstimate(rig.lidar()->Scan(rig.vehicle().T_world_lidar(), rig.time_s()));
+      PointScan scan = estimator.ToEstimate(rig.lidar()->Scan(rig.vehicle().T_world_lidar(), rig.time_s()));
       scan_ms.push_back(scan_timer.ElapsedMilliseconds());
       const Pose2 pose = estimator.estimate();
       const Stopwatch map_timer;
@@ -158,6 +164,8 @@ EpisodeResult RunEpisode(const worlds::WorldSpec& world, const EpisodeOptions& o
       const Stopwatch plan_timer;
       const planner::PlanResult plan = planner->Plan(pose, world.goals[goal_index]);
       plan_ms.push_back(plan_timer.ElapsedMilliseconds());
+      last_plan_ms = plan_ms.back();
+      if (observer != nullptr) last_scan = std::move(scan);
       if (plan.stage == planner::Stage::kReplanning) ++result.goals[goal_index].replanning_cycles;
 
       if (plan.status == planner::PlanStatus::kPathFound && !plan.path.empty()) {
@@ -187,6 +195,11 @@ EpisodeResult RunEpisode(const worlds::WorldSpec& world, const EpisodeOptions& o
       const double control_dt_s = control_steps * options.physics.step_s;
       const vehicles::DriveCommand drive = speed_controller.Update(command.speed_mps, state.speed_mps, control_dt_s);
       rig.vehicle().SetControls({drive.throttle, drive.brake, command.steering_rad / options.vehicle.max_steering_rad});
+    }
+
+    if (observer != nullptr && rig.time_s() >= static_cast<double>(frames) / observer->frame_rate_hz()) {
+      observer->OnFrame({rig.time_s(), world, rig, *planner, last_scan, result.trajectory, goal_index, total_travel_m, last_plan_ms});
+      ++frames;
     }
 
     if (rig.time_s() >= budget_s) {

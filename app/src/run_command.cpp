@@ -1,11 +1,13 @@
 #include "run_command.h"
 
+#include <algorithm>
 #include <cstdio>
 #include <iostream>
 #include <memory>
 #include <sstream>
 
 #include "fpas/app/episode.h"
+#include "fpas/app/episode_video.h"
 #include "fpas/app/io.h"
 #include "fpas/common/error.h"
 #include "fpas/planner/planner.h"
@@ -24,6 +26,10 @@ struct RunArguments {
   std::string out_dir;
   std::string save_map;
   EpisodeOptions options;
+  std::string video_file;
+  std::string resolution = "1280x720";
+  std::string camera = "chase";
+  VideoSettings video;
 };
 
 /// "x,y;x,y;..." -> goals. Throws InputError naming the bad item.
@@ -87,6 +93,10 @@ Command AddRunCommand(CLI::App& app) {
   cmd->add_option("--lidar-noise", args->options.lidar.range_noise_stddev_m, "LiDAR range noise std dev (m)")->capture_default_str();
   cmd->add_option("--odometry-scale-error", args->options.drift.scale_error, "Injected odometry scale error (fraction)")
       ->capture_default_str();
+  cmd->add_option("--video", args->video_file, "Film the run to this .mp4 (H.264, yuv420p)");
+  cmd->add_option("--video-fps", args->video.fps, "Video frames per second of sim time")->capture_default_str();
+  cmd->add_option("--resolution", args->resolution, "Video size WIDTHxHEIGHT (even)")->capture_default_str();
+  cmd->add_option("--camera", args->camera, "Video camera: chase, top, overview")->capture_default_str();
   cmd->add_option("--odometry-yaw-drift", args->options.drift.yaw_drift_rad_per_m, "Injected heading drift (rad per m)")
       ->capture_default_str();
 
@@ -112,9 +122,22 @@ Command AddRunCommand(CLI::App& app) {
               optimal.push_back(leg.optimum.reachable ? leg.optimum.length_m : 0.0);
             }
 
-            EpisodeResult result = RunEpisode(world, options, optimal);
+            std::unique_ptr<EpisodeVideo> video;
+            if (!args->video_file.empty()) {
+              VideoSettings settings = args->video;
+              settings.file = args->video_file;
+              settings.camera = ParseCameraMode(args->camera);
+              ParseResolution(args->resolution, &settings.width, &settings.height);
+              video = std::make_unique<EpisodeVideo>(world, settings);
+            }
+            EpisodeResult result = RunEpisode(world, options, optimal, video.get());
             result.world_seed = args->world_seed;
             PrintTable(result);
+            if (video) {
+              video->Finish();
+              std::printf("wrote %s: %d frames, rendering and encoding took %.2f s (%.1f frames/s)\n", args->video_file.c_str(),
+                          video->frames(), video->render_seconds(), video->frames() / std::max(video->render_seconds(), 1e-9));
+            }
             if (!args->out_dir.empty()) {
               const std::filesystem::path dir(args->out_dir);
               WriteFileAtomically(dir / "metrics.json", MetricsJson(result));

@@ -112,7 +112,13 @@ const Image& OsMesaRenderer::Render(const Scene& scene) {
     glColor4f(instance.color.r, instance.color.g, instance.color.b, instance.color.a);
     glVertexPointer(3, GL_FLOAT, 0, instance.mesh->positions.data());
     glNormalPointer(GL_FLOAT, 0, instance.mesh->normals.data());
+    const bool vertex_colors = instance.mesh->colors.size() == instance.mesh->positions.size();
+    if (vertex_colors) {
+      glEnableClientState(GL_COLOR_ARRAY);
+      glColorPointer(4, GL_FLOAT, 0, instance.mesh->colors.data());
+    }
     glDrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(instance.mesh->positions.size()));
+    if (vertex_colors) glDisableClientState(GL_COLOR_ARRAY);
     glPopMatrix();
   }
   glDisableClientState(GL_NORMAL_ARRAY);

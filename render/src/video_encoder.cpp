@@ -67,6 +67,7 @@ VideoEncoder::VideoEncoder(const std::filesystem::path& file, int width, int hei
   if (options.fps < 1 || options.fps > 240) throw InputError("video fps " + std::to_string(options.fps) + " must be in [1, 240]");
   partial_ = file_;
   partial_ += ".partial";
+  av_log_set_level(AV_LOG_ERROR);  // x264's statistics are noise on a CLI's stderr
   Codec& c = *codec_;
   if (avformat_alloc_output_context2(&c.format, nullptr, "mp4", partial_.c_str()) < 0 || c.format == nullptr) {
     throw std::runtime_error("video: no MP4 muxer in this FFmpeg build");

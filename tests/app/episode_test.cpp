@@ -6,6 +6,7 @@
 
 #include "../support/test_worlds.h"
 #include "fpas/app/episode.h"
+#include "fpas/app/episode_video.h"
 #include "fpas/common/error.h"
 #include "fpas/worlds/registry.h"
 
@@ -89,6 +90,46 @@ TEST(Episode, RejectsAWorldWithoutGoalsAndAnUnknownPlanner) {
   EpisodeOptions o = ShortEpisode();
   o.planner = "astar-magic";
   EXPECT_THROW(RunEpisode(world, o), InputError);
+}
+
+}  // namespace
+}  // namespace fpas::app
+
+namespace fpas::app {
+namespace {
+
+TEST(EpisodeVideo, FilmingDoesNotChangeTheRunAndWritesTheClip) {
+  worlds::WorldSpec world = worlds::MakeFlatWorld();
+  world.goals = {Vec2(6, 2)};
+  EpisodeOptions o;
+  o.max_sim_time_s = 60.0;
+  const EpisodeResult plain = RunEpisode(world, o);
+  const std::filesystem::path file = std::filesystem::temp_directory_path() / "fpas_episode_video_test.mp4";
+  std::filesystem::remove(file);
+  EpisodeVideo video(world, {file, 5, 96, 64, CameraMode::kTop});
+  const EpisodeResult filmed = RunEpisode(world, o, {}, &video);
+  video.Finish();
+  ASSERT_TRUE(plain.success) << plain.end_reason;
+  EXPECT_EQ(plain.travel_distance_m, filmed.travel_distance_m);
+  EXPECT_EQ(plain.sim_time_s, filmed.sim_time_s);
+  EXPECT_EQ(plain.goals[0].graph_nodes, filmed.goals[0].graph_nodes);
+  const render::VideoInfo info = render::ProbeVideo(file);
+  EXPECT_EQ(info.width, 96);
+  EXPECT_EQ(info.height, 64);
+  EXPECT_NEAR(info.frames, filmed.sim_time_s * 5.0, 1.5);  // one frame per 0.2 s of sim time
+}
+
+TEST(EpisodeVideo, BadSettingsAreInputErrors) {
+  int w = 0, h = 0;
+  EXPECT_THROW(ParseResolution("1281x720", &w, &h), InputError);
+  EXPECT_THROW(ParseResolution("big", &w, &h), InputError);
+  ParseResolution("1280x720", &w, &h);
+  EXPECT_EQ(w, 1280);
+  EXPECT_EQ(h, 720);
+  EXPECT_THROW(ParseCameraMode("drone"), InputError);
+  worlds::WorldSpec world = worlds::MakeFlatWorld();
+  EXPECT_THROW(EpisodeVideo(world, {"/tmp/clip.avi", 30, 64, 48, CameraMode::kChase}), InputError);
+  EXPECT_THROW(EpisodeVideo(world, {"/proc/none/clip.mp4", 30, 64, 48, CameraMode::kChase}), InputError);
 }
 
 }  // namespace

@@ -35,7 +35,8 @@ struct EpisodeOptions {
   double control_rate_hz = 50.0;
   /// Sim-time budget for the whole episode; 0 picks 4 x (optimal length / cruise speed) + 60 s per goal.
   double max_sim_time_s = 0.0;
-  /// Keep the whole trajectory (trajectory.csv) at the control rate.
+  /// Keep the whole trajectory (trajectory.csv) at the control rate. (A video observer reads it
+  /// for the trail, so it stays on when one is attached.)
   bool record_trajectory = true;
   /// When set, the planner's final OctoMap is written here (.bt).
   std::string save_map_path;
@@ -79,9 +80,34 @@ struct EpisodeResult {
   std::vector<TrajectorySample> trajectory;
 };
 
+class SimRig;
+
+/// What an observer (a video recorder) may read at a frame, all const: observing never changes
+/// the run, so the same seed gives the same metrics with or without it.
+struct EpisodeView {
+  double time_s = 0.0;
+  const worlds::WorldSpec& world;
+  const SimRig& rig;
+  const planner::Planner& planner;
+  const PointScan& last_scan;
+  const std::vector<TrajectorySample>& trajectory;
+  std::size_t goal_index = 0;  ///< 0-based goal being driven to
+  double travel_distance_m = 0.0;
+  double last_plan_ms = 0.0;
+};
+
+class EpisodeObserver {
+ public:
+  virtual ~EpisodeObserver() = default;
+  /// Frames per second of simulated time.
+  virtual double frame_rate_hz() const = 0;
+  virtual void OnFrame(const EpisodeView& view) = 0;
+};
+
 /// Runs the episode. `optimal_leg_lengths_m` (one per goal, may be empty) fills optimal_distance_m.
+/// The observer, if any, is called at its frame rate of simulated time.
 EpisodeResult RunEpisode(const worlds::WorldSpec& world, const EpisodeOptions& options,
-                         const std::vector<double>& optimal_leg_lengths_m = {});
+                         const std::vector<double>& optimal_leg_lengths_m = {}, EpisodeObserver* observer = nullptr);
 
 /// metrics.json (schema: docs/metrics.md).
 std::string MetricsJson(const EpisodeResult& result);

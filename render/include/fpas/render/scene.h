@@ -22,6 +22,7 @@ struct Color {
 struct Mesh {
   std::vector<Eigen::Vector3f> positions;
   std::vector<Eigen::Vector3f> normals;  ///< one per position
+  std::vector<Color> colors;             ///< one per position, or empty for the instance's color
 };
 
 struct MeshInstance {

@@ -9,6 +9,7 @@ add_executable(fpas
   src/main.cpp
   src/drive_command.cpp
   src/run_command.cpp
+  src/plot_command.cpp
   src/world_command.cpp)
-target_link_libraries(fpas PRIVATE fpas::app CLI11::CLI11 PkgConfig::CAIRO)
+target_link_libraries(fpas PRIVATE fpas::app CLI11::CLI11 nlohmann_json::nlohmann_json PkgConfig::CAIRO)
 fpas_set_warnings(fpas)

@@ -223,6 +223,8 @@ EpisodeResult RunEpisode(const worlds::WorldSpec& world, const EpisodeOptions& o
   result.optimal_distance_m = optimal_total_m;
   result.lidar_ms_median = Median(scan_ms);
   if (!options.save_map_path.empty()) planner->SaveMap(options.save_map_path);
+  result.final_graph_nodes = planner->Diagnostics().graph_nodes;
+  result.final_graph_edges = planner->Diagnostics().graph_edges;
   return result;
 }
 
@@ -254,6 +256,7 @@ std::string MetricsJson(const EpisodeResult& r) {
   const nlohmann::ordered_json json = {{"schema", "fpas.metrics/1"},
                                        {"world", r.world},
                                        {"world_seed", r.world_seed},
+                                       {"world_source", r.world_source},
                                        {"planner", r.planner},
                                        {"seed", r.seed},
                                        {"success", r.success},
@@ -268,6 +271,13 @@ std::string MetricsJson(const EpisodeResult& r) {
                                        {"goals", goals},
                                        {"collision_events", collisions}};
   return json.dump(2) + "\n";
+}
+
+std::string GraphJson(const EpisodeResult& r) {
+  nlohmann::json nodes = nlohmann::json::array(), edges = nlohmann::json::array();
+  for (const Vec3& n : r.final_graph_nodes) nodes.push_back({n.x(), n.y(), n.z()});
+  for (const auto& [a, b] : r.final_graph_edges) edges.push_back({a, b});
+  return nlohmann::json{{"nodes", nodes}, {"edges", edges}}.dump() + "\n";
 }
 
 }  // namespace fpas::app

@@ -88,4 +88,28 @@ std::string TrajectoryCsv(const std::vector<TrajectorySample>& trajectory) {
   return out.str();
 }
 
+std::vector<TrajectorySample> ReadTrajectoryCsv(const std::filesystem::path& file) {
+  std::ifstream in(file);
+  if (!in) throw InputError("cannot read '" + file.string() + "'");
+  std::vector<TrajectorySample> samples;
+  std::string line;
+  int line_number = 0;
+  while (std::getline(in, line)) {
+    if (++line_number == 1) {
+      if (line.rfind("t,x,y,z,yaw,speed", 0) != 0) throw InputError(file.string() + ":1: not a trajectory.csv header");
+      continue;
+    }
+    if (line.empty()) continue;
+    TrajectorySample s;
+    char c[5];
+    std::istringstream row(line);
+    if (!(row >> s.time_s >> c[0] >> s.position_m.x() >> c[1] >> s.position_m.y() >> c[2] >> s.position_m.z() >> c[3] >> s.yaw_rad >>
+          c[4] >> s.speed_mps)) {
+      throw InputError(file.string() + ":" + std::to_string(line_number) + ": expected six comma-separated numbers");
+    }
+    samples.push_back(s);
+  }
+  return samples;
+}
+
 }  // namespace fpas::app

@@ -7,6 +7,7 @@
 
 #include "commands.h"
 #include "drive_command.h"
+#include "plot_command.h"
 #include "run_command.h"
 #include "fpas/common/error.h"
 #include "world_command.h"
@@ -20,6 +21,7 @@ int main(int argc, char** argv) {
   // Register commands (one line each).
   commands.push_back(fpas::app::AddRunCommand(app));
   commands.push_back(fpas::app::AddDriveCommand(app));
+  commands.push_back(fpas::app::AddPlotCommand(app));
   commands.push_back(fpas::app::AddWorldCommand(app));
 
   try {

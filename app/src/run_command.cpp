@@ -132,6 +132,7 @@ Command AddRunCommand(CLI::App& app) {
             }
             EpisodeResult result = RunEpisode(world, options, optimal, video.get());
             result.world_seed = args->world_seed;
+            result.world_source = args->world;
             PrintTable(result);
             if (video) {
               video->Finish();
@@ -142,6 +143,7 @@ Command AddRunCommand(CLI::App& app) {
               const std::filesystem::path dir(args->out_dir);
               WriteFileAtomically(dir / "metrics.json", MetricsJson(result));
               WriteFileAtomically(dir / "trajectory.csv", TrajectoryCsv(result.trajectory));
+              WriteFileAtomically(dir / "graph.json", GraphJson(result));
               std::printf("wrote %s and %s\n", (dir / "metrics.json").c_str(), (dir / "trajectory.csv").c_str());
             }
             return result.success ? 0 : 1;

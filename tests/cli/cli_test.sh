@@ -53,5 +53,24 @@ else
 fi
 expect "example path"       0 "collisions +0"               -- "$fpas" drive --path "$src/examples/paths/slalom.txt"
 
+# fpas run on a small goal in the flat world, then its figures.
+expect "run"                0 "result: success"             -- "$fpas" run --world flat --goals "6,2" --out "$tmp/episode"
+for f in metrics.json trajectory.csv graph.json; do
+  if [ -s "$tmp/episode/$f" ]; then echo "ok   run wrote $f"; passes=$((passes + 1)); else echo "FAIL run did not write $f"; failures=$((failures + 1)); fi
+done
+expect "plot"               0 "wrote .*trajectory.png"      -- "$fpas" plot "$tmp/episode" --width 400
+# PNG signature, then the IHDR width as a big-endian 32-bit number at byte 16 (400 px map + 110 px colour bar).
+png_width=$(od -An -tu1 -j16 -N4 "$tmp/episode/trajectory.png" 2>/dev/null | awk '{print $1*16777216 + $2*65536 + $3*256 + $4}')
+if [ "$(head -c 8 "$tmp/episode/trajectory.png" | od -An -tx1 | tr -d ' ')" = "89504e470d0a1a0a" ] && [ "$png_width" = "510" ]; then
+  echo "ok   trajectory.png is a PNG of the requested width"; passes=$((passes + 1))
+else
+  echo "FAIL trajectory.png is not a 510 px wide PNG (width $png_width)"; failures=$((failures + 1))
+fi
+expect "plot missing dir"   2 "run folder '$tmp/nope' does not exist" -- "$fpas" plot "$tmp/nope"
+expect "run bad goals"      2 "--goals: item 2 '7' is not 'x,y'" -- "$fpas" run --world flat --goals "6,2;7"
+expect "run bad camera"     2 "unknown camera 'drone'"      -- "$fpas" run --world flat --goals "6,2" --video "$tmp/v.mp4" --camera drone
+expect "run odd resolution" 2 "--resolution '641x360'"      -- "$fpas" run --world flat --goals "6,2" --video "$tmp/v.mp4" --resolution 641x360
+expect "run unknown planner" 2 "fpas"                       -- "$fpas" run --world flat --goals "6,2" --planner magic
+
 echo "$passes passed, $failures failed"
 [ "$failures" -eq 0 ]

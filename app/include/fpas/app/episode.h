@@ -77,7 +77,11 @@ struct EpisodeResult {
   double real_time_factor = 0.0;
   double lidar_ms_median = 0.0;
   std::string end_reason;  ///< all goals reached | goal N unreachable | sim-time budget ran out
+  std::string world_source;  ///< what --world named (a built-in or a file), so tools can reload it
   std::vector<TrajectorySample> trajectory;
+  /// The planner's global graph at the end (graph.json; `fpas plot` draws it).
+  std::vector<Vec3> final_graph_nodes;
+  std::vector<std::pair<int, int>> final_graph_edges;
 };
 
 class SimRig;
@@ -111,5 +115,7 @@ EpisodeResult RunEpisode(const worlds::WorldSpec& world, const EpisodeOptions& o
 
 /// metrics.json (schema: docs/metrics.md).
 std::string MetricsJson(const EpisodeResult& result);
+/// graph.json: {"nodes": [[x, y, z], ...], "edges": [[i, j], ...]}.
+std::string GraphJson(const EpisodeResult& result);
 
 }  // namespace fpas::app

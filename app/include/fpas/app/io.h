@@ -24,5 +24,7 @@ void WriteFileAtomically(const std::filesystem::path& file, const std::string& c
 
 /// trajectory.csv: t, x, y, z, yaw, speed (SI units, a header line).
 std::string TrajectoryCsv(const std::vector<TrajectorySample>& trajectory);
+/// Reads a trajectory.csv back; InputError with file:line for a malformed row.
+std::vector<TrajectorySample> ReadTrajectoryCsv(const std::filesystem::path& file);
 
 }  // namespace fpas::app

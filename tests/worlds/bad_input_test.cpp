@@ -94,6 +94,16 @@ TEST(BadInput, UnreachableGoalIsNamed) {
   EXPECT_EQ(t.legs[1].problem, "goal 2 (8, 8) cannot be reached from goal 1 even with full knowledge of the world");
 }
 
+TEST(BadInput, BaseCycleAndHugeGrids) {
+  WriteWorld("cycle_b.yaml", "base: cycle_a.yaml\n");
+  ExpectError(WriteWorld("cycle_a.yaml", "base: cycle_b.yaml\n"), "cycle_a.yaml' is its own base (the 'base:' chain loops)");
+  ExpectError(WriteWorld("fine.yaml", kBounds + "terrain: {type: noise, cell: 0.001}\n"),
+              ":2: terrain.cell is too small for the bounds (more than 4000000 samples)");
+  GroundTruthOptions tiny_cells;
+  tiny_cells.cell_size_m = 0.001;
+  EXPECT_THROW(ComputeGroundTruth(MakeBuiltinWorld("forest", 1), tiny_cells), InputError);
+}
+
 TEST(BadInput, BadMapFiles) {
   ExpectError(WriteWorld("short.map", "type octile\nheight 3\nwidth 4\nmap\n....\n..\n"), "short.map:6: map row has 2 cells, expected 4");
   ExpectError(WriteWorld("header.map", "type octile\nheigth 3\nwidth 4\nmap\n"), "header.map:2: unknown header line");

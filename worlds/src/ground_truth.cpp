@@ -289,6 +289,13 @@ std::string PointName(int index) { return index == 0 ? "the start" : "goal " + s
 OccupancyGrid2 RasterizeObstacles(const WorldSpec& world, const GroundTruthOptions& options,
                                   const std::optional<Bounds2>& window) {
   if (!(options.cell_size_m > 0.0)) throw InputError("ground truth: cell_size_m must be positive");
+  const Vec2 cells = window.value_or(world.bounds).Size() / options.cell_size_m;
+  if (cells.x() * cells.y() > 1e8) {  // ~1 GB of search state
+    std::ostringstream os;
+    os << "ground truth: a " << options.cell_size_m << " m grid over " << world.bounds.Size().x() << " x "
+       << world.bounds.Size().y() << " m has " << cells.x() * cells.y() << " cells (limit 1e8); use a larger grid cell";
+    throw InputError(os.str());
+  }
   BandRasterizer raster(world, options, window.value_or(world.bounds));
   if (!world.meshes.empty()) {
     for (const MeshInstance& mesh : world.meshes) raster.RaiseGround(mesh);

@@ -55,6 +55,12 @@ void ValidateWorldSpec(const WorldSpec& world) {
        << t.cols << " x " << t.rows << ", cell " << t.cell_size_m << " m, " << t.heights_m.size() << " heights)";
     Fail(world, os.str());
   }
+  if (t.heights_m.size() > kMaxTerrainSamples) {
+    std::ostringstream os;
+    os << "terrain has " << t.heights_m.size() << " samples (more than " << kMaxTerrainSamples
+       << "); use a larger terrain cell";
+    Fail(world, os.str());
+  }
   if (!std::all_of(t.heights_m.begin(), t.heights_m.end(), [](float h) { return std::isfinite(h); })) {
     Fail(world, "terrain heights must be finite");
   }

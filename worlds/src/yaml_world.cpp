@@ -1,5 +1,6 @@
 // The fpas YAML world file (format in docs/worlds.md).
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 
@@ -139,6 +140,17 @@ class WorldFileReader {
     return map[key] ? Positive(map, key, ctx) : fallback;
   }
 
+  /// A terrain cell too small for the bounds would allocate gigabytes before any check runs.
+  double TerrainCell(const YAML::Node& t, double fallback, const WorldSpec& world) const {
+    const double cell = PositiveOr(t, "cell", fallback, "terrain");
+    const Vec2 n = (world.bounds.Size() / cell).array().ceil() + 1.0;
+    if (n.x() * n.y() > static_cast<double>(kMaxTerrainSamples)) {
+      file_.Fail(t["cell"] ? t["cell"] : t, "terrain.cell is too small for the bounds (more than " +
+                                                std::to_string(kMaxTerrainSamples) + " samples)");
+    }
+    return cell;
+  }
+
   HeightGrid Terrain(const YAML::Node& t, WorldSpec& world) const {
     if (t.IsScalar()) {
       if (t.Scalar() != "flat") file_.Fail(t, "terrain must be 'flat' or a map with 'type: flat | heightmap | noise'");
@@ -150,7 +162,7 @@ class WorldFileReader {
     if (type == "flat") {
       file_.CheckKeys(t, {"type", "height", "cell"}, "terrain (flat)");
       RequireBounds(file_.root(), world);
-      HeightGrid grid = HeightGrid::Flat(world.bounds, PositiveOr(t, "cell", 5.0, "terrain"));
+      HeightGrid grid = HeightGrid::Flat(world.bounds, TerrainCell(t, 5.0, world));
       std::fill(grid.heights_m.begin(), grid.heights_m.end(), static_cast<float>(file_.Get<double>(t, "height", 0.0, "terrain")));
       return grid;
     }
@@ -158,7 +170,7 @@ class WorldFileReader {
       file_.CheckKeys(t, {"type", "cell", "amplitude", "wavelength", "octaves"}, "terrain (noise)");
       RequireBounds(file_.root(), world);
       NoiseTerrainOptions o;
-      o.cell_size_m = PositiveOr(t, "cell", o.cell_size_m, "terrain");
+      o.cell_size_m = TerrainCell(t, o.cell_size_m, world);
       o.amplitude_m = file_.Get<double>(t, "amplitude", o.amplitude_m, "terrain");
       o.wavelength_m = PositiveOr(t, "wavelength", o.wavelength_m, "terrain");
       o.octaves = file_.Get<int>(t, "octaves", o.octaves, "terrain");
@@ -240,6 +252,16 @@ class WorldFileReader {
 }  // namespace
 
 WorldSpec LoadYamlWorld(const std::filesystem::path& path, std::uint64_t world_seed) {
+  // World files being read, outermost first: a `base:` chain that returns to one is a cycle.
+  thread_local std::vector<std::filesystem::path> reading;
+  const std::filesystem::path canonical = std::filesystem::weakly_canonical(path);
+  if (std::find(reading.begin(), reading.end(), canonical) != reading.end()) {
+    throw InputError("world file '" + path.string() + "' is its own base (the 'base:' chain loops)");
+  }
+  reading.push_back(canonical);
+  struct Pop {
+    ~Pop() { reading.pop_back(); }
+  } pop;
   return WorldFileReader(path, world_seed).Read();
 }
 

@@ -88,6 +88,10 @@ struct WorldSpec {
   std::vector<Vec2> goals;  ///< goal sequence, reached in order
 };
 
+/// Terrain grids beyond this many samples are rejected: the physics ground would be a mesh of
+/// twice as many triangles (4M samples = 2000 x 2000, e.g. 2 km square at 1 m).
+inline constexpr std::size_t kMaxTerrainSamples = 4'000'000;
+
 /// Checks internal consistency (grid sizes, positive extents, finite numbers). Throws InputError
 /// naming the world and the offending element.
 void ValidateWorldSpec(const WorldSpec& world);

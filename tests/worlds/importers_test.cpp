@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include "fpas/common/error.h"
 #include "fpas/worlds/ground_truth.h"
 #include "fpas/worlds/importers.h"
 #include "fpas/worlds/registry.h"
@@ -145,6 +146,26 @@ TEST(SdfImport, MeshDirsAreSearched) {
   EXPECT_EQ(w.meshes.size(), 1u);
   EXPECT_EQ(missing.size(), 1u);
   EXPECT_TRUE(w.boxes[1].half_extents_m.isApprox(Vec3::Constant(0.75)));
+}
+
+TEST(SdfImport, IncludedModelsFromAModelFolder) {
+  SdfImportOptions options;
+  options.mesh_dirs = {DataFile("models")};
+  const WorldSpec w = LoadSdfWorld(DataFile("small_include.world"), options);
+  ASSERT_EQ(w.cylinders.size(), 2u);
+  EXPECT_EQ(w.cylinders[0].name, "post_a");  // <name> of the include...
+  EXPECT_EQ(w.cylinders[1].name, "post");    // ... or the model's own
+  EXPECT_TRUE(w.cylinders[0].center_m.isApprox(Vec3(3, 4, 0.75)));
+  EXPECT_TRUE(w.cylinders[1].center_m.isApprox(Vec3(-2, 1, 0.75)));
+  ASSERT_EQ(w.meshes.size(), 2u);  // the sign mesh, model://post/meshes/sign.obj, shared
+  EXPECT_EQ(w.meshes[0].mesh, w.meshes[1].mesh);
+  EXPECT_TRUE(w.meshes[0].T_world_mesh.translation().isApprox(Vec3(3, 4, 1.3)));
+  try {
+    LoadSdfWorld(DataFile("small_include.world"));
+    FAIL() << "expected InputError";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("small_include.world:5: included model 'model://post' not found"), std::string::npos) << e.what();
+  }
 }
 
 void ExpectRoom(const WorldSpec& w) {

@@ -41,23 +41,72 @@ class SdfReader {
 
     world_.name = path_.stem().string();
     world_.description = "Gazebo world " + path_.filename().string();
+    auto pose_of = [&](const std::string& name, const tinyxml2::XMLElement* pose) {
+      const auto it = state_poses.find(name);
+      return it != state_poses.end() ? it->second : ParsePose(pose);
+    };
     for (const auto* model = xml_world->FirstChildElement("model"); model; model = model->NextSiblingElement("model")) {
       const std::string name = model->Attribute("name") ? model->Attribute("name") : "model";
-      Eigen::Isometry3d T_world_model = ParsePose(model->FirstChildElement("pose"));
-      if (auto it = state_poses.find(name); it != state_poses.end()) T_world_model = it->second;
-      for (const auto* link = model->FirstChildElement("link"); link; link = link->NextSiblingElement("link")) {
-        const Eigen::Isometry3d T_world_link = T_world_model * ParsePose(link->FirstChildElement("pose"));
-        for (const auto* col = link->FirstChildElement("collision"); col; col = col->NextSiblingElement("collision")) {
-          const auto* geometry = col->FirstChildElement("geometry");
-          if (geometry != nullptr) AddGeometry(name, T_world_link * ParsePose(col->FirstChildElement("pose")), *geometry);
-        }
+      AddModel(*model, name, pose_of(name, model->FirstChildElement("pose")));
+    }
+    // <include><uri>model://NAME</uri>: NAME/model.sdf in the world's folder or a mesh folder.
+    for (const auto* include = xml_world->FirstChildElement("include"); include; include = include->NextSiblingElement("include")) {
+      const auto* uri = include->FirstChildElement("uri");
+      if (uri == nullptr || uri->GetText() == nullptr) throw InputError(Where(include) + ": <include> needs <uri>");
+      tinyxml2::XMLDocument model_doc;
+      const std::filesystem::path model_file = FindModel(uri->GetText(), include);
+      if (model_doc.LoadFile(model_file.c_str()) != tinyxml2::XML_SUCCESS) {
+        throw InputError(model_file.string() + ":" + std::to_string(model_doc.ErrorLineNum()) + ": malformed XML: " + model_doc.ErrorStr());
       }
+      const auto* sdf_root = model_doc.FirstChildElement("sdf");
+      const auto* model = sdf_root ? sdf_root->FirstChildElement("model") : nullptr;
+      if (model == nullptr) throw InputError(model_file.string() + ": no <sdf><model> element");
+      const auto* name_element = include->FirstChildElement("name");
+      const std::string name = name_element && name_element->GetText() ? name_element->GetText()
+                               : model->Attribute("name")                ? model->Attribute("name")
+                                                                         : "model";
+      AddModel(*model, name, pose_of(name, include->FirstChildElement("pose")) * ParsePose(model->FirstChildElement("pose")));
     }
     FinishBounds();
     return std::move(world_);
   }
 
  private:
+  void AddModel(const tinyxml2::XMLElement& model, const std::string& name, const Eigen::Isometry3d& T_world_model) {
+    for (const auto* link = model.FirstChildElement("link"); link; link = link->NextSiblingElement("link")) {
+      const Eigen::Isometry3d T_world_link = T_world_model * ParsePose(link->FirstChildElement("pose"));
+      for (const auto* col = link->FirstChildElement("collision"); col; col = col->NextSiblingElement("collision")) {
+        const auto* geometry = col->FirstChildElement("geometry");
+        if (geometry != nullptr) AddGeometry(name, T_world_link * ParsePose(col->FirstChildElement("pose")), *geometry);
+      }
+    }
+  }
+
+  /// Folders searched for URIs: the world file's own, then the user's mesh folders.
+  std::vector<std::filesystem::path> SearchDirs() const {
+    std::vector<std::filesystem::path> dirs = {path_.parent_path()};
+    dirs.insert(dirs.end(), options_.mesh_dirs.begin(), options_.mesh_dirs.end());
+    return dirs;
+  }
+
+  /// model://a/b or file://a/b or a/b -> a/b.
+  static std::filesystem::path UriPath(std::string uri) {
+    for (const char* scheme : {"model://", "file://"}) {
+      if (uri.rfind(scheme, 0) == 0) uri = uri.substr(std::string(scheme).size());
+    }
+    return uri;
+  }
+
+  std::filesystem::path FindModel(const std::string& uri, const tinyxml2::XMLElement* include) const {
+    const std::filesystem::path rel = UriPath(uri);
+    for (const auto& dir : SearchDirs()) {
+      const std::filesystem::path candidate = (rel.is_absolute() ? rel : dir / rel) / "model.sdf";
+      if (std::filesystem::is_regular_file(candidate)) return candidate;
+    }
+    throw InputError(Where(include) + ": included model '" + uri + "' not found (no model.sdf under " +
+                     std::to_string(SearchDirs().size()) + " folder(s); add one with --mesh-dir)");
+  }
+
   std::string Where(const tinyxml2::XMLElement* e) const { return path_.string() + ":" + std::to_string(e->GetLineNum()); }
 
   std::vector<double> Numbers(const tinyxml2::XMLElement* e, std::size_t count) const {
@@ -142,14 +191,9 @@ class SdfReader {
   /// Loads a mesh URI once (many models share one file); nullptr when it cannot be found.
   std::shared_ptr<const TriangleMesh> Mesh(const std::string& uri) {
     if (auto it = meshes_.find(uri); it != meshes_.end()) return it->second;
-    std::string rel = uri;
-    for (const char* scheme : {"model://", "file://"}) {
-      if (rel.rfind(scheme, 0) == 0) rel = rel.substr(std::string(scheme).size());
-    }
-    std::vector<std::filesystem::path> dirs = {path_.parent_path()};
-    dirs.insert(dirs.end(), options_.mesh_dirs.begin(), options_.mesh_dirs.end());
+    const std::vector<std::filesystem::path> dirs = SearchDirs();
     std::shared_ptr<const TriangleMesh> mesh;
-    const std::filesystem::path rel_path(rel);
+    const std::filesystem::path rel_path = UriPath(uri);
     for (const auto& dir : dirs) {
       for (const std::filesystem::path& candidate : {rel_path.is_absolute() ? rel_path : dir / rel_path, dir / rel_path.filename()}) {
         if (!mesh && std::filesystem::is_regular_file(candidate)) mesh = LoadTriangleMesh(candidate);

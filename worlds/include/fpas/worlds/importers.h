@@ -33,8 +33,9 @@ struct SdfImportOptions {
   Vec3 stand_in_size_m = Vec3(8.0, 6.0, 4.0);
 };
 
-/// A Gazebo SDF world (subset: models with link/collision geometry box, cylinder, mesh, plane;
-/// model, link and collision poses; the saved <state> poses override the model poses).
+/// A Gazebo SDF world (subset: models with link/collision geometry box, cylinder, sphere, mesh,
+/// plane; model, link and collision poses; the saved <state> poses override the model poses;
+/// <include> of model://NAME read from NAME/model.sdf in the search folders).
 /// Missing meshes become stand-in boxes; `missing_meshes` (if given) receives their URIs.
 WorldSpec LoadSdfWorld(const std::filesystem::path& path, const SdfImportOptions& options = {},
                        std::vector<std::string>* missing_meshes = nullptr);

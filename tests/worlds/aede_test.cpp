@@ -95,3 +95,26 @@ TEST(AedeTunnel, ExtentsAndInterior) {
 
 }  // namespace
 }  // namespace fpas::worlds
+
+namespace fpas::worlds {
+namespace {
+
+TEST(AedeExamples, GoalSequencesAreReachable) {
+  SKIP_WITHOUT("forest.world");
+  SKIP_WITHOUT("tunnel.dae");
+  for (const char* name : {"aede-forest.yaml", "aede-tunnel.yaml"}) {
+    const WorldSpec w = LoadWorld(std::string(FPAS_SOURCE_DIR) + "/worlds/examples/" + name, 1);
+    const GroundTruth t = ComputeGroundTruth(w);
+    EXPECT_TRUE(t.all_reachable) << name;
+    for (const GoalLeg& leg : t.legs) {
+      EXPECT_TRUE(leg.optimum.reachable) << name << ": " << leg.problem;
+      // Any-angle paths are never shorter than the straight line, and in these worlds never
+      // more than twice as long (the tunnel's corridors are long but direct).
+      EXPECT_GE(leg.optimum.length_m, (leg.to - leg.from).norm() - 1e-9);
+      EXPECT_LT(leg.optimum.length_m, 2.0 * (leg.to - leg.from).norm());
+    }
+  }
+}
+
+}  // namespace
+}  // namespace fpas::worlds

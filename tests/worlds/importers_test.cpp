@@ -104,6 +104,17 @@ TEST(MeshImport, ObjTriangulatedAndDaeStaysZUp) {
   EXPECT_TRUE(box.max().isApprox(Eigen::Vector3f(12, 0, 2)));
 }
 
+TEST(MeshImport, StlAndPly) {
+  const auto tetra = LoadTriangleMesh(DataFile("tetra.stl"));
+  EXPECT_EQ(tetra->triangles.size(), 4u);
+  const auto quad = LoadTriangleMesh(DataFile("quad.ply"));
+  ASSERT_EQ(quad->triangles.size(), 2u);  // the quad, triangulated
+  Eigen::AlignedBox3f box;
+  for (const auto& v : quad->vertices_m) box.extend(v);
+  EXPECT_TRUE(box.min().isApprox(Eigen::Vector3f(0, 0, 0.5)));
+  EXPECT_TRUE(box.max().isApprox(Eigen::Vector3f(2, 3, 0.5)));
+}
+
 TEST(MeshImport, MeshAsWorld) {
   const WorldSpec w = LoadWorld(DataFile("wall.dae"), 1);
   EXPECT_EQ(w.bounds.min_m, Vec2(7, -1));

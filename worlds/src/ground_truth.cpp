@@ -87,7 +87,9 @@ class BandRasterizer {
   }
 
   /// Calls fn(cell index, zmin, zmax) for every cell the triangle overlaps, with the z range of
-  /// the part of the triangle over that cell's square.
+  /// the part of the triangle over that cell's square. Scanline order: the triangle is clipped
+  /// to each row's slab first, so a long diagonal wall visits only the cells it crosses, not
+  /// its whole bounding box.
   template <typename Fn>
   void ForEachCell(const Vec3& a, const Vec3& b, const Vec3& c, Fn&& fn) {
     int c0, c1, r0, r1;
@@ -95,32 +97,42 @@ class BandRasterizer {
                    std::min({a.y(), b.y(), c.y()}), std::max({a.y(), b.y(), c.y()}), c0, c1, r0, r1)) {
       return;
     }
+    const double s = grid_.cell_size_m;
     for (int row = r0; row <= r1; ++row) {
-      for (int col = c0; col <= c1; ++col) {
-        const Vec2 mn = grid_.origin_m + grid_.cell_size_m * Vec2(col, row);
-        const Vec2 mx = mn + Vec2::Constant(grid_.cell_size_m);
-        poly_ = {a, b, c};
-        // Sutherland-Hodgman against the four sides of the cell square, in x-y, carrying z.
-        for (int side = 0; side < 4 && !poly_.empty(); ++side) {
-          const int axis = side / 2;
-          const double bound = side % 2 == 0 ? mn[axis] : mx[axis];
-          const double sign = side % 2 == 0 ? 1.0 : -1.0;
-          next_.clear();
-          for (std::size_t k = 0; k < poly_.size(); ++k) {
-            const Vec3& p = poly_[k];
-            const Vec3& q = poly_[(k + 1) % poly_.size()];
-            const double dp = sign * (p[axis] - bound), dq = sign * (q[axis] - bound);
-            if (dp >= 0) next_.push_back(p);
-            if ((dp >= 0) != (dq >= 0)) next_.push_back(p + (q - p) * (dp / (dp - dq)));
-          }
-          poly_.swap(next_);
-        }
-        if (poly_.empty()) continue;
-        double pmin = poly_[0].z(), pmax = poly_[0].z();
-        for (const Vec3& p : poly_) pmin = std::min(pmin, p.z()), pmax = std::max(pmax, p.z());
+      const double y0 = grid_.origin_m.y() + row * s;
+      row_ = {a, b, c};
+      Clip(row_, 1, y0, 1.0);
+      Clip(row_, 1, y0 + s, -1.0);
+      if (row_.empty()) continue;
+      double xmin = row_[0].x(), xmax = xmin;
+      for (const Vec3& p : row_) xmin = std::min(xmin, p.x()), xmax = std::max(xmax, p.x());
+      int rc0, rc1, unused0, unused1;
+      if (!CellRange(xmin, xmax, y0, y0, rc0, rc1, unused0, unused1)) continue;
+      for (int col = std::max(rc0, c0); col <= std::min(rc1, c1); ++col) {
+        const double x0 = grid_.origin_m.x() + col * s;
+        cell_ = row_;
+        Clip(cell_, 0, x0, 1.0);
+        Clip(cell_, 0, x0 + s, -1.0);
+        if (cell_.empty()) continue;
+        double pmin = cell_[0].z(), pmax = pmin;
+        for (const Vec3& p : cell_) pmin = std::min(pmin, p.z()), pmax = std::max(pmax, p.z());
         fn(grid_.Index(col, row), pmin, pmax);
       }
     }
+  }
+
+  /// Sutherland-Hodgman: keeps the part of the polygon with sign * (p[axis] - bound) >= 0,
+  /// carrying the other coordinates (z) along.
+  void Clip(std::vector<Vec3>& poly, int axis, double bound, double sign) {
+    clipped_.clear();
+    for (std::size_t k = 0; k < poly.size(); ++k) {
+      const Vec3& p = poly[k];
+      const Vec3& q = poly[(k + 1) % poly.size()];
+      const double dp = sign * (p[axis] - bound), dq = sign * (q[axis] - bound);
+      if (dp >= 0) clipped_.push_back(p);
+      if ((dp >= 0) != (dq >= 0)) clipped_.push_back(p + (q - p) * (dp / (dp - dq)));
+    }
+    poly.swap(clipped_);
   }
 
   /// Marks the cells whose band the triangle passes through.
@@ -241,7 +253,7 @@ class BandRasterizer {
   const GroundTruthOptions& options_;
   OccupancyGrid2 grid_;
   std::vector<double> terrain_, ground_, lo_, hi_;
-  std::vector<Vec3> poly_, next_;
+  std::vector<Vec3> row_, cell_, clipped_;
   double band_min_ = std::numeric_limits<double>::infinity();
   double band_max_ = -std::numeric_limits<double>::infinity();
 };

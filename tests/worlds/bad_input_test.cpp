@@ -111,6 +111,10 @@ TEST(BadInput, BadMapFiles) {
   ExpectError(WriteWorld("pose.world", "<sdf><world><model name='a'><pose>1 2 3</pose></model></world></sdf>\n"),
               "pose.world:1: <pose> needs 6 numbers");
   ExpectError(WriteWorld("thing.xyz", "hello\n"), "unknown extension '.xyz'");
+  ExpectError(WriteWorld("thresh.yaml", "image: room.pgm\nresolution: 0.05\norigin: [0, 0, 0]\nfree_thresh: 0.9\n"),
+              "thresh.yaml:1: thresholds must satisfy 0 <= free_thresh <= occupied_thresh <= 1");
+  ExpectError(WriteWorld("ros_key.yaml", "image: room.pgm\nresolution: 0.05\norigin: [0, 0, 0]\nnegat: 1\n"),
+              "ros_key.yaml:4: unknown key 'negat' in ROS map");
   ExpectError("atlantis", "unknown world 'atlantis'; built-in worlds: forest, forest-small, tunnel, garage, flat");
 }
 

@@ -92,6 +92,11 @@ WorldSpec LoadRosMap(const std::filesystem::path& yaml_path, const OccupancyExtr
   const double free_thresh = file.Get<double>(root, "free_thresh", 0.196, ctx);
   const std::string mode = file.Get<std::string>(root, "mode", "trinary", ctx);
   if (mode != "trinary" && mode != "scale" && mode != "raw") file.Fail(root["mode"], "field 'mode' must be trinary, scale or raw");
+  // Only free vs not free matters (unknown blocks like occupied), but nonsense thresholds are
+  // a sign of a broken file.
+  if (!(free_thresh >= 0.0 && free_thresh <= occupied_thresh && occupied_thresh <= 1.0)) {
+    file.Fail(root, "thresholds must satisfy 0 <= free_thresh <= occupied_thresh <= 1");
+  }
 
   const GrayImage image = LoadGrayImage(image_path, yaml_path.string() + ": image");
   std::vector<std::uint8_t> mask(static_cast<std::size_t>(image.width) * image.height, 0);
@@ -107,7 +112,6 @@ WorldSpec LoadRosMap(const std::filesystem::path& yaml_path, const OccupancyExtr
   }
   WorldSpec world = ExtrudedWorld(yaml_path.stem().string(), "ROS map " + yaml_path.filename().string(), mask,
                                   image.width, image.height, Vec2(origin[0], origin[1]), resolution_m, origin[2], options);
-  (void)occupied_thresh;  // only free vs not-free matters once unknown blocks too
   world.start.position_m = NearestFreePoint(world, 0.5 * (world.bounds.min_m + world.bounds.max_m));
   return world;
 }

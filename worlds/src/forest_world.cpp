@@ -61,9 +61,10 @@ WorldSpec MakeForestWorld(std::uint64_t seed, const ForestOptions& options) {
     Vec2 p = random_point(wall_length);
     double yaw = rng.UniformInt(0, 3) * kPi / 2 + rng.Uniform(-0.2, 0.2);
     const int chain = static_cast<int>(rng.UniformInt(1, 3));
+    const DiscSet before_chain = taken;  // a chain's own segments touch; only others must not
     for (int k = 0; k < chain && w < options.wall_count; ++k) {
       const Vec2 c = p + 0.5 * wall_length * HeadingVector(yaw);
-      if (taken.Overlaps(c, 0.5 * wall_length + 1.0) || !world.bounds.Contains(c + 4.0 * HeadingVector(yaw))) break;
+      if (before_chain.Overlaps(c, 0.5 * wall_length + 1.0) || !world.bounds.Contains(c + 4.0 * HeadingVector(yaw))) break;
       AddStandingBox(world, c, ground_below(c, 0.5 * wall_length), Vec3(wall_length, 0.2, 2.9), yaw, "wall " + std::to_string(w++));
       for (double t : {-0.33, 0.0, 0.33}) taken.Add(c + t * wall_length * HeadingVector(yaw), 1.5);
       p = c + 0.5 * wall_length * HeadingVector(yaw);

@@ -4,6 +4,11 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
+#include <queue>
+
+#include "fpas/common/path.h"
+#include "fpas/common/rng.h"
 
 #include "fpas/common/error.h"
 #include "fpas/worlds/ground_truth.h"
@@ -167,6 +172,67 @@ TEST(CheckStartAndGoals, NamesThePointInsideAnObstacle) {
   w.goals = {};
   w.start.position_m = Vec2(4.5, 5);
   EXPECT_THROW(CheckStartAndGoalsFree(w), InputError);
+}
+
+}  // namespace
+}  // namespace fpas::worlds
+
+namespace fpas::worlds {
+namespace {
+
+/// Reference: Dijkstra on the 8-connected grid (no corner cutting), cell centres only.
+double EightConnectedLength(const OccupancyGrid2& g, const Vec2& from, const Vec2& to) {
+  const auto s = *g.CellOf(from), t = *g.CellOf(to);
+  std::vector<double> dist(g.occupied.size(), std::numeric_limits<double>::infinity());
+  using Entry = std::pair<double, std::size_t>;
+  std::priority_queue<Entry, std::vector<Entry>, std::greater<>> open;
+  dist[g.Index(s.first, s.second)] = 0;
+  open.emplace(0.0, g.Index(s.first, s.second));
+  while (!open.empty()) {
+    const auto [d, i] = open.top();
+    open.pop();
+    if (d > dist[i]) continue;
+    const int c = static_cast<int>(i % g.cols), r = static_cast<int>(i / g.cols);
+    for (int dr = -1; dr <= 1; ++dr) {
+      for (int dc = -1; dc <= 1; ++dc) {
+        const int nc = c + dc, nr = r + dr;
+        if ((dc == 0 && dr == 0) || !g.InGrid(nc, nr) || g.Occupied(nc, nr)) continue;
+        if (dc != 0 && dr != 0 && (g.Occupied(c + dc, r) || g.Occupied(c, r + dr))) continue;
+        const double nd = d + g.cell_size_m * std::hypot(dc, dr);
+        if (nd < dist[g.Index(nc, nr)]) dist[g.Index(nc, nr)] = nd, open.emplace(nd, g.Index(nc, nr));
+      }
+    }
+  }
+  const double centres = dist[g.Index(t.first, t.second)];
+  return centres + (from - g.CellCenter(s.first, s.second)).norm() + (to - g.CellCenter(t.first, t.second)).norm();
+}
+
+TEST(ShortestPath, RandomWorldsPathsAreFreeAndNoLongerThanGridPaths) {
+  Rng rng(42);
+  int compared = 0;
+  for (int trial = 0; trial < 20; ++trial) {
+    WorldSpec w = Empty(20, 20);
+    for (int k = 0; k < 25; ++k) {
+      w.boxes.push_back(Box(Vec3(rng.Uniform(2, 18), rng.Uniform(2, 18), 1), Vec3(rng.Uniform(0.2, 3), rng.Uniform(0.2, 3), 2)));
+    }
+    const OccupancyGrid2 grid = Inflate(RasterizeObstacles(w, GroundTruthOptions{}), 0.35);
+    const Vec2 from(0.5, rng.Uniform(0.5, 19.5)), to(19.5, rng.Uniform(0.5, 19.5));
+    if (grid.BlockedAt(from) || grid.BlockedAt(to)) continue;
+    const ShortestPathResult r = ShortestPath(grid, from, to);
+    const double reference = EightConnectedLength(grid, from, to);
+    EXPECT_EQ(r.reachable, std::isfinite(reference)) << "trial " << trial;
+    if (!r.reachable) continue;
+    ++compared;
+    EXPECT_NEAR(r.length_m, PathLength(r.path), 1e-9);
+    EXPECT_GE(r.length_m, (to - from).norm() - 1e-9);
+    EXPECT_LE(r.length_m, reference + 1e-9) << "trial " << trial;
+    // Every segment stays on free cells (sampled every centimetre).
+    for (std::size_t k = 1; k < r.path.size(); ++k) {
+      const double n = std::ceil((r.path[k] - r.path[k - 1]).norm() / 0.01);
+      for (int j = 0; j <= n; ++j) EXPECT_FALSE(grid.BlockedAt(r.path[k - 1] + (r.path[k] - r.path[k - 1]) * (j / n))) << trial;
+    }
+  }
+  EXPECT_GE(compared, 10);
 }
 
 }  // namespace

@@ -211,6 +211,36 @@ int Export(const WorldArgs& args) {
     cairo_show_text(c, std::to_string(k + 1).c_str());
     cairo_restore(c);
   }
+  // Caption and a scale bar, in pixels (identity transform).
+  cairo_identity_matrix(c);
+  std::ostringstream caption;
+  caption << world.name << " (seed " << args.world_seed << "), " << std::fixed << std::setprecision(0) << world.bounds.Size().x()
+          << " x " << world.bounds.Size().y() << " m, optimum " << std::setprecision(1) << truth.total_length_m << " m";
+  cairo_set_font_size(c, 14);
+  cairo_text_extents_t text;
+  cairo_text_extents(c, caption.str().c_str(), &text);
+  cairo_set_source_rgba(c, 1, 1, 1, 0.8);
+  cairo_rectangle(c, 4, 4, text.x_advance + 8, 20);
+  cairo_fill(c);
+  cairo_set_source_rgb(c, 0, 0, 0);
+  cairo_move_to(c, 8, 19);
+  cairo_show_text(c, caption.str().c_str());
+  // The largest 1-2-5 length that fits a fifth of the picture.
+  double bar_m = 1.0;
+  for (double step : {1.0, 2.0, 5.0, 10.0, 20.0, 50.0, 100.0, 200.0, 500.0, 1000.0}) {
+    if (step * scale <= 0.2 * width) bar_m = step;
+  }
+  const double bar_px = bar_m * scale;
+  cairo_set_source_rgba(c, 1, 1, 1, 0.8);
+  cairo_rectangle(c, 4, height - 26, bar_px + 60, 22);
+  cairo_fill(c);
+  cairo_set_source_rgb(c, 0, 0, 0);
+  cairo_set_line_width(c, 3);
+  cairo_move_to(c, 8, height - 10);
+  cairo_line_to(c, 8 + bar_px, height - 10);
+  cairo_stroke(c);
+  cairo_move_to(c, 14 + bar_px, height - 8);
+  cairo_show_text(c, (std::to_string(static_cast<int>(bar_m)) + " m").c_str());
   cairo_surface_flush(surface.get());
   if (cairo_surface_write_to_png(surface.get(), args.png.c_str()) != CAIRO_STATUS_SUCCESS) {
     throw InputError("cannot write '" + args.png + "'");

@@ -14,44 +14,27 @@
 #include "fpas/common/stopwatch.h"
 #include "fpas/worlds/ground_truth.h"
 #include "fpas/worlds/registry.h"
+#include "world_source.h"
 
 namespace fpas::app {
 
 namespace {
 
 struct WorldArgs {
-  std::string world;
-  std::uint64_t world_seed = 1;
+  WorldSource source;
   double vehicle_radius_m = worlds::kDefaultVehicleRadius_m;
   double grid_cell_m = worlds::GroundTruthOptions{}.cell_size_m;
-  double wall_height_m = worlds::OccupancyExtrusionOptions{}.wall_height_m;
-  double map_cell_m = worlds::MovingAiOptions{}.cell_size_m;
-  std::vector<std::string> mesh_dirs;
-  std::string scenario;
   std::string png;
   int png_size_px = 1600;
 };
 
 /// The options `show` and `export` share: which world, and how to judge it.
 void AddWorldOptions(CLI::App& cmd, WorldArgs& args) {
-  cmd.add_option("world", args.world, "Built-in world name or world file (.yaml .world .sdf .dae .obj .ply .stl .map)")->required();
-  cmd.add_option("--world-seed", args.world_seed, "Seed of a procedural world")->capture_default_str();
+  cmd.add_option("world", args.source.world, "Built-in world name or world file (.yaml .world .sdf .dae .obj .ply .stl .map)")->required();
+  cmd.add_option("--world-seed", args.source.world_seed, "Seed of a procedural world")->capture_default_str();
   cmd.add_option("--vehicle-radius", args.vehicle_radius_m, "Obstacle inflation for the optimal paths [m]")->capture_default_str();
   cmd.add_option("--grid-cell", args.grid_cell_m, "Ground-truth grid cell [m]")->capture_default_str();
-  cmd.add_option("--wall-height", args.wall_height_m, "Wall height for ROS / MovingAI maps [m]")->capture_default_str();
-  cmd.add_option("--map-cell", args.map_cell_m, "Cell size of a MovingAI map [m]")->capture_default_str();
-  cmd.add_option("--mesh-dir", args.mesh_dirs, "Extra folder to search for SDF mesh URIs (repeatable)");
-  cmd.add_option("--scen", args.scenario, "MovingAI scenario file (default: <map>.scen if present)");
-}
-
-worlds::WorldSpec Load(const WorldArgs& args) {
-  worlds::WorldFileOptions options;
-  options.extrusion.wall_height_m = args.wall_height_m;
-  options.movingai.extrusion = options.extrusion;
-  options.movingai.cell_size_m = args.map_cell_m;
-  options.movingai_scen = args.scenario;
-  for (const std::string& d : args.mesh_dirs) options.sdf.mesh_dirs.emplace_back(d);
-  return worlds::LoadWorld(args.world, args.world_seed, options);
+  AddWorldFileOptions(cmd, args.source);
 }
 
 worlds::GroundTruthOptions Truth(const WorldArgs& args) {
@@ -80,7 +63,7 @@ int ReportUnreachable(const worlds::GroundTruth& truth) {
 int Show(const WorldArgs& args) {
   const worlds::GroundTruthOptions options = Truth(args);
   Stopwatch load_clock;
-  const worlds::WorldSpec world = Load(args);
+  const worlds::WorldSpec world = LoadWorld(args.source);
   const double load_s = load_clock.ElapsedSeconds();
   std::set<const worlds::TriangleMesh*> distinct;
   std::size_t triangles = 0;
@@ -90,7 +73,7 @@ int Show(const WorldArgs& args) {
   }
   const auto [hmin, hmax] = std::minmax_element(world.terrain.heights_m.begin(), world.terrain.heights_m.end());
   std::cout << std::fixed << std::setprecision(2);
-  std::cout << "world: " << world.name << " (seed " << args.world_seed << ") - " << world.description << "\n"
+  std::cout << "world: " << world.name << " (seed " << args.source.world_seed << ") - " << world.description << "\n"
             << "  size: " << world.bounds.Size().x() << " x " << world.bounds.Size().y() << " m, bounds "
             << Point(world.bounds.min_m) << " .. " << Point(world.bounds.max_m) << "\n"
             << "  terrain: " << world.terrain.cols << " x " << world.terrain.rows << " samples, "
@@ -124,7 +107,7 @@ int Export(const WorldArgs& args) {
   if (args.png.empty()) throw InputError("world export: --png FILE is required");
   if (args.png_size_px < 16 || args.png_size_px > 16384) throw InputError("--size must be within 16 .. 16384 pixels");
   const worlds::GroundTruthOptions options = Truth(args);
-  const worlds::WorldSpec world = Load(args);
+  const worlds::WorldSpec world = LoadWorld(args.source);
   const worlds::GroundTruth truth = worlds::ComputeGroundTruth(world, options);
   const worlds::OccupancyGrid2& raw = truth.obstacles;
   const worlds::OccupancyGrid2& inflated = truth.inflated;
@@ -214,7 +197,7 @@ int Export(const WorldArgs& args) {
   // Caption and a scale bar, in pixels (identity transform).
   cairo_identity_matrix(c);
   std::ostringstream caption;
-  caption << world.name << " (seed " << args.world_seed << "), " << std::fixed << std::setprecision(0) << world.bounds.Size().x()
+  caption << world.name << " (seed " << args.source.world_seed << "), " << std::fixed << std::setprecision(0) << world.bounds.Size().x()
           << " x " << world.bounds.Size().y() << " m, optimum " << std::setprecision(1) << truth.total_length_m << " m";
   cairo_set_font_size(c, 14);
   cairo_text_extents_t text;

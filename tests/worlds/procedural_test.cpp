@@ -52,10 +52,10 @@ TEST(Forest, ShapedLikeAede) {
   const auto [lo, hi] = std::minmax_element(w.terrain.heights_m.begin(), w.terrain.heights_m.end());
   EXPECT_GT(*hi - *lo, 0.3f);  // uneven...
   GroundTruthOptions gentle;
-  gentle.max_slope_rad = DegToRad(10.0);
+  gentle.max_slope_rad = DegToRad(6.0);  // docs/worlds.md promises < 6 deg
   gentle.clearance_m = 1e9;  // only the slope test: a band no obstacle reaches
   gentle.band_top_m = 2e9;
-  EXPECT_EQ(RasterizeObstacles(w, gentle).OccupiedCount(), 0u);  // ... but never steeper than 10 deg
+  EXPECT_EQ(RasterizeObstacles(w, gentle).OccupiedCount(), 0u);  // ... but gentle
   for (std::size_t k = 1; k < w.cylinders.size(); k += 2) {
     EXPECT_GE(w.cylinders[k].center_m.z() - 0.5 * w.cylinders[k].height_m - w.terrain.HeightAt(w.cylinders[k].center_m.head<2>()), 2.2 - 1e-9);
   }

@@ -73,6 +73,10 @@ TEST(BadInput, MissingMeshAndImage) {
 TEST(BadInput, MeshWithNoTriangles) {
   ExpectError(WriteWorld("empty.yaml", kBounds + "meshes:\n  - {file: no_triangles.obj}\n"), "no_triangles.obj' has no triangles");
   ExpectError(DataFile("no_triangles.obj"), "no_triangles.obj' has no triangles");
+  ExpectError(WriteWorld("empty_mesh.world", "<sdf><world><model name='m'><link name='l'><collision name='c'>\n"
+                                             "<geometry><mesh><uri>no_triangles.obj</uri></mesh></geometry>\n"
+                                             "</collision></link></model></world></sdf>\n"),
+              "empty_mesh.world:2: model 'm': mesh '");
 }
 
 TEST(BadInput, StartOrGoalInsideAnObstacleOrOutside) {

@@ -172,7 +172,12 @@ class SdfReader {
         const std::vector<double> v = Numbers(s, 3);
         scale = Vec3(v[0], v[1], v[2]);
       }
-      const std::shared_ptr<const TriangleMesh> loaded = Mesh(uri->GetText());
+      std::shared_ptr<const TriangleMesh> loaded;
+      try {
+        loaded = Mesh(uri->GetText());
+      } catch (const InputError& e) {
+        throw InputError(Where(mesh) + ": model '" + name + "': " + e.what());
+      }
       if (loaded) {
         world_.meshes.push_back({loaded, T, scale, name});
       } else {

@@ -13,9 +13,10 @@
 
 namespace fpas::worlds {
 
-/// Reads every triangle of every mesh in the file (node transforms applied, units as stored;
-/// COLLADA unit and up-axis honoured by assimp). Throws InputError for a missing or unreadable
-/// file and for a file with no triangles.
+/// Reads every triangle of every mesh in the file, node transforms applied. COLLADA comes out
+/// Z-up as Gazebo reads it (assimp's Y-up conversion undone, <unit> honoured); other formats as
+/// stored. Vertices are not welded. Throws InputError for a missing or unreadable file and for a
+/// file with no triangles.
 std::shared_ptr<const TriangleMesh> LoadTriangleMesh(const std::filesystem::path& path);
 
 /// A mesh file as a whole world: the mesh at identity, flat terrain at the mesh's lowest z,

@@ -104,6 +104,14 @@ TEST(MeshImport, ObjTriangulatedAndDaeStaysZUp) {
   EXPECT_TRUE(box.max().isApprox(Eigen::Vector3f(12, 0, 2)));
 }
 
+TEST(MeshImport, DaeUnitIsHonoured) {
+  const auto wall = LoadTriangleMesh(DataFile("wall_cm.dae"));
+  Eigen::AlignedBox3f box;
+  for (const auto& v : wall->vertices_m) box.extend(v);
+  EXPECT_TRUE(box.min().isApprox(Eigen::Vector3f(0.08f, 0, 0)));
+  EXPECT_TRUE(box.max().isApprox(Eigen::Vector3f(0.12f, 0, 0.02f)));
+}
+
 TEST(MeshImport, StlAndPly) {
   const auto tetra = LoadTriangleMesh(DataFile("tetra.stl"));
   EXPECT_EQ(tetra->triangles.size(), 4u);

@@ -84,6 +84,10 @@ TEST(BadInput, StartOrGoalInsideAnObstacleOrOutside) {
   ExpectError(WriteWorld("goal_in.yaml", kBounds + box + "start: {position: [1, 1]}\ngoals: [[8, 8], [5, 5.5]]\n"),
               "goal 2 (5, 5.5) lies inside an obstacle");
   ExpectError(WriteWorld("start_in.yaml", kBounds + box + "start: {position: [4.5, 5]}\n"), "the start (4.5, 5) lies inside an obstacle");
+  // Deep inside a closed mesh (a 3 m crate), far from its faces.
+  ExpectError(WriteWorld("in_mesh.yaml", kBounds + "meshes:\n  - {file: cube.obj, pose: [5, 5, 0.5], scale: 3}\n"
+                                                   "start: {position: [1, 1]}\ngoals: [[5.2, 4.9]]\n"),
+              "goal 1 (5.2, 4.9) lies inside an obstacle");
   ExpectError(WriteWorld("goal_out.yaml", kBounds + "start: {position: [1, 1]}\ngoals: [[8, 8], [1, 1], [12, 3]]\n"),
               "goal 3 (12, 3) lies outside the bounds");
 }

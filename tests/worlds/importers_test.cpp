@@ -52,8 +52,9 @@ TEST(YamlWorld, GroundTruthSeesWhatTheFileSays) {
   EXPECT_TRUE(grid.BlockedAt(Vec2(10, 8.3)));  // pillar
   EXPECT_FALSE(grid.BlockedAt(Vec2(10, 2)));   // canopy from 2.5 m: above the vehicle
   EXPECT_TRUE(grid.BlockedAt(Vec2(17, 8)));    // crate mesh (1 m cube on the ground)
-  // The rotated, scaled crate: 2 m along y after the yaw, 1 m along x. Mesh interiors are not
-  // filled (only surfaces rasterize), so probe its faces at y = 9 and x = 3.5.
+  // The rotated, scaled crate: 2 m along y after the yaw, 1 m along x; closed, so its inside
+  // blocks too, up to its faces at y = 9 and x = 3.5.
+  EXPECT_TRUE(grid.BlockedAt(Vec2(3, 8.5)));
   EXPECT_TRUE(grid.BlockedAt(Vec2(3, 9.05)));
   EXPECT_FALSE(grid.BlockedAt(Vec2(3, 9.15)));
   EXPECT_TRUE(grid.BlockedAt(Vec2(3.55, 8)));

@@ -1,6 +1,7 @@
 #include "fpas/worlds/ground_truth.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <map>
@@ -212,6 +213,65 @@ class BandRasterizer {
     std::vector<Vec3> p_world;
     if (!Transform(instance, band_min_, band_max_, p_world)) return;
     for (const auto& t : instance.mesh->triangles) Triangle(p_world[t[0]], p_world[t[1]], p_world[t[2]]);
+    if (IsClosed(*instance.mesh)) FillInterior(*instance.mesh, p_world);
+  }
+
+  /// A closed (watertight) mesh has a solid inside: cells whose band middle lies inside it are
+  /// blocked too, so a goal placed inside a closed mesh is caught. Parity of the crossings of a
+  /// vertical ray upward from the band middle, by scanlines through the cell centres (half-open
+  /// rules, so a shared edge counts once).
+  void FillInterior(const TriangleMesh& mesh, const std::vector<Vec3>& p_world) {
+    std::vector<std::uint8_t> parity(grid_.occupied.size(), 0);
+    const double s = grid_.cell_size_m;
+    for (const auto& t : mesh.triangles) {
+      const Vec3* v[3] = {&p_world[t[0]], &p_world[t[1]], &p_world[t[2]]};
+      const double ymin = std::min({v[0]->y(), v[1]->y(), v[2]->y()}), ymax = std::max({v[0]->y(), v[1]->y(), v[2]->y()});
+      const int r0 = std::max(0, static_cast<int>(std::ceil((ymin - grid_.origin_m.y()) / s - 0.5)));
+      const int r1 = std::min(grid_.rows - 1, static_cast<int>(std::floor((ymax - grid_.origin_m.y()) / s - 0.5)));
+      for (int row = r0; row <= r1; ++row) {
+        const double yc = grid_.origin_m.y() + (row + 0.5) * s;
+        Vec3 hits[2];
+        int n = 0;
+        for (int e = 0; e < 3 && n < 2; ++e) {
+          const Vec3 &a = *v[e], &b = *v[(e + 1) % 3];
+          if ((a.y() <= yc) == (b.y() <= yc)) continue;  // half-open: [min y, max y)
+          hits[n++] = a + (b - a) * ((yc - a.y()) / (b.y() - a.y()));
+        }
+        if (n < 2 || hits[0].x() == hits[1].x()) continue;
+        if (hits[0].x() > hits[1].x()) std::swap(hits[0], hits[1]);
+        const int c0 = std::max(0, static_cast<int>(std::ceil((hits[0].x() - grid_.origin_m.x()) / s - 0.5)));
+        const int c1 = std::min(grid_.cols - 1, static_cast<int>(std::ceil((hits[1].x() - grid_.origin_m.x()) / s - 0.5)) - 1);
+        for (int col = c0; col <= c1; ++col) {
+          const double xc = grid_.origin_m.x() + (col + 0.5) * s;
+          const double z = hits[0].z() + (hits[1].z() - hits[0].z()) * ((xc - hits[0].x()) / (hits[1].x() - hits[0].x()));
+          const std::size_t i = grid_.Index(col, row);
+          if (z > 0.5 * (lo_[i] + hi_[i])) parity[i] ^= 1;
+        }
+      }
+    }
+    for (std::size_t i = 0; i < parity.size(); ++i) grid_.occupied[i] |= parity[i];
+  }
+
+  /// Every edge shared by exactly two triangles, vertices compared by position (assimp does not
+  /// weld). Cached per mesh: 342 tree instances share two meshes.
+  bool IsClosed(const TriangleMesh& mesh) {
+    if (auto it = closed_.find(&mesh); it != closed_.end()) return it->second;
+    std::map<std::array<float, 3>, int> id;
+    std::vector<int> welded(mesh.vertices_m.size());
+    for (std::size_t k = 0; k < welded.size(); ++k) {
+      const Eigen::Vector3f& p = mesh.vertices_m[k];
+      welded[k] = id.try_emplace({p.x(), p.y(), p.z()}, static_cast<int>(id.size())).first->second;
+    }
+    std::map<std::pair<int, int>, int> edges;
+    for (const auto& t : mesh.triangles) {
+      for (int e = 0; e < 3; ++e) {
+        const int a = welded[t[e]], b = welded[t[(e + 1) % 3]];
+        ++edges[{std::min(a, b), std::max(a, b)}];
+      }
+    }
+    const bool closed = std::all_of(edges.begin(), edges.end(), [](const auto& kv) { return kv.second == 2; });
+    closed_[&mesh] = closed;
+    return closed;
   }
 
   OccupancyGrid2 Take() { return std::move(grid_); }
@@ -254,6 +314,7 @@ class BandRasterizer {
   OccupancyGrid2 grid_;
   std::vector<double> terrain_, ground_, lo_, hi_;
   std::vector<Vec3> row_, cell_, clipped_;
+  std::map<const TriangleMesh*, bool> closed_;
   double band_min_ = std::numeric_limits<double>::infinity();
   double band_max_ = -std::numeric_limits<double>::infinity();
 };

@@ -1,5 +1,7 @@
 #include <gtest/gtest.h>
 
+#include <filesystem>
+
 #include "fpas/common/error.h"
 #include "fpas/worlds/registry.h"
 #include "fpas/worlds/world_spec.h"
@@ -72,6 +74,16 @@ TEST(Validate, RejectsMeshWithoutTriangles) {
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("empty.obj"), std::string::npos) << e.what();
   }
+}
+
+TEST(Registry, BuiltinNameWinsOverAFolderOfThatName) {
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() / "fpas_registry_test";
+  std::filesystem::create_directories(dir / "flat");
+  const std::filesystem::path cwd = std::filesystem::current_path();
+  std::filesystem::current_path(dir);
+  const WorldSpec world = LoadWorld("flat", 0);
+  std::filesystem::current_path(cwd);
+  EXPECT_EQ(world.name, "flat");
 }
 
 }  // namespace

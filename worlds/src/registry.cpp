@@ -80,7 +80,9 @@ WorldSpec LoadWorldUnchecked(const std::string& name_or_path, std::uint64_t worl
   const std::filesystem::path path(name_or_path);
   const std::string ext = Lower(path.extension().string());
   WorldSpec world;
-  if (ext.empty() && !std::filesystem::exists(path)) {
+  // No extension and no such file: a built-in name (even if a folder of that name exists, as
+  // AEDE's models/forest does).
+  if (ext.empty() && !std::filesystem::is_regular_file(path)) {
     world = MakeBuiltinWorld(name_or_path, world_seed);
   } else if (!std::filesystem::is_regular_file(path)) {
     throw InputError("world file '" + name_or_path + "' does not exist");

@@ -127,21 +127,7 @@ int Export(const WorldArgs& args) {
   cairo_paint(c);
   // Free space the vehicle cannot reach from the start (e.g. inside tunnel rock) is tinted, so
   // the picture reads like a map: dark = obstacle, grey = inflation, tan = unreachable.
-  std::vector<std::uint8_t> reachable(inflated.occupied.size(), 0);
-  if (const auto s = inflated.CellOf(world.start.position_m); s && !inflated.Occupied(s->first, s->second)) {
-    std::vector<std::pair<int, int>> stack = {*s};
-    reachable[inflated.Index(s->first, s->second)] = 1;
-    while (!stack.empty()) {
-      const auto [col, row] = stack.back();
-      stack.pop_back();
-      for (const auto& [dc, dr] : {std::pair{1, 0}, std::pair{-1, 0}, std::pair{0, 1}, std::pair{0, -1}}) {
-        const int nc = col + dc, nr = row + dr;
-        if (!inflated.InGrid(nc, nr) || inflated.Occupied(nc, nr) || reachable[inflated.Index(nc, nr)]) continue;
-        reachable[inflated.Index(nc, nr)] = 1;
-        stack.emplace_back(nc, nr);
-      }
-    }
-  }
+  const std::vector<std::uint8_t> reachable = worlds::ReachableCells(inflated, world.start.position_m);
   // One pixel per grid cell, scaled up with nearest filtering: crisp cells, no seams.
   std::unique_ptr<cairo_surface_t, void (*)(cairo_surface_t*)> cells(
       cairo_image_surface_create(CAIRO_FORMAT_RGB24, raw.cols, raw.rows), cairo_surface_destroy);

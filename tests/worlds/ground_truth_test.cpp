@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <queue>
@@ -142,6 +143,19 @@ TEST(ShortestPath, NarrowGapPassesOnlyAThinVehicle) {
   ASSERT_TRUE(thin.reachable);
   EXPECT_NEAR(thin.length_m, 8.0, 1e-9);  // straight through the middle of the gap
   EXPECT_FALSE(ShortestPath(Inflate(grid, 0.55), Vec2(1, 5), Vec2(9, 5)).reachable);
+}
+
+TEST(ReachableCells, StopsAtWalls) {
+  WorldSpec w = Empty(10, 10);
+  w.boxes.push_back(Box(Vec3(5, 5, 1), Vec3(0.2, 10, 2)));
+  const OccupancyGrid2 grid = RasterizeObstacles(w, GroundTruthOptions{});
+  const std::vector<std::uint8_t> reach = ReachableCells(grid, Vec2(1, 1));
+  EXPECT_EQ(reach[grid.Index(0, 0)], 1);
+  EXPECT_EQ(reach[grid.Index(49, 49)], 0);  // beyond the wall
+  // The wall covers x in [4.9, 5.1] plus the cells its faces touch: columns 24 and 25 are blocked.
+  EXPECT_EQ(std::count(reach.begin(), reach.end(), std::uint8_t{1}), 24 * 50);
+  const std::vector<std::uint8_t> from_inside = ReachableCells(grid, Vec2(5, 5));  // a blocked cell
+  EXPECT_EQ(std::count(from_inside.begin(), from_inside.end(), std::uint8_t{1}), 0);
 }
 
 TEST(GroundTruth, LegsAndTheirProblems) {

@@ -485,6 +485,25 @@ ShortestPathResult ShortestPath(const OccupancyGrid2& grid, const Vec2& from, co
   return result;
 }
 
+std::vector<std::uint8_t> ReachableCells(const OccupancyGrid2& grid, const Vec2& from) {
+  std::vector<std::uint8_t> reachable(grid.occupied.size(), 0);
+  const auto start = grid.CellOf(from);
+  if (!start || grid.Occupied(start->first, start->second)) return reachable;
+  std::vector<std::pair<int, int>> stack = {*start};
+  reachable[grid.Index(start->first, start->second)] = 1;
+  while (!stack.empty()) {
+    const auto [col, row] = stack.back();
+    stack.pop_back();
+    for (const auto& [dc, dr] : {std::pair{1, 0}, std::pair{-1, 0}, std::pair{0, 1}, std::pair{0, -1}}) {
+      const int nc = col + dc, nr = row + dr;
+      if (!grid.InGrid(nc, nr) || grid.Occupied(nc, nr) || reachable[grid.Index(nc, nr)]) continue;
+      reachable[grid.Index(nc, nr)] = 1;
+      stack.emplace_back(nc, nr);
+    }
+  }
+  return reachable;
+}
+
 GroundTruth ComputeGroundTruth(const WorldSpec& world, const GroundTruthOptions& options) {
   GroundTruth truth;
   truth.obstacles = RasterizeObstacles(world, options);

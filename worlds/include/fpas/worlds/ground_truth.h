@@ -68,6 +68,9 @@ struct ShortestPathResult {
 /// cells are already inflated. The exact end points are used; their cells must be free.
 ShortestPathResult ShortestPath(const OccupancyGrid2& inflated, const Vec2& from, const Vec2& to);
 
+/// 1 for every free cell 4-connected to the cell of `from` (nothing when that cell is blocked).
+std::vector<std::uint8_t> ReachableCells(const OccupancyGrid2& grid, const Vec2& from);
+
 /// One leg of the goal sequence: start -> goal 1, goal 1 -> goal 2, ...
 struct GoalLeg {
   int goal_index = 0;  ///< 1-based goal number at the end of this leg

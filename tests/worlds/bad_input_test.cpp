@@ -73,6 +73,10 @@ TEST(BadInput, MissingMeshAndImage) {
 TEST(BadInput, MeshWithNoTriangles) {
   ExpectError(WriteWorld("empty.yaml", kBounds + "meshes:\n  - {file: no_triangles.obj}\n"), "no_triangles.obj' has no triangles");
   ExpectError(DataFile("no_triangles.obj"), "no_triangles.obj' has no triangles");
+  ExpectError(WriteWorld("empty_mesh.world", "<sdf><world><model name='m'><link name='l'><collision name='c'>\n"
+                                             "<geometry><mesh><uri>no_triangles.obj</uri></mesh></geometry>\n"
+                                             "</collision></link></model></world></sdf>\n"),
+              "empty_mesh.world:2: model 'm': mesh '");
 }
 
 TEST(BadInput, StartOrGoalInsideAnObstacleOrOutside) {
@@ -80,6 +84,10 @@ TEST(BadInput, StartOrGoalInsideAnObstacleOrOutside) {
   ExpectError(WriteWorld("goal_in.yaml", kBounds + box + "start: {position: [1, 1]}\ngoals: [[8, 8], [5, 5.5]]\n"),
               "goal 2 (5, 5.5) lies inside an obstacle");
   ExpectError(WriteWorld("start_in.yaml", kBounds + box + "start: {position: [4.5, 5]}\n"), "the start (4.5, 5) lies inside an obstacle");
+  // Deep inside a closed mesh (a 3 m crate), far from its faces.
+  ExpectError(WriteWorld("in_mesh.yaml", kBounds + "meshes:\n  - {file: cube.obj, pose: [5, 5, 0.5], scale: 3}\n"
+                                                   "start: {position: [1, 1]}\ngoals: [[5.2, 4.9]]\n"),
+              "goal 1 (5.2, 4.9) lies inside an obstacle");
   ExpectError(WriteWorld("goal_out.yaml", kBounds + "start: {position: [1, 1]}\ngoals: [[8, 8], [1, 1], [12, 3]]\n"),
               "goal 3 (12, 3) lies outside the bounds");
 }
@@ -94,6 +102,16 @@ TEST(BadInput, UnreachableGoalIsNamed) {
   EXPECT_EQ(t.legs[1].problem, "goal 2 (8, 8) cannot be reached from goal 1 even with full knowledge of the world");
 }
 
+TEST(BadInput, BaseCycleAndHugeGrids) {
+  WriteWorld("cycle_b.yaml", "base: cycle_a.yaml\n");
+  ExpectError(WriteWorld("cycle_a.yaml", "base: cycle_b.yaml\n"), "cycle_a.yaml' is its own base (the 'base:' chain loops)");
+  ExpectError(WriteWorld("fine.yaml", kBounds + "terrain: {type: noise, cell: 0.001}\n"),
+              ":2: terrain.cell is too small for the bounds (more than 4000000 samples)");
+  GroundTruthOptions tiny_cells;
+  tiny_cells.cell_size_m = 0.001;
+  EXPECT_THROW(ComputeGroundTruth(MakeBuiltinWorld("forest", 1), tiny_cells), InputError);
+}
+
 TEST(BadInput, BadMapFiles) {
   ExpectError(WriteWorld("short.map", "type octile\nheight 3\nwidth 4\nmap\n....\n..\n"), "short.map:6: map row has 2 cells, expected 4");
   ExpectError(WriteWorld("header.map", "type octile\nheigth 3\nwidth 4\nmap\n"), "header.map:2: unknown header line");
@@ -101,6 +119,10 @@ TEST(BadInput, BadMapFiles) {
   ExpectError(WriteWorld("pose.world", "<sdf><world><model name='a'><pose>1 2 3</pose></model></world></sdf>\n"),
               "pose.world:1: <pose> needs 6 numbers");
   ExpectError(WriteWorld("thing.xyz", "hello\n"), "unknown extension '.xyz'");
+  ExpectError(WriteWorld("thresh.yaml", "image: room.pgm\nresolution: 0.05\norigin: [0, 0, 0]\nfree_thresh: 0.9\n"),
+              "thresh.yaml:1: thresholds must satisfy 0 <= free_thresh <= occupied_thresh <= 1");
+  ExpectError(WriteWorld("ros_key.yaml", "image: room.pgm\nresolution: 0.05\norigin: [0, 0, 0]\nnegat: 1\n"),
+              "ros_key.yaml:4: unknown key 'negat' in ROS map");
   ExpectError("atlantis", "unknown world 'atlantis'; built-in worlds: forest, forest-small, tunnel, garage, flat");
 }
 

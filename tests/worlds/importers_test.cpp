@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include "fpas/common/error.h"
 #include "fpas/worlds/ground_truth.h"
 #include "fpas/worlds/importers.h"
 #include "fpas/worlds/registry.h"
@@ -51,8 +52,9 @@ TEST(YamlWorld, GroundTruthSeesWhatTheFileSays) {
   EXPECT_TRUE(grid.BlockedAt(Vec2(10, 8.3)));  // pillar
   EXPECT_FALSE(grid.BlockedAt(Vec2(10, 2)));   // canopy from 2.5 m: above the vehicle
   EXPECT_TRUE(grid.BlockedAt(Vec2(17, 8)));    // crate mesh (1 m cube on the ground)
-  // The rotated, scaled crate: 2 m along y after the yaw, 1 m along x. Mesh interiors are not
-  // filled (only surfaces rasterize), so probe its faces at y = 9 and x = 3.5.
+  // The rotated, scaled crate: 2 m along y after the yaw, 1 m along x; closed, so its inside
+  // blocks too, up to its faces at y = 9 and x = 3.5.
+  EXPECT_TRUE(grid.BlockedAt(Vec2(3, 8.5)));
   EXPECT_TRUE(grid.BlockedAt(Vec2(3, 9.05)));
   EXPECT_FALSE(grid.BlockedAt(Vec2(3, 9.15)));
   EXPECT_TRUE(grid.BlockedAt(Vec2(3.55, 8)));
@@ -103,6 +105,25 @@ TEST(MeshImport, ObjTriangulatedAndDaeStaysZUp) {
   EXPECT_TRUE(box.max().isApprox(Eigen::Vector3f(12, 0, 2)));
 }
 
+TEST(MeshImport, DaeUnitIsHonoured) {
+  const auto wall = LoadTriangleMesh(DataFile("wall_cm.dae"));
+  Eigen::AlignedBox3f box;
+  for (const auto& v : wall->vertices_m) box.extend(v);
+  EXPECT_TRUE(box.min().isApprox(Eigen::Vector3f(0.08f, 0, 0)));
+  EXPECT_TRUE(box.max().isApprox(Eigen::Vector3f(0.12f, 0, 0.02f)));
+}
+
+TEST(MeshImport, StlAndPly) {
+  const auto tetra = LoadTriangleMesh(DataFile("tetra.stl"));
+  EXPECT_EQ(tetra->triangles.size(), 4u);
+  const auto quad = LoadTriangleMesh(DataFile("quad.ply"));
+  ASSERT_EQ(quad->triangles.size(), 2u);  // the quad, triangulated
+  Eigen::AlignedBox3f box;
+  for (const auto& v : quad->vertices_m) box.extend(v);
+  EXPECT_TRUE(box.min().isApprox(Eigen::Vector3f(0, 0, 0.5)));
+  EXPECT_TRUE(box.max().isApprox(Eigen::Vector3f(2, 3, 0.5)));
+}
+
 TEST(MeshImport, MeshAsWorld) {
   const WorldSpec w = LoadWorld(DataFile("wall.dae"), 1);
   EXPECT_EQ(w.bounds.min_m, Vec2(7, -1));
@@ -145,6 +166,26 @@ TEST(SdfImport, MeshDirsAreSearched) {
   EXPECT_EQ(w.meshes.size(), 1u);
   EXPECT_EQ(missing.size(), 1u);
   EXPECT_TRUE(w.boxes[1].half_extents_m.isApprox(Vec3::Constant(0.75)));
+}
+
+TEST(SdfImport, IncludedModelsFromAModelFolder) {
+  SdfImportOptions options;
+  options.mesh_dirs = {DataFile("models")};
+  const WorldSpec w = LoadSdfWorld(DataFile("small_include.world"), options);
+  ASSERT_EQ(w.cylinders.size(), 2u);
+  EXPECT_EQ(w.cylinders[0].name, "post_a");  // <name> of the include...
+  EXPECT_EQ(w.cylinders[1].name, "post");    // ... or the model's own
+  EXPECT_TRUE(w.cylinders[0].center_m.isApprox(Vec3(3, 4, 0.75)));
+  EXPECT_TRUE(w.cylinders[1].center_m.isApprox(Vec3(-2, 1, 0.75)));
+  ASSERT_EQ(w.meshes.size(), 2u);  // the sign mesh, model://post/meshes/sign.obj, shared
+  EXPECT_EQ(w.meshes[0].mesh, w.meshes[1].mesh);
+  EXPECT_TRUE(w.meshes[0].T_world_mesh.translation().isApprox(Vec3(3, 4, 1.3)));
+  try {
+    LoadSdfWorld(DataFile("small_include.world"));
+    FAIL() << "expected InputError";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("small_include.world:5: included model 'model://post' not found"), std::string::npos) << e.what();
+  }
 }
 
 void ExpectRoom(const WorldSpec& w) {

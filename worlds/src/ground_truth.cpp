@@ -1,6 +1,7 @@
 #include "fpas/worlds/ground_truth.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <map>
@@ -87,7 +88,9 @@ class BandRasterizer {
   }
 
   /// Calls fn(cell index, zmin, zmax) for every cell the triangle overlaps, with the z range of
-  /// the part of the triangle over that cell's square.
+  /// the part of the triangle over that cell's square. Scanline order: the triangle is clipped
+  /// to each row's slab first, so a long diagonal wall visits only the cells it crosses, not
+  /// its whole bounding box.
   template <typename Fn>
   void ForEachCell(const Vec3& a, const Vec3& b, const Vec3& c, Fn&& fn) {
     int c0, c1, r0, r1;
@@ -95,32 +98,42 @@ class BandRasterizer {
                    std::min({a.y(), b.y(), c.y()}), std::max({a.y(), b.y(), c.y()}), c0, c1, r0, r1)) {
       return;
     }
+    const double s = grid_.cell_size_m;
     for (int row = r0; row <= r1; ++row) {
-      for (int col = c0; col <= c1; ++col) {
-        const Vec2 mn = grid_.origin_m + grid_.cell_size_m * Vec2(col, row);
-        const Vec2 mx = mn + Vec2::Constant(grid_.cell_size_m);
-        poly_ = {a, b, c};
-        // Sutherland-Hodgman against the four sides of the cell square, in x-y, carrying z.
-        for (int side = 0; side < 4 && !poly_.empty(); ++side) {
-          const int axis = side / 2;
-          const double bound = side % 2 == 0 ? mn[axis] : mx[axis];
-          const double sign = side % 2 == 0 ? 1.0 : -1.0;
-          next_.clear();
-          for (std::size_t k = 0; k < poly_.size(); ++k) {
-            const Vec3& p = poly_[k];
-            const Vec3& q = poly_[(k + 1) % poly_.size()];
-            const double dp = sign * (p[axis] - bound), dq = sign * (q[axis] - bound);
-            if (dp >= 0) next_.push_back(p);
-            if ((dp >= 0) != (dq >= 0)) next_.push_back(p + (q - p) * (dp / (dp - dq)));
-          }
-          poly_.swap(next_);
-        }
-        if (poly_.empty()) continue;
-        double pmin = poly_[0].z(), pmax = poly_[0].z();
-        for (const Vec3& p : poly_) pmin = std::min(pmin, p.z()), pmax = std::max(pmax, p.z());
+      const double y0 = grid_.origin_m.y() + row * s;
+      row_ = {a, b, c};
+      Clip(row_, 1, y0, 1.0);
+      Clip(row_, 1, y0 + s, -1.0);
+      if (row_.empty()) continue;
+      double xmin = row_[0].x(), xmax = xmin;
+      for (const Vec3& p : row_) xmin = std::min(xmin, p.x()), xmax = std::max(xmax, p.x());
+      int rc0, rc1, unused0, unused1;
+      if (!CellRange(xmin, xmax, y0, y0, rc0, rc1, unused0, unused1)) continue;
+      for (int col = std::max(rc0, c0); col <= std::min(rc1, c1); ++col) {
+        const double x0 = grid_.origin_m.x() + col * s;
+        cell_ = row_;
+        Clip(cell_, 0, x0, 1.0);
+        Clip(cell_, 0, x0 + s, -1.0);
+        if (cell_.empty()) continue;
+        double pmin = cell_[0].z(), pmax = pmin;
+        for (const Vec3& p : cell_) pmin = std::min(pmin, p.z()), pmax = std::max(pmax, p.z());
         fn(grid_.Index(col, row), pmin, pmax);
       }
     }
+  }
+
+  /// Sutherland-Hodgman: keeps the part of the polygon with sign * (p[axis] - bound) >= 0,
+  /// carrying the other coordinates (z) along.
+  void Clip(std::vector<Vec3>& poly, int axis, double bound, double sign) {
+    clipped_.clear();
+    for (std::size_t k = 0; k < poly.size(); ++k) {
+      const Vec3& p = poly[k];
+      const Vec3& q = poly[(k + 1) % poly.size()];
+      const double dp = sign * (p[axis] - bound), dq = sign * (q[axis] - bound);
+      if (dp >= 0) clipped_.push_back(p);
+      if ((dp >= 0) != (dq >= 0)) clipped_.push_back(p + (q - p) * (dp / (dp - dq)));
+    }
+    poly.swap(clipped_);
   }
 
   /// Marks the cells whose band the triangle passes through.
@@ -200,6 +213,65 @@ class BandRasterizer {
     std::vector<Vec3> p_world;
     if (!Transform(instance, band_min_, band_max_, p_world)) return;
     for (const auto& t : instance.mesh->triangles) Triangle(p_world[t[0]], p_world[t[1]], p_world[t[2]]);
+    if (IsClosed(*instance.mesh)) FillInterior(*instance.mesh, p_world);
+  }
+
+  /// A closed (watertight) mesh has a solid inside: cells whose band middle lies inside it are
+  /// blocked too, so a goal placed inside a closed mesh is caught. Parity of the crossings of a
+  /// vertical ray upward from the band middle, by scanlines through the cell centres (half-open
+  /// rules, so a shared edge counts once).
+  void FillInterior(const TriangleMesh& mesh, const std::vector<Vec3>& p_world) {
+    std::vector<std::uint8_t> parity(grid_.occupied.size(), 0);
+    const double s = grid_.cell_size_m;
+    for (const auto& t : mesh.triangles) {
+      const Vec3* v[3] = {&p_world[t[0]], &p_world[t[1]], &p_world[t[2]]};
+      const double ymin = std::min({v[0]->y(), v[1]->y(), v[2]->y()}), ymax = std::max({v[0]->y(), v[1]->y(), v[2]->y()});
+      const int r0 = std::max(0, static_cast<int>(std::ceil((ymin - grid_.origin_m.y()) / s - 0.5)));
+      const int r1 = std::min(grid_.rows - 1, static_cast<int>(std::floor((ymax - grid_.origin_m.y()) / s - 0.5)));
+      for (int row = r0; row <= r1; ++row) {
+        const double yc = grid_.origin_m.y() + (row + 0.5) * s;
+        Vec3 hits[2];
+        int n = 0;
+        for (int e = 0; e < 3 && n < 2; ++e) {
+          const Vec3 &a = *v[e], &b = *v[(e + 1) % 3];
+          if ((a.y() <= yc) == (b.y() <= yc)) continue;  // half-open: [min y, max y)
+          hits[n++] = a + (b - a) * ((yc - a.y()) / (b.y() - a.y()));
+        }
+        if (n < 2 || hits[0].x() == hits[1].x()) continue;
+        if (hits[0].x() > hits[1].x()) std::swap(hits[0], hits[1]);
+        const int c0 = std::max(0, static_cast<int>(std::ceil((hits[0].x() - grid_.origin_m.x()) / s - 0.5)));
+        const int c1 = std::min(grid_.cols - 1, static_cast<int>(std::ceil((hits[1].x() - grid_.origin_m.x()) / s - 0.5)) - 1);
+        for (int col = c0; col <= c1; ++col) {
+          const double xc = grid_.origin_m.x() + (col + 0.5) * s;
+          const double z = hits[0].z() + (hits[1].z() - hits[0].z()) * ((xc - hits[0].x()) / (hits[1].x() - hits[0].x()));
+          const std::size_t i = grid_.Index(col, row);
+          if (z > 0.5 * (lo_[i] + hi_[i])) parity[i] ^= 1;
+        }
+      }
+    }
+    for (std::size_t i = 0; i < parity.size(); ++i) grid_.occupied[i] |= parity[i];
+  }
+
+  /// Every edge shared by exactly two triangles, vertices compared by position (assimp does not
+  /// weld). Cached per mesh: 342 tree instances share two meshes.
+  bool IsClosed(const TriangleMesh& mesh) {
+    if (auto it = closed_.find(&mesh); it != closed_.end()) return it->second;
+    std::map<std::array<float, 3>, int> id;
+    std::vector<int> welded(mesh.vertices_m.size());
+    for (std::size_t k = 0; k < welded.size(); ++k) {
+      const Eigen::Vector3f& p = mesh.vertices_m[k];
+      welded[k] = id.try_emplace({p.x(), p.y(), p.z()}, static_cast<int>(id.size())).first->second;
+    }
+    std::map<std::pair<int, int>, int> edges;
+    for (const auto& t : mesh.triangles) {
+      for (int e = 0; e < 3; ++e) {
+        const int a = welded[t[e]], b = welded[t[(e + 1) % 3]];
+        ++edges[{std::min(a, b), std::max(a, b)}];
+      }
+    }
+    const bool closed = std::all_of(edges.begin(), edges.end(), [](const auto& kv) { return kv.second == 2; });
+    closed_[&mesh] = closed;
+    return closed;
   }
 
   OccupancyGrid2 Take() { return std::move(grid_); }
@@ -241,7 +313,8 @@ class BandRasterizer {
   const GroundTruthOptions& options_;
   OccupancyGrid2 grid_;
   std::vector<double> terrain_, ground_, lo_, hi_;
-  std::vector<Vec3> poly_, next_;
+  std::vector<Vec3> row_, cell_, clipped_;
+  std::map<const TriangleMesh*, bool> closed_;
   double band_min_ = std::numeric_limits<double>::infinity();
   double band_max_ = -std::numeric_limits<double>::infinity();
 };
@@ -289,6 +362,13 @@ std::string PointName(int index) { return index == 0 ? "the start" : "goal " + s
 OccupancyGrid2 RasterizeObstacles(const WorldSpec& world, const GroundTruthOptions& options,
                                   const std::optional<Bounds2>& window) {
   if (!(options.cell_size_m > 0.0)) throw InputError("ground truth: cell_size_m must be positive");
+  const Vec2 cells = window.value_or(world.bounds).Size() / options.cell_size_m;
+  if (cells.x() * cells.y() > 1e8) {  // ~1 GB of search state
+    std::ostringstream os;
+    os << "ground truth: a " << options.cell_size_m << " m grid over " << world.bounds.Size().x() << " x "
+       << world.bounds.Size().y() << " m has " << cells.x() * cells.y() << " cells (limit 1e8); use a larger grid cell";
+    throw InputError(os.str());
+  }
   BandRasterizer raster(world, options, window.value_or(world.bounds));
   if (!world.meshes.empty()) {
     for (const MeshInstance& mesh : world.meshes) raster.RaiseGround(mesh);
@@ -403,6 +483,25 @@ ShortestPathResult ShortestPath(const OccupancyGrid2& grid, const Vec2& from, co
   }
   std::reverse(result.path.begin(), result.path.end());
   return result;
+}
+
+std::vector<std::uint8_t> ReachableCells(const OccupancyGrid2& grid, const Vec2& from) {
+  std::vector<std::uint8_t> reachable(grid.occupied.size(), 0);
+  const auto start = grid.CellOf(from);
+  if (!start || grid.Occupied(start->first, start->second)) return reachable;
+  std::vector<std::pair<int, int>> stack = {*start};
+  reachable[grid.Index(start->first, start->second)] = 1;
+  while (!stack.empty()) {
+    const auto [col, row] = stack.back();
+    stack.pop_back();
+    for (const auto& [dc, dr] : {std::pair{1, 0}, std::pair{-1, 0}, std::pair{0, 1}, std::pair{0, -1}}) {
+      const int nc = col + dc, nr = row + dr;
+      if (!grid.InGrid(nc, nr) || grid.Occupied(nc, nr) || reachable[grid.Index(nc, nr)]) continue;
+      reachable[grid.Index(nc, nr)] = 1;
+      stack.emplace_back(nc, nr);
+    }
+  }
+  return reachable;
 }
 
 GroundTruth ComputeGroundTruth(const WorldSpec& world, const GroundTruthOptions& options) {

@@ -13,9 +13,10 @@
 
 namespace fpas::worlds {
 
-/// Reads every triangle of every mesh in the file (node transforms applied, units as stored;
-/// COLLADA unit and up-axis honoured by assimp). Throws InputError for a missing or unreadable
-/// file and for a file with no triangles.
+/// Reads every triangle of every mesh in the file, node transforms applied. COLLADA comes out
+/// Z-up as Gazebo reads it (assimp's Y-up conversion undone, <unit> honoured); other formats as
+/// stored. Vertices are not welded. Throws InputError for a missing or unreadable file and for a
+/// file with no triangles.
 std::shared_ptr<const TriangleMesh> LoadTriangleMesh(const std::filesystem::path& path);
 
 /// A mesh file as a whole world: the mesh at identity, flat terrain at the mesh's lowest z,
@@ -33,8 +34,9 @@ struct SdfImportOptions {
   Vec3 stand_in_size_m = Vec3(8.0, 6.0, 4.0);
 };
 
-/// A Gazebo SDF world (subset: models with link/collision geometry box, cylinder, mesh, plane;
-/// model, link and collision poses; the saved <state> poses override the model poses).
+/// A Gazebo SDF world (subset: models with link/collision geometry box, cylinder, sphere, mesh,
+/// plane; model, link and collision poses; the saved <state> poses override the model poses;
+/// <include> of model://NAME read from NAME/model.sdf in the search folders).
 /// Missing meshes become stand-in boxes; `missing_meshes` (if given) receives their URIs.
 WorldSpec LoadSdfWorld(const std::filesystem::path& path, const SdfImportOptions& options = {},
                        std::vector<std::string>* missing_meshes = nullptr);

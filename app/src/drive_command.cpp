@@ -7,14 +7,18 @@
 #include "fpas/app/drive_episode.h"
 #include "fpas/app/io.h"
 #include "fpas/worlds/registry.h"
+#include "world_source.h"
 
 namespace fpas::app {
 
 namespace {
 
 struct DriveArguments {
-  std::string world = "flat";
-  std::uint64_t world_seed = 1;
+  WorldSource source = [] {
+    WorldSource s;
+    s.world = "flat";
+    return s;
+  }();
   std::string path_file;
   std::string out_dir;
   std::string vehicle = "rover";
@@ -48,8 +52,9 @@ void PrintSummary(const DriveResult& r, const std::string& world_name) {
 Command AddDriveCommand(CLI::App& app) {
   auto args = std::make_shared<DriveArguments>();
   CLI::App* cmd = app.add_subcommand("drive", "Drive the vehicle along a waypoint file (pure pursuit, no planner)");
-  cmd->add_option("--world", args->world, "Built-in world name or world file")->capture_default_str();
-  cmd->add_option("--world-seed", args->world_seed, "Seed of a procedural world")->capture_default_str();
+  cmd->add_option("--world", args->source.world, "Built-in world name or world file")->capture_default_str();
+  cmd->add_option("--world-seed", args->source.world_seed, "Seed of a procedural world")->capture_default_str();
+  AddWorldFileOptions(*cmd, args->source);
   cmd->add_option("--path", args->path_file, "Waypoint file: one 'x y' per line (metres, world frame)")->required();
   cmd->add_option("--out", args->out_dir, "Write trajectory.csv into this directory");
   cmd->add_option("--vehicle", args->vehicle, "Vehicle preset")->capture_default_str();
@@ -67,7 +72,7 @@ Command AddDriveCommand(CLI::App& app) {
             options.vehicle = vehicles::VehiclePreset(args->vehicle);
             // Check everything the user gave before any work starts.
             const Path2 path = ReadPathFile(args->path_file);
-            const worlds::WorldSpec world = worlds::LoadWorld(args->world, args->world_seed);
+            const worlds::WorldSpec world = LoadWorld(args->source);
             if (!args->out_dir.empty()) PrepareOutputDirectory(args->out_dir);
 
             const DriveResult result = RunDrive(world, path, options);

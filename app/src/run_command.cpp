@@ -13,14 +13,18 @@
 #include "fpas/planner/planner.h"
 #include "fpas/worlds/ground_truth.h"
 #include "fpas/worlds/registry.h"
+#include "world_source.h"
 
 namespace fpas::app {
 
 namespace {
 
 struct RunArguments {
-  std::string world = "forest-small";
-  std::uint64_t world_seed = 1;
+  WorldSource source = [] {
+    WorldSource s;
+    s.world = "forest-small";
+    return s;
+  }();
   std::uint64_t seed = 1;
   std::string goals;
   std::string out_dir;
@@ -75,8 +79,9 @@ void PrintTable(const EpisodeResult& r) {
 Command AddRunCommand(CLI::App& app) {
   auto args = std::make_shared<RunArguments>();
   CLI::App* cmd = app.add_subcommand("run", "Run one closed-loop planner episode over a world's goal sequence");
-  cmd->add_option("--world", args->world, "Built-in world name or world file")->capture_default_str();
-  cmd->add_option("--world-seed", args->world_seed, "Seed of a procedural world")->capture_default_str();
+  cmd->add_option("--world", args->source.world, "Built-in world name or world file")->capture_default_str();
+  cmd->add_option("--world-seed", args->source.world_seed, "Seed of a procedural world")->capture_default_str();
+  AddWorldFileOptions(*cmd, args->source);
   cmd->add_option("--seed", args->seed, "Seed of the planner and the sensor noise")->capture_default_str();
   cmd->add_option("--planner", args->options.planner, "Planner: " + [] {
     std::string names;
@@ -105,7 +110,7 @@ Command AddRunCommand(CLI::App& app) {
             options.planner_options.seed = args->seed;
             options.lidar.noise_seed = args->seed;
             options.save_map_path = args->save_map;
-            worlds::WorldSpec world = worlds::LoadWorld(args->world, args->world_seed);
+            worlds::WorldSpec world = LoadWorld(args->source);
             const worlds::GroundTruthOptions truth_options;
             if (!args->goals.empty()) {
               world.goals = ParseGoals(args->goals);
@@ -131,8 +136,8 @@ Command AddRunCommand(CLI::App& app) {
               video = std::make_unique<EpisodeVideo>(world, settings);
             }
             EpisodeResult result = RunEpisode(world, options, optimal, video.get());
-            result.world_seed = args->world_seed;
-            result.world_source = args->world;
+            result.world_seed = args->source.world_seed;
+            result.world_source = args->source.world;
             PrintTable(result);
             if (video) {
               video->Finish();

@@ -124,3 +124,17 @@ TEST(VehicleParams, PresetsAndValidation) {
 
 }  // namespace
 }  // namespace fpas::vehicles
+
+#include "fpas/worlds/ground_truth.h"
+
+namespace fpas::vehicles {
+namespace {
+
+TEST(VehicleParams, GroundTruthInflationMatchesTheRoverWidth) {
+  // The omniscient optimum inflates obstacles by half the rover's width plus a 5 cm margin; if the
+  // preset changes, the reference for suboptimality must change with it.
+  EXPECT_DOUBLE_EQ(worlds::kDefaultVehicleRadius_m, 0.5 * VehicleParams{}.body_width_m + 0.05);
+}
+
+}  // namespace
+}  // namespace fpas::vehicles

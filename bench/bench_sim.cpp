@@ -62,6 +62,7 @@ BENCHMARK(BM_LidarScan)
     ->Args({900, 2})
     ->Args({1800, 1})
     ->Args({1800, 2})
+    ->UseRealTime()  // the scan's own threads do work the main thread's CPU time does not show
     ->Unit(benchmark::kMillisecond);
 
 /// Default LiDAR (16 x 360, 2 threads) from the start pose of each built-in world.
@@ -78,10 +79,10 @@ void BM_LidarScanWorld(benchmark::State& state, const std::string& name) {
   state.counters["rays_per_s"] = benchmark::Counter(rays, benchmark::Counter::kIsRate);
   state.counters["triangles"] = static_cast<double>(physics.geometry().TriangleCount());
 }
-BENCHMARK_CAPTURE(BM_LidarScanWorld, forest_small, std::string("forest-small"))->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(BM_LidarScanWorld, forest, std::string("forest"))->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(BM_LidarScanWorld, tunnel, std::string("tunnel"))->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(BM_LidarScanWorld, garage, std::string("garage"))->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_LidarScanWorld, forest_small, std::string("forest-small"))->UseRealTime()->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_LidarScanWorld, forest, std::string("forest"))->UseRealTime()->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_LidarScanWorld, tunnel, std::string("tunnel"))->UseRealTime()->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_LidarScanWorld, garage, std::string("garage"))->UseRealTime()->Unit(benchmark::kMillisecond);
 
 }  // namespace
 

@@ -254,7 +254,13 @@ InsertStats OccupancyMap::InsertScan(const PointScan& scan) {
   FlatKeySet& seen = scratch_->seen;
   seen.Reset(free_keys.size() + occupied_keys.size());
   DedupeInPlace(occupied_keys, seen);
-  DedupeInPlace(free_keys, seen);
+  // Most free keys of a scan are voxels already saturated free: the column mask says so for the
+  // price of a grid lookup, where the OcTree would need a 16-level search.
+  std::size_t out = 0;
+  for (std::uint64_t key : free_keys) {
+    if (!IsSaturatedFree(key) && seen.Insert(key)) free_keys[out++] = key;
+  }
+  free_keys.resize(out);
   const std::vector<std::uint64_t>& free_only = free_keys;
   stats.free_keys = free_only.size();
   stats.occupied_keys = occupied_keys.size();
@@ -284,6 +290,7 @@ void OccupancyMap::ApplyUpdates(const std::vector<std::uint64_t>& free_keys,
       // Saturated in the same direction: nothing changes (OctoMap would search again to find out).
       if (before != nullptr &&
           (occupied ? before->getLogOdds() >= clamp_max : before->getLogOdds() <= clamp_min)) {
+        if (!occupied) SetSaturatedFree(packed, true);
         continue;
       }
       const VoxelState old_state = before == nullptr ? VoxelState::kUnknown
@@ -292,6 +299,7 @@ void OccupancyMap::ApplyUpdates(const std::vector<std::uint64_t>& free_keys,
       // Lazy: inner nodes are refreshed only at maintenance / save time; all queries are leaf-level.
       const octomap::OcTreeNode* after = tree_->updateNode(key, occupied, /*lazy_eval=*/true);
       const VoxelState new_state = tree_->isNodeOccupied(after) ? VoxelState::kOccupied : VoxelState::kFree;
+      SetSaturatedFree(packed, !occupied && after->getLogOdds() <= clamp_min);
       if (new_state != old_state) {
         ++stats.changed_voxels;
         changed_columns_.push_back(ColumnOf(packed));
@@ -315,6 +323,7 @@ void OccupancyMap::UpdateVoxels(const std::vector<Vec3>& occupied_world,
         throw InputError("OccupancyMap::UpdateVoxels: point outside the OcTree's range");
       }
       tree_->updateNode(key, occupied, /*lazy_eval=*/true);
+      SetSaturatedFree(Pack(key), false);  // conservative: the next scan looks it up again
       columns.push_back(ColumnOf(Pack(key)));
     }
   };
@@ -326,6 +335,27 @@ void OccupancyMap::UpdateVoxels(const std::vector<Vec3>& occupied_world,
   Band band = MakeBand(ground_ref_z_m);
   band.slope = 0.0;  // no sensor position: a flat band
   for (std::uint32_t column : columns) ReclassifyColumn(column, band, Vec2::Zero());
+}
+
+bool OccupancyMap::IsSaturatedFree(std::uint64_t packed) const {
+  const auto kx = static_cast<std::int32_t>(packed >> 32);
+  const auto ky = static_cast<std::int32_t>((packed >> 16) & 0xFFFF);
+  const SaturatedFreeColumn* column = saturated_free_.Find({kx - kKeyOffset, ky - kKeyOffset});
+  if (column == nullptr || column->bits == 0) return false;
+  const std::int32_t bit = static_cast<std::int32_t>(packed & 0xFFFF) - column->base_kz;
+  return bit >= 0 && bit < 64 && ((column->bits >> bit) & 1U) != 0;
+}
+
+void OccupancyMap::SetSaturatedFree(std::uint64_t packed, bool saturated) {
+  const auto kx = static_cast<std::int32_t>(packed >> 32);
+  const auto ky = static_cast<std::int32_t>((packed >> 16) & 0xFFFF);
+  const auto kz = static_cast<std::int32_t>(packed & 0xFFFF);
+  SaturatedFreeColumn& column = saturated_free_.Mutable({kx - kKeyOffset, ky - kKeyOffset});
+  if (column.bits == 0) column.base_kz = kz - 32;  // (re)centre an empty window on this voxel
+  const std::int32_t bit = kz - column.base_kz;
+  if (bit < 0 || bit >= 64) return;  // outside the cached window: always looked up in the tree
+  const std::uint64_t mask = std::uint64_t{1} << bit;
+  column.bits = saturated ? (column.bits | mask) : (column.bits & ~mask);
 }
 
 OccupancyMap::Band OccupancyMap::MakeBand(double ref_z_m) const {

@@ -73,7 +73,7 @@ enum class VoxelState : std::uint8_t { kUnknown, kFree, kOccupied };
 /// What one insertion did (diagnostics and benchmark counters).
 struct InsertStats {
   std::size_t rays = 0;
-  std::size_t free_keys = 0;       ///< distinct voxels cleared
+  std::size_t free_keys = 0;       ///< distinct voxels cleared (not already saturated free)
   std::size_t occupied_keys = 0;   ///< distinct voxels marked occupied
   std::size_t changed_voxels = 0;  ///< voxels whose state (unknown / free / occupied) changed
   std::size_t changed_columns = 0; ///< 2.5D cells re-derived
@@ -126,6 +126,15 @@ class OccupancyMap {
   std::vector<std::uint32_t> changed_columns_;  // scratch, reused between scans
   struct Scratch;
   std::unique_ptr<Scratch> scratch_;
+  // Which voxels of each column are at the free clamping threshold (a free update changes
+  // nothing there). A cache of OcTree state kept exact by ApplyUpdates; 64 voxels per column.
+  struct SaturatedFreeColumn {
+    std::int32_t base_kz = 0;
+    std::uint64_t bits = 0;
+  };
+  bool IsSaturatedFree(std::uint64_t packed_key) const;
+  void SetSaturatedFree(std::uint64_t packed_key, bool saturated);
+  TiledGrid<SaturatedFreeColumn> saturated_free_;
 };
 
 }  // namespace fpas::planner

@@ -30,9 +30,17 @@ class GainEvaluator {
   const GainOptions& options() const { return options_; }
 
  private:
+  void Precompute(double resolution_m);
+
   GainOptions options_;
-  // Stamp bitmap over the node's neighbourhood: each cell is counted once across rays.
+  double precomputed_for_resolution_m_ = 0.0;
+  int half_ = 0;  // the neighbourhood is (2 half + 1)^2 cells around the node's cell
+  // Per ray, the distinct cells it crosses, as indices into the neighbourhood (nearest first).
+  std::vector<std::vector<int>> ray_cells_;
+  // Per neighbourhood cell: the stamp of the node that last looked it up, and its state then.
+  // Each cell is read from the grid and counted once per node, however many rays cross it.
   std::vector<std::uint32_t> stamps_;
+  std::vector<CellState> states_;
   std::uint32_t stamp_ = 0;
 };
 

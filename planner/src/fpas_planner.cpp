@@ -44,6 +44,7 @@ PlanResult FpasPlanner::Plan(const Pose2& pose_estimate, const Vec2& goal_m) {
   if (!(goal_m - previous_goal_m_).isZero(1e-9)) {  // a new goal: forget the old commitments
     previous_goal_m_ = goal_m;
     previous_path_.clear();
+    previous_target_m_.reset();
     cycles_without_path_ = 0;
   }
   diagnostics_.subgoal.reset();
@@ -193,16 +194,24 @@ std::optional<Path2> FpasPlanner::ReactiveStage(const Vec2& vehicle_m, const Vec
   const double s = Sigmoid((vehicle_m - goal_m).norm(), options_.k1, options_.k2_m);
   int best = -1;
   double best_obj = 0.0;
+  double best_score = 0.0;
   for (std::size_t i = 1; i < nodes.size(); ++i) {
     if (nodes[i].path_gain == 0.0) continue;
     const double obj = Objective(nodes[i].path_gain, s, GoalDist(nodes[i].cost_m, nodes[i].position_m, goal_m));
-    if (best < 0 || obj > best_obj) {
+    // Commitment: the node the previous cycle chose keeps a bonus, so near-ties between random
+    // tree paths do not flip the vehicle's heading every cycle (not in the paper; see docs).
+    const bool previous = previous_target_m_ &&
+                          (nodes[i].position_m - *previous_target_m_).norm() < 0.5 * options_.rrt.min_node_spacing_m;
+    const double score = obj + (previous ? options_.path_commitment_m : 0.0);
+    if (best < 0 || score > best_score) {
       best = static_cast<int>(i);
       best_obj = obj;
+      best_score = score;
     }
   }
   if (best < 0) return std::nullopt;
   diagnostics_.best_objective = best_obj;
+  previous_target_m_ = nodes[static_cast<std::size_t>(best)].position_m;
   Path2 path;
   for (int v : tree_.PathTo(best)) path.push_back(nodes[static_cast<std::size_t>(v)].position_m);
   path.front() = vehicle_m;

@@ -50,6 +50,9 @@ struct FpasOptions {
   /// Consecutive cycles without any frontier or path before the goal is declared unreachable
   /// (3 s at 10 Hz: enough for the map to settle after a turn).
   int unreachable_after_cycles = 30;
+  /// Reactive stage: the tree node chosen last cycle gets this bonus on Obj (metres of GoalDist),
+  /// so near-equal random paths do not make the heading flicker. 0 = the paper's plain argmax.
+  double path_commitment_m = 2.0;
   /// Returned paths are shortcut (traversable shortcuts only) and resampled to this spacing.
   double path_spacing_m = 1.0;
   /// Seed of the planner's only RNG (the RRT's sampling).
@@ -94,6 +97,7 @@ class FpasPlanner final : public Planner {
   Rng rng_;
   PlannerDiagnostics diagnostics_;
   Path2 previous_path_;
+  std::optional<Vec2> previous_target_m_;  // end node of the last reactive path
   Vec2 previous_goal_m_ = Vec2::Constant(std::numeric_limits<double>::quiet_NaN());
   int cycles_without_path_ = 0;
 };

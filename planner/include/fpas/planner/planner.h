@@ -54,7 +54,6 @@ struct PlannerDiagnostics {
   bool reused_previous_path = false;  ///< no new path this cycle; the previous one still holds
   std::size_t graph_node_count = 0;
   std::size_t tree_node_count = 0;
-  std::size_t map_leaf_count = 0;
   InsertStats last_insert;
   // Timings (steady clock, ms). Map insertion is timed separately from planning.
   double map_update_ms = 0.0;

@@ -89,6 +89,26 @@ TEST(OccupancyMap, LowBoxIsAStepTallBoxAnObstacle) {
   EXPECT_FALSE(grid.SegmentTraversable(Vec2(1.5, 0.1), Vec2(3.6, 0.1)));
 }
 
+TEST(OccupancyMap, SaturatedFreeSpaceStillTakesNewHitsAndClearsAgain) {
+  // Free space saturated over many scans, then a wall appears, then it goes away again: the
+  // saturated-free shortcut must neither hide the hits nor keep the wall forever.
+  SyntheticWorld empty;
+  SyntheticWorld walled;
+  walled.boxes.push_back(Box{Vec3(5.05, -3.0, 0.0), Vec3(5.35, 3.0, 2.5)});
+  OccupancyMap map;
+  const Vec2 wall_cell(4.95, 0.15);  // the voxel [4.8, 5.1) holds the face at x = 5.05
+  for (int i = 0; i < 10; ++i) map.InsertScan(SimulateScan(empty, kSensor));
+  EXPECT_EQ(map.Grid().CellAt(wall_cell).state, CellState::kFree);
+  EXPECT_EQ(map.Voxel(Vec3(4.95, 0.15, 0.75)), VoxelState::kFree);
+  for (int i = 0; i < 4; ++i) map.InsertScan(SimulateScan(walled, kSensor));
+  EXPECT_EQ(map.Voxel(Vec3(4.95, 0.15, 0.75)), VoxelState::kOccupied);
+  EXPECT_EQ(map.Grid().CellAt(wall_cell).state, CellState::kObstacle);
+  for (int i = 0; i < 20; ++i) map.InsertScan(SimulateScan(empty, kSensor));
+  EXPECT_EQ(map.Voxel(Vec3(4.95, 0.15, 0.75)), VoxelState::kFree);
+  EXPECT_EQ(map.Grid().CellAt(wall_cell).state, CellState::kFree);
+  EXPECT_TRUE(map.Grid().IsTraversableAt(wall_cell));
+}
+
 TEST(OccupancyMap, UpdateVoxelsDerivesColumnsDirectly) {
   OccupancyMap map;
   // A column at (1.05, 1.05): ground voxel occupied, free above -> free ground cell.

@@ -11,7 +11,9 @@ namespace fpas::planner {
 int Graph::AddNode(const Vec3& p_world) {
   nodes_.push_back(p_world);
   adjacency_.emplace_back();
-  return static_cast<int>(nodes_.size()) - 1;
+  const int id = static_cast<int>(nodes_.size()) - 1;
+  buckets_[BucketKey(BucketOf(p_world.x()), BucketOf(p_world.y()))].push_back(id);
+  return id;
 }
 
 bool Graph::HasEdge(int a, int b) const {
@@ -36,13 +38,38 @@ void Graph::RemoveEdge(int a, int b) {
 }
 
 int Graph::NearestNode(const Vec2& p_world) const {
+  if (nodes_.empty()) return -1;
+  const std::int32_t bx = BucketOf(p_world.x());
+  const std::int32_t by = BucketOf(p_world.y());
   int best = -1;
   double best_d2 = std::numeric_limits<double>::infinity();
-  for (std::size_t i = 0; i < nodes_.size(); ++i) {
-    const double d2 = (nodes_[i].head<2>() - p_world).squaredNorm();
-    if (d2 < best_d2) {
-      best_d2 = d2;
-      best = static_cast<int>(i);
+  // Rings of buckets outward; stop once the ring's nearest possible point is farther than the best.
+  for (std::int32_t ring = 0;; ++ring) {
+    const double ring_min_m = (ring - 1) * kBucketM;
+    if (best >= 0 && ring_min_m > 0.0 && ring_min_m * ring_min_m > best_d2) break;
+    if (best < 0 && ring > 8) {  // nothing within ~16 m: the graph is far away, scan it all
+      for (std::size_t i = 0; i < nodes_.size(); ++i) {
+        const double d2 = (nodes_[i].head<2>() - p_world).squaredNorm();
+        if (d2 < best_d2) {
+          best_d2 = d2;
+          best = static_cast<int>(i);
+        }
+      }
+      break;
+    }
+    for (std::int32_t y = by - ring; y <= by + ring; ++y) {
+      for (std::int32_t x = bx - ring; x <= bx + ring; ++x) {
+        if (std::max(std::abs(x - bx), std::abs(y - by)) != ring) continue;  // the ring only
+        auto it = buckets_.find(BucketKey(x, y));
+        if (it == buckets_.end()) continue;
+        for (int i : it->second) {
+          const double d2 = (nodes_[static_cast<std::size_t>(i)].head<2>() - p_world).squaredNorm();
+          if (d2 < best_d2 || (d2 == best_d2 && i < best)) {
+            best_d2 = d2;
+            best = i;
+          }
+        }
+      }
     }
   }
   return best;
@@ -50,9 +77,15 @@ int Graph::NearestNode(const Vec2& p_world) const {
 
 std::vector<int> Graph::NodesWithin(const Vec2& p_world, double radius_m) const {
   std::vector<std::pair<double, int>> found;
-  for (std::size_t i = 0; i < nodes_.size(); ++i) {
-    const double d2 = (nodes_[i].head<2>() - p_world).squaredNorm();
-    if (d2 <= radius_m * radius_m) found.emplace_back(d2, static_cast<int>(i));
+  for (std::int32_t y = BucketOf(p_world.y() - radius_m); y <= BucketOf(p_world.y() + radius_m); ++y) {
+    for (std::int32_t x = BucketOf(p_world.x() - radius_m); x <= BucketOf(p_world.x() + radius_m); ++x) {
+      auto it = buckets_.find(BucketKey(x, y));
+      if (it == buckets_.end()) continue;
+      for (int i : it->second) {
+        const double d2 = (nodes_[static_cast<std::size_t>(i)].head<2>() - p_world).squaredNorm();
+        if (d2 <= radius_m * radius_m) found.emplace_back(d2, i);
+      }
+    }
   }
   std::sort(found.begin(), found.end());
   std::vector<int> out;

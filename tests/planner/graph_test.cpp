@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include "fpas/common/rng.h"
 #include "fpas/planner/graph.h"
 
 namespace fpas::planner {
@@ -53,6 +54,27 @@ TEST(Graph, NearestAndWithinUseThePlane) {
   EXPECT_EQ(g.NearestNode(Vec2(1.9, -0.8)), 4);
   EXPECT_EQ(g.NodesWithin(Vec2(0.1, 0.0), 1.05), (std::vector<int>{0, 1, 3}));
   EXPECT_EQ(Graph().NearestNode(Vec2::Zero()), -1);
+}
+
+TEST(Graph, SpatialHashAgreesWithBruteForce) {
+  Graph g;
+  Rng rng(8);
+  for (int i = 0; i < 400; ++i) g.AddNode({rng.Uniform(-30, 30), rng.Uniform(-30, 30), 0});
+  g.AddNode({500, 500, 0});  // far outlier: the linear fallback
+  for (int q = 0; q < 200; ++q) {
+    const Vec2 p(rng.Uniform(-60, 60), rng.Uniform(-60, 60));
+    int brute = 0;
+    for (std::size_t i = 1; i < g.NodeCount(); ++i) {
+      if ((g.Node(static_cast<int>(i)).head<2>() - p).squaredNorm() < (g.Node(brute).head<2>() - p).squaredNorm()) {
+        brute = static_cast<int>(i);
+      }
+    }
+    ASSERT_EQ(g.NearestNode(p), brute);
+    std::size_t within = 0;
+    for (std::size_t i = 0; i < g.NodeCount(); ++i) within += (g.Node(static_cast<int>(i)).head<2>() - p).norm() <= 5.0;
+    ASSERT_EQ(g.NodesWithin(p, 5.0).size(), within);
+  }
+  EXPECT_EQ(g.NearestNode(Vec2(480, 470)), 400);
 }
 
 }  // namespace

@@ -2,7 +2,10 @@
 // An undirected, weighted graph of 3D waypoints with Dijkstra search: FPAS's global graph, and
 // reusable by the baselines (DSVP's fixed-spacing graph, visibility graphs).
 
+#include <cmath>
+#include <cstdint>
 #include <optional>
+#include <unordered_map>
 #include <utility>
 #include <vector>
 
@@ -23,8 +26,8 @@ class Graph {
   void RemoveEdge(int a, int b);
   bool HasEdge(int a, int b) const;
 
-  /// Nearest node in the x-y plane, or -1 for an empty graph. Linear scan: a few thousand nodes
-  /// cost microseconds (DSVP does the same).
+  /// Nearest node in the x-y plane, or -1 for an empty graph (ties: the lower index). A spatial
+  /// hash of 2 m buckets keeps this and NodesWithin independent of the graph's size.
   int NearestNode(const Vec2& p_world) const;
   /// Nodes within radius_m in the x-y plane, nearest first.
   std::vector<int> NodesWithin(const Vec2& p_world, double radius_m) const;
@@ -38,8 +41,15 @@ class Graph {
   std::vector<std::pair<int, int>> EdgeList() const;
 
  private:
+  static constexpr double kBucketM = 2.0;
+  static std::int64_t BucketKey(std::int32_t bx, std::int32_t by) {
+    return (static_cast<std::int64_t>(bx) << 32) ^ static_cast<std::uint32_t>(by);
+  }
+  std::int32_t BucketOf(double v) const { return static_cast<std::int32_t>(std::floor(v / kBucketM)); }
+
   std::vector<Vec3> nodes_;
   std::vector<std::vector<Edge>> adjacency_;
+  std::unordered_map<std::int64_t, std::vector<int>> buckets_;
 };
 
 /// Shortest path from start to goal (node indices, both included), or nullopt when disconnected.

@@ -152,9 +152,27 @@ PlanResult FpasPlanner::Plan(const Pose2& pose_estimate, const Vec2& goal_m) {
 }
 
 // Once the goal is known free: straight there, or through the tree, or through the graph.
-std::optional<Path2> FpasPlanner::DirectPath(const Vec2& vehicle_m, const Vec2& goal_m) {
+std::optional<Path2> FpasPlanner::DirectPath(const Vec2& vehicle_m, const Vec2& goal_requested_m) {
   const TraversabilityGrid& grid = map_.Grid();
-  if (!grid.IsTraversableAt(goal_m)) return std::nullopt;
+  // A goal inside the inflation (next to a wall) is served by the nearest traversable cell within
+  // the goal tolerance: arriving there counts as reaching it.
+  std::optional<Vec2> target;
+  if (grid.IsTraversableAt(goal_requested_m)) {
+    target = goal_requested_m;
+  } else {
+    const double r = options_.goal_tolerance_m;
+    const CellIndex lo = grid.IndexOf(goal_requested_m - Vec2::Constant(r));
+    const CellIndex hi = grid.IndexOf(goal_requested_m + Vec2::Constant(r));
+    for (std::int32_t y = lo.y; y <= hi.y; ++y) {
+      for (std::int32_t x = lo.x; x <= hi.x; ++x) {
+        const Vec2 c = grid.CenterOf({x, y});
+        const double d = (c - goal_requested_m).norm();
+        if (d < r && grid.IsTraversable({x, y}) && (!target || d < (*target - goal_requested_m).norm())) target = c;
+      }
+    }
+  }
+  if (!target) return std::nullopt;
+  const Vec2 goal_m = *target;
   if (grid.SegmentTraversable(vehicle_m, goal_m, true)) return Path2{vehicle_m, goal_m};
   const auto& nodes = tree_.Nodes();
   int best = -1;

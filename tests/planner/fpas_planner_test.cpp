@@ -58,6 +58,19 @@ TEST(FpasPlanner, DrivesStraightToAKnownGoal) {
   EXPECT_NEAR(PathLength(r.path), std::hypot(8.0, 3.0), 1e-9);
 }
 
+TEST(FpasPlanner, AGoalNextToAWallIsApproachedToWithinTheTolerance) {
+  FpasPlanner planner;
+  TraversabilityGrid& grid = planner.MutableMap().MutableGrid();
+  OpenMap(grid);
+  FillRect(grid, Vec2(8.1, -3.0), Vec2(8.4, 3.0), CellState::kObstacle);
+  const Vec2 goal(7.9, 0.0);  // inside the wall's inflation
+  ASSERT_FALSE(grid.IsTraversableAt(goal));
+  const PlanResult r = planner.Plan(At(0, 0), goal);
+  EXPECT_EQ(r.stage, Stage::kDirectToGoal);
+  EXPECT_LT((r.path.back() - goal).norm(), planner.options().goal_tolerance_m);
+  EXPECT_TRUE(grid.IsTraversableAt(r.path.back()));
+}
+
 TEST(FpasPlanner, OpennessIsHighInTheOpenAndLowInACorridor) {
   FpasPlanner open;
   OpenMap(open.MutableMap().MutableGrid());

@@ -78,7 +78,7 @@ class FpasPlanner final : public Planner {
   const FpasOptions& options() const { return options_; }
 
  private:
-  std::optional<Path2> DirectPath(const Vec2& vehicle_m, const Vec2& goal_m);
+  std::optional<Path2> DirectPath(const Vec2& vehicle_m, const Vec2& goal_requested_m);
   std::optional<Path2> ReactiveStage(const Vec2& vehicle_m, const Vec2& goal_m);
   std::optional<Path2> ReplanningStage(const Vec2& vehicle_m, const Vec2& goal_m);
   void UpdateGlobalGraph(const Vec2& vehicle_m, double openness);

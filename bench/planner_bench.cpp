@@ -58,7 +58,9 @@ FpasPlanner& DrivenPlanner() {
 }
 const Pose2 kDrivenPose{Vec2(0.2 * 59, 0.5), 0.0};
 
-// Steady-state insertion: the map already holds the previous scans of the drive.
+// Steady-state insertion while driving into new territory: the map holds the previous scans of
+// the drive. At the end of the drive the map is rebuilt (untimed), so no scan is inserted twice
+// into the same map (a repeated scan finds everything saturated and would flatter the numbers).
 void BM_InsertScan(benchmark::State& state) {
   const auto& scans = Drive(static_cast<int>(state.range(0)));
   MapOptions options;
@@ -66,16 +68,31 @@ void BM_InsertScan(benchmark::State& state) {
   options.key_threads = static_cast<int>(state.range(2));
   options.band_slope_deg = static_cast<double>(state.range(3));
   options.free_space_decimation = static_cast<int>(state.range(4));
-  OccupancyMap map(options);
-  for (int i = 0; i < 20; ++i) map.InsertScan(scans[static_cast<std::size_t>(i)]);
-  std::size_t next = 20;
-  InsertStats stats;
+  constexpr std::size_t kWarmup = 20;
+  auto fresh_map = [&] {
+    auto map = std::make_unique<OccupancyMap>(options);
+    for (std::size_t i = 0; i < kWarmup; ++i) map->InsertScan(scans[i]);
+    return map;
+  };
+  auto map = fresh_map();
+  std::size_t next = kWarmup;
+  double free_keys = 0.0;
+  double changed_columns = 0.0;
+  double inserted = 0.0;
   for (auto _ : state) {
-    stats = map.InsertScan(scans[next]);
-    next = next + 1 < scans.size() ? next + 1 : 20;
+    if (next == scans.size()) {
+      state.PauseTiming();
+      map = fresh_map();
+      next = kWarmup;
+      state.ResumeTiming();
+    }
+    const InsertStats stats = map->InsertScan(scans[next++]);
+    free_keys += static_cast<double>(stats.free_keys);
+    changed_columns += static_cast<double>(stats.changed_columns);
+    inserted += 1.0;
   }
-  state.counters["free_keys"] = static_cast<double>(stats.free_keys);
-  state.counters["changed_cols"] = static_cast<double>(stats.changed_columns);
+  state.counters["free_keys"] = free_keys / inserted;
+  state.counters["changed_cols"] = changed_columns / inserted;
 }
 BENCHMARK(BM_InsertScan)
     ->ArgNames({"azimuth", "free_range_m", "threads", "band_slope_deg", "decimation"})
@@ -90,19 +107,22 @@ BENCHMARK(BM_InsertScan)
     ->Args({900, 15, 2, 5, 2})
     ->Unit(benchmark::kMillisecond);
 
-// The naive reference: the same scans through OctoMap's own insertPointCloud would be the
-// baseline; here the closest equivalent with our options: no band crop (a huge window).
+// The reference without the band crop: a +-15 m band and free space cleared to 30 m.
 void BM_InsertScanNoBand(benchmark::State& state) {
   const auto& scans = Drive(static_cast<int>(state.range(0)));
   MapOptions options;
   options.free_range_m = 30.0;
   options.ground_window_m = 15.0;
-  OccupancyMap map(options);
-  for (int i = 0; i < 5; ++i) map.InsertScan(scans[static_cast<std::size_t>(i)]);
-  std::size_t next = 5;
+  auto map = std::make_unique<OccupancyMap>(options);
+  std::size_t next = 0;
   for (auto _ : state) {
-    map.InsertScan(scans[next]);
-    next = next + 1 < scans.size() ? next + 1 : 5;
+    if (next == scans.size()) {
+      state.PauseTiming();
+      map = std::make_unique<OccupancyMap>(options);
+      next = 0;
+      state.ResumeTiming();
+    }
+    map->InsertScan(scans[next++]);
   }
 }
 BENCHMARK(BM_InsertScanNoBand)->ArgNames({"azimuth"})->Arg(360)->Unit(benchmark::kMillisecond);

@@ -379,9 +379,17 @@ void OccupancyMap::ReclassifyColumn(std::uint32_t column, const Band& band, cons
   const int k_ground_hi = std::min(key_z(band.HiAt(d_m)) - clearance_voxels, k_lo + kMaxVoxels - 1 - clearance_voxels);
   const int n = k_ground_hi + clearance_voxels - k_lo + 1;
 
-  // State of each voxel in the band, bottom to top.
+  // State of each voxel in the band, bottom to top; saturated-free voxels need no tree search.
   VoxelState states[kMaxVoxels];
+  const SaturatedFreeColumn* saturated = saturated_free_.Find(index);
   for (int i = 0; i < n; ++i) {
+    if (saturated != nullptr) {
+      const int bit = k_lo + i - saturated->base_kz;
+      if (bit >= 0 && bit < 64 && ((saturated->bits >> bit) & 1U) != 0) {
+        states[i] = VoxelState::kFree;
+        continue;
+      }
+    }
     const octomap::OcTreeNode* node =
         tree_->search(octomap::OcTreeKey(kx, ky, static_cast<octomap::key_type>(k_lo + i)));
     states[i] = node == nullptr ? VoxelState::kUnknown

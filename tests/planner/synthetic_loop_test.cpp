@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <string>
 
 #include "fpas/common/rng.h"
 #include "fpas/planner/fpas_planner.h"
@@ -46,9 +47,7 @@ double Clearance(const SyntheticWorld& world, const Vec2& p) {
   return c;
 }
 
-LoopOutcome Drive(const SyntheticWorld& world, const Vec2& start, const Vec2& goal, int max_cycles) {
-  FpasPlanner planner;
-  Pose2 pose{start, 0.0};
+LoopOutcome Drive(FpasPlanner& planner, const SyntheticWorld& world, Pose2& pose, const Vec2& goal, int max_cycles) {
   LoopOutcome out;
   for (out.cycles = 0; out.cycles < max_cycles; ++out.cycles) {
     planner.UpdateMap(testing::SimulateScan(world, Vec3(pose.position_m.x(), pose.position_m.y(), 0.75)), pose);
@@ -76,19 +75,47 @@ LoopOutcome Drive(const SyntheticWorld& world, const Vec2& start, const Vec2& go
   return out;
 }
 
-TEST(SyntheticLoop, CrossesAForestToTheGoal) {
+LoopOutcome Drive(const SyntheticWorld& world, const Vec2& start, const Vec2& goal, int max_cycles) {
+  FpasPlanner planner;
+  Pose2 pose{start, 0.0};
+  return Drive(planner, world, pose, goal, max_cycles);
+}
+
+SyntheticWorld Forest(const std::vector<Vec2>& keep_clear) {
   SyntheticWorld world;
   Rng rng(21);
   while (world.cylinders.size() < 60) {
     const Vec2 c(rng.Uniform(-10.0, 50.0), rng.Uniform(-20.0, 20.0));
-    if ((c - Vec2(0, 0)).norm() < 3.0 || (c - Vec2(40, 0)).norm() < 3.0) continue;
-    world.cylinders.push_back({c, 0.3, 6.0});
+    bool clear = true;
+    for (const Vec2& k : keep_clear) clear = clear && (c - k).norm() >= 3.0;
+    if (clear) world.cylinders.push_back({c, 0.3, 6.0});
   }
+  return world;
+}
+
+TEST(SyntheticLoop, CrossesAForestToTheGoal) {
+  const SyntheticWorld world = Forest({Vec2(0, 0), Vec2(40, 0)});
   const LoopOutcome out = Drive(world, Vec2(0, 0), Vec2(40, 0), 600);
   out.Print("forest");
   EXPECT_EQ(out.final_status, PlanStatus::kGoalReached) << "after " << out.cycles << " cycles";
   EXPECT_GT(out.min_clearance_m, 0.25);
   EXPECT_LT(out.travelled_m, 60.0);
+}
+
+TEST(SyntheticLoop, SequentialGoalsReuseTheMapAndTheGraph) {
+  const std::vector<Vec2> goals{Vec2(30, 5), Vec2(0, 0), Vec2(30, -10)};
+  const SyntheticWorld world = Forest({Vec2(0, 0), goals[0], goals[2]});
+  FpasPlanner planner;
+  Pose2 pose{Vec2(0, 0), 0.0};
+  std::size_t graph_nodes = 0;
+  for (std::size_t g = 0; g < goals.size(); ++g) {
+    const LoopOutcome out = Drive(planner, world, pose, goals[g], 600);
+    out.Print(("goal " + std::to_string(g)).c_str());
+    EXPECT_EQ(out.final_status, PlanStatus::kGoalReached) << "goal " << g << " after " << out.cycles << " cycles";
+    EXPECT_GT(out.min_clearance_m, 0.25);
+    EXPECT_GE(out.graph_nodes, graph_nodes);  // the graph persists across goals
+    graph_nodes = out.graph_nodes;
+  }
 }
 
 TEST(SyntheticLoop, BacksOutOfAUShapedTrap) {
@@ -100,6 +127,20 @@ TEST(SyntheticLoop, BacksOutOfAUShapedTrap) {
   const LoopOutcome out = Drive(world, Vec2(4, 0), Vec2(25, 0), 1200);
   out.Print("u-trap");
   EXPECT_EQ(out.final_status, PlanStatus::kGoalReached) << "after " << out.cycles << " cycles";
+  EXPECT_GT(out.min_clearance_m, 0.25);
+}
+
+TEST(SyntheticLoop, EscapesALongDeadEndCorridorByReplanning) {
+  SyntheticWorld world;
+  // A 3 m wide, 22 m long corridor pointing at the goal, closed at its far end: its end is out of
+  // sensing range from the mouth, so the vehicle drives in, finds the dead end, and must backtrack.
+  world.boxes.push_back(Box{Vec3(0.0, 1.5, 0.0), Vec3(22.0, 1.8, 2.5)});
+  world.boxes.push_back(Box{Vec3(0.0, -1.8, 0.0), Vec3(22.0, -1.5, 2.5)});
+  world.boxes.push_back(Box{Vec3(22.0, -1.8, 0.0), Vec3(22.3, 1.8, 2.5)});
+  const LoopOutcome out = Drive(world, Vec2(-3, 0), Vec2(35, 0), 1500);
+  out.Print("dead-end");
+  EXPECT_EQ(out.final_status, PlanStatus::kGoalReached) << "after " << out.cycles << " cycles";
+  EXPECT_GT(out.replanning_cycles, 0);
   EXPECT_GT(out.min_clearance_m, 0.25);
 }
 

@@ -191,7 +191,7 @@ InsertStats OccupancyMap::InsertScan(const PointScan& scan) {
     for (std::size_t i = begin; i < end; ++i) {
       const Vec3 p = scan.points_world[i].cast<double>();
       const double length_m = (p - origin).norm();
-      if (length_m < 1e-6) continue;
+      if (length_m < options_.min_range_m || length_m < 1e-6) continue;
       const bool hit = scan.is_return[i] != 0 && length_m <= options_.hit_range_m;
       const double d_m = (p - origin).head<2>().norm();
       if (hit && p.z() >= band.LoAt(d_m) && p.z() <= band.HiAt(d_m)) {

@@ -141,6 +141,17 @@ TEST(OccupancyMap, WritesABinaryOctreeOctovisCanOpen) {
   EXPECT_THROW(map.WriteBinary("/nonexistent-dir/x.bt"), InputError);
 }
 
+TEST(OccupancyMap, DropsSelfHitsCloserThanTheMinimumRange) {
+  OccupancyMap map;
+  PointScan scan;
+  scan.origin_world = kSensor;
+  scan.points_world = {(kSensor + Vec3(0.2, 0.0, -0.1)).cast<float>(), (kSensor + Vec3(3.0, 0.0, 0.0)).cast<float>()};
+  scan.is_return = {1, 1};
+  map.InsertScan(scan);
+  EXPECT_NE(map.Voxel(kSensor + Vec3(0.2, 0.0, -0.1)), VoxelState::kOccupied);
+  EXPECT_EQ(map.Voxel(kSensor + Vec3(3.0, 0.0, 0.0)), VoxelState::kOccupied);
+}
+
 TEST(OccupancyMap, RejectsMismatchedScan) {
   OccupancyMap map;
   PointScan scan;

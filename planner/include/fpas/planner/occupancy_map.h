@@ -38,6 +38,9 @@ struct MapOptions {
   double free_range_m = 15.0;
   /// Hits farther than this are ignored (the LiDAR's 30 m).
   double hit_range_m = 30.0;
+  /// Rays ending closer than this are dropped entirely: self-hits on the vehicle's own body (a
+  /// VLP-16 reports nothing under ~0.3 m either).
+  double min_range_m = 0.3;
   /// The height band, relative to the reference ground height, that is inserted and classified:
   /// [-ground_window_m, ground_window_m + clearance_height_m]. Ground is searched within
   /// +-ground_window_m (slopes / ramps up to that rise stay traversable); anything occupied within

@@ -98,6 +98,20 @@ TEST(FpasPlanner, ReactiveStageHeadsForTheFrontierTowardTheGoal) {
   EXPECT_EQ(planner.Diagnostics().tree_node_count, planner.Diagnostics().tree_parents.size());
 }
 
+TEST(FpasPlanner, ReactiveStageIgnoresPathsWithoutGainEvenTowardTheGoal) {
+  // Everything within 25 m is known except an unknown pocket 6 m west; the goal is far east.
+  // Only paths near the pocket have I != 0 (Eq. 5), so the path goes west, away from the goal.
+  FpasPlanner planner;
+  TraversabilityGrid& grid = planner.MutableMap().MutableGrid();
+  FillRect(grid, Vec2(-25, -25), Vec2(25, 25), CellState::kFree);
+  FillRect(grid, Vec2(-7.5, -1.5), Vec2(-5.5, 1.5), CellState::kUnknown);
+  const PlanResult r = planner.Plan(At(0, 0), Vec2(80, 0));
+  ASSERT_EQ(r.status, PlanStatus::kPathFound);
+  EXPECT_EQ(r.stage, Stage::kReactive);
+  EXPECT_LT(r.path.back().x(), -1.0);
+  EXPECT_FALSE(planner.Diagnostics().local_frontiers.empty());
+}
+
 TEST(FpasPlanner, AdaptiveSamplingSpacesGraphNodesByOpenness) {
   // Same open map, same seed: with adaptive sampling the spacing is > delta_min (1 + open) = 2 m;
   // without it (fpas-fixed) only > delta_min = 1 m, so the graph is denser.

@@ -277,10 +277,14 @@ std::optional<Path2> FpasPlanner::GraphPath(const Vec2& from_m, const Vec2& to_m
   }
   const auto goals = graph_.NodesWithin(to_m, std::max(to_radius_m, 1e-6));
   if (start < 0 || goals.empty()) return std::nullopt;
-  const int goal = goals.front();
+  // The node nearest `to`, or the next ones when removed (blocked) edges have cut it off.
+  std::size_t goal_rank = 0;
   for (int repair = 0; repair < 8; ++repair) {
-    auto nodes = DijkstraPath(graph_, start, goal);
-    if (!nodes) return std::nullopt;
+    auto nodes = DijkstraPath(graph_, start, goals[goal_rank]);
+    if (!nodes) {
+      if (++goal_rank >= std::min<std::size_t>(goals.size(), 3)) return std::nullopt;
+      continue;
+    }
     bool blocked = false;
     for (std::size_t i = 1; i < nodes->size() && !blocked; ++i) {
       const int a = (*nodes)[i - 1];

@@ -112,7 +112,7 @@ bool TraversabilityGrid::IsFrontierCell(const CellIndex& index) const {
 
 std::size_t TraversabilityGrid::CountState(CellState state) const {
   std::size_t n = 0;
-  cells_.ForEachCell([&](const GridCell& cell) { n += cell.state == state ? 1 : 0; });
+  cells_.ForEachCell([&](const CellIndex&, const GridCell& cell) { n += cell.state == state ? 1 : 0; });
   return n;
 }
 

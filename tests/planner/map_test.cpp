@@ -173,6 +173,28 @@ TEST(TraversabilityGrid, InflationCountsFollowObstacleFlips) {
   EXPECT_TRUE(grid.IsTraversable({1, 0}));
 }
 
+TEST(TraversabilityGrid, ForEachCellVisitsStoredCellsWithTheirIndices) {
+  TraversabilityGrid grid(0.5);
+  grid.SetCell({-70, 3}, CellState::kFree, 1.25, true);
+  grid.SetCell({5, -2}, CellState::kObstacle, 0.0, false);
+  int free = 0;
+  int obstacles = 0;
+  grid.ForEachCell([&](const CellIndex& index, const GridCell& cell) {
+    if (cell.state == CellState::kFree) {
+      ++free;
+      EXPECT_EQ(index, (CellIndex{-70, 3}));
+      EXPECT_FLOAT_EQ(cell.ground_z_m, 1.25F);
+    }
+    if (cell.state == CellState::kObstacle) {
+      ++obstacles;
+      EXPECT_EQ(index, (CellIndex{5, -2}));
+    }
+  });
+  EXPECT_EQ(free, 1);
+  EXPECT_EQ(obstacles, 1);
+  EXPECT_EQ(grid.CountState(CellState::kFree), 1U);
+}
+
 TEST(TraversabilityGrid, StepsAndUnknownBlockEdgesAndTheVehicleCanEscapeAWall) {
   TraversabilityGrid grid(0.3);
   testing::FillRect(grid, Vec2(0, 0), Vec2(6, 0.9), CellState::kFree);

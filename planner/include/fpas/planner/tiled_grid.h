@@ -37,10 +37,15 @@ class TiledGrid {
     return cached_tile_->cells[Offset(index)];
   }
   std::size_t TileCount() const { return tiles_.size(); }
+  /// Calls f(index, cell) for every cell of every allocated tile (tile order unspecified).
   template <class F>
   void ForEachCell(F&& f) const {
     for (const auto& [key, tile] : tiles_) {
-      for (const T& cell : tile->cells) f(cell);
+      const auto tx = static_cast<std::int32_t>(static_cast<std::uint32_t>(key >> 32));
+      const auto ty = static_cast<std::int32_t>(static_cast<std::uint32_t>(key & 0xFFFFFFFFU));
+      for (int i = 0; i < kTileSize * kTileSize; ++i) {
+        f(CellIndex{tx * kTileSize + (i & (kTileSize - 1)), ty * kTileSize + (i >> kTileBits)}, tile->cells[i]);
+      }
     }
   }
 

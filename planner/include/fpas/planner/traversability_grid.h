@@ -6,6 +6,7 @@
 // count of obstacle cells within the clearance radius), so an edge check is a walk over cells.
 
 #include <cstdint>
+#include <utility>
 #include <vector>
 
 #include "fpas/common/geometry.h"
@@ -70,6 +71,11 @@ class TraversabilityGrid {
   bool IsFrontierCell(const CellIndex& index) const;
 
   std::size_t TileCount() const { return cells_.TileCount(); }
+  /// f(CellIndex, const GridCell&) for every stored cell (renderers, plots; order unspecified).
+  template <class F>
+  void ForEachCell(F&& f) const {
+    cells_.ForEachCell(std::forward<F>(f));
+  }
   /// Counts of known cells (free, obstacle), for diagnostics.
   std::size_t CountState(CellState state) const;
 

@@ -122,11 +122,6 @@ PlanResult FpasPlanner::Plan(const Pose2& pose_estimate, const Vec2& goal_m) {
     return finish(result);
   }
   ++cycles_without_path_;
-  if (cycles_without_path_ >= options_.unreachable_after_cycles) {
-    result.status = PlanStatus::kUnreachable;
-    result.stage = Stage::kNone;
-    return finish(result);
-  }
   // A transient failure: keep following the previous path while it stays traversable.
   if (previous_path_.size() >= 2) {
     std::size_t closest = 0;
@@ -146,7 +141,9 @@ PlanResult FpasPlanner::Plan(const Pose2& pose_estimate, const Vec2& goal_m) {
       return finish(result);
     }
   }
-  result.status = PlanStatus::kNoPath;
+  // Nothing left to follow either: after enough such cycles the goal is out of reach.
+  result.status = cycles_without_path_ >= options_.unreachable_after_cycles ? PlanStatus::kUnreachable
+                                                                            : PlanStatus::kNoPath;
   result.stage = Stage::kNone;
   return finish(result);
 }

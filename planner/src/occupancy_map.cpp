@@ -15,8 +15,8 @@ namespace fpas::planner {
 
 namespace {
 
-// A voxel key packed into 64 bits, column-major: sorting groups a column's voxels together and
-// makes the dedupe a sort + unique (much cheaper than a node-based hash set for ~10^5 keys).
+// A voxel key packed into 64 bits: x | y | z, so the upper 32 bits of (packed >> 16) name the
+// voxel column (the 2.5D cell) and the key hashes cheaply in FlatKeySet.
 std::uint64_t Pack(const octomap::OcTreeKey& k) {
   return (static_cast<std::uint64_t>(k[0]) << 32) | (static_cast<std::uint64_t>(k[1]) << 16) | k[2];
 }

@@ -5,7 +5,10 @@
 
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <string>
+
+#include <octomap/OcTree.h>
 
 #include "fpas/common/rng.h"
 #include "fpas/planner/fpas_planner.h"
@@ -128,6 +131,26 @@ TEST(SyntheticLoop, BacksOutOfAUShapedTrap) {
   out.Print("u-trap");
   EXPECT_EQ(out.final_status, PlanStatus::kGoalReached) << "after " << out.cycles << " cycles";
   EXPECT_GT(out.min_clearance_m, 0.25);
+}
+
+// A soak run, not part of the suite: --gtest_also_run_disabled_tests --gtest_filter=*Soak*.
+TEST(SyntheticLoop, DISABLED_SoakLongForestRoute) {
+  SyntheticWorld world;
+  Rng rng(5);
+  while (world.cylinders.size() < 500) {
+    const Vec2 c(rng.Uniform(-10.0, 160.0), rng.Uniform(-30.0, 30.0));
+    if ((c - Vec2(0, 0)).norm() > 3.0 && (c - Vec2(150, 0)).norm() > 3.0) world.cylinders.push_back({c, 0.3, 6.0});
+  }
+  FpasOptions options;
+  if (const char* m = std::getenv("FPAS_SOAK_MAINTENANCE")) options.map.maintenance_every_scans = std::atoi(m);
+  FpasPlanner planner(options);
+  Pose2 pose{Vec2(0, 0), 0.0};
+  for (int leg = 0; leg < 5; ++leg) {
+    const LoopOutcome out = Drive(planner, world, pose, Vec2(30.0 * (leg + 1), 0.0), 600);
+    out.Print(("leg " + std::to_string(leg)).c_str());
+  }
+  std::printf("octree: %zu leaves, %.1f MB\n", planner.Map().LeafCount(),
+              static_cast<double>(planner.Map().Tree().memoryUsage()) / 1e6);
 }
 
 TEST(SyntheticLoop, EscapesALongDeadEndCorridorByReplanning) {

@@ -65,8 +65,11 @@ struct MapOptions {
   /// Threads computing ray keys (the OcTree update itself is single-threaded). 1 on this shared
   /// 2-core machine; see the benchmark for the trade-off.
   int key_threads = 1;
-  /// Every this many scans the inner nodes are refreshed and the tree pruned (memory). 0 = never.
-  int maintenance_every_scans = 100;
+  /// Every this many scans the inner nodes are refreshed and the tree pruned, halving memory
+  /// (19 -> 11 MB after a 150 m forest drive) but costing O(tree size) each time, which grows with
+  /// the route (~0.5 ms per scan on average at 150 m with 100). 0 = never (WriteBinary still
+  /// refreshes): ~0.13 MB per metre driven is affordable, a growing per-scan cost is not.
+  int maintenance_every_scans = 0;
   TraversabilityOptions traversability;
 };
 

@@ -149,8 +149,9 @@ TEST(SyntheticLoop, DISABLED_SoakLongForestRoute) {
     const LoopOutcome out = Drive(planner, world, pose, Vec2(30.0 * (leg + 1), 0.0), 600);
     out.Print(("leg " + std::to_string(leg)).c_str());
   }
-  std::printf("octree: %zu leaves, %.1f MB\n", planner.Map().LeafCount(),
-              static_cast<double>(planner.Map().Tree().memoryUsage()) / 1e6);
+  std::printf("octree: %zu leaves, %.1f MB; %zu global frontiers\n", planner.Map().LeafCount(),
+              static_cast<double>(planner.Map().Tree().memoryUsage()) / 1e6,
+              planner.Diagnostics().global_frontiers.size());
 }
 
 TEST(SyntheticLoop, EscapesALongDeadEndCorridorByReplanning) {

@@ -44,6 +44,7 @@ PlanResult FpasPlanner::Plan(const Pose2& pose_estimate, const Vec2& goal_m) {
   if (!(goal_m - previous_goal_m_).isZero(1e-9)) {  // a new goal: forget the old commitments
     previous_goal_m_ = goal_m;
     previous_path_.clear();
+    previous_target_m_.reset();
     cycles_without_path_ = 0;
   }
   diagnostics_.subgoal.reset();
@@ -121,11 +122,6 @@ PlanResult FpasPlanner::Plan(const Pose2& pose_estimate, const Vec2& goal_m) {
     return finish(result);
   }
   ++cycles_without_path_;
-  if (cycles_without_path_ >= options_.unreachable_after_cycles) {
-    result.status = PlanStatus::kUnreachable;
-    result.stage = Stage::kNone;
-    return finish(result);
-  }
   // A transient failure: keep following the previous path while it stays traversable.
   if (previous_path_.size() >= 2) {
     std::size_t closest = 0;
@@ -145,15 +141,35 @@ PlanResult FpasPlanner::Plan(const Pose2& pose_estimate, const Vec2& goal_m) {
       return finish(result);
     }
   }
-  result.status = PlanStatus::kNoPath;
+  // Nothing left to follow either: after enough such cycles the goal is out of reach.
+  result.status = cycles_without_path_ >= options_.unreachable_after_cycles ? PlanStatus::kUnreachable
+                                                                            : PlanStatus::kNoPath;
   result.stage = Stage::kNone;
   return finish(result);
 }
 
 // Once the goal is known free: straight there, or through the tree, or through the graph.
-std::optional<Path2> FpasPlanner::DirectPath(const Vec2& vehicle_m, const Vec2& goal_m) {
+std::optional<Path2> FpasPlanner::DirectPath(const Vec2& vehicle_m, const Vec2& goal_requested_m) {
   const TraversabilityGrid& grid = map_.Grid();
-  if (!grid.IsTraversableAt(goal_m)) return std::nullopt;
+  // A goal inside the inflation (next to a wall) is served by the nearest traversable cell within
+  // the goal tolerance: arriving there counts as reaching it.
+  std::optional<Vec2> target;
+  if (grid.IsTraversableAt(goal_requested_m)) {
+    target = goal_requested_m;
+  } else {
+    const double r = options_.goal_tolerance_m;
+    const CellIndex lo = grid.IndexOf(goal_requested_m - Vec2::Constant(r));
+    const CellIndex hi = grid.IndexOf(goal_requested_m + Vec2::Constant(r));
+    for (std::int32_t y = lo.y; y <= hi.y; ++y) {
+      for (std::int32_t x = lo.x; x <= hi.x; ++x) {
+        const Vec2 c = grid.CenterOf({x, y});
+        const double d = (c - goal_requested_m).norm();
+        if (d < r && grid.IsTraversable({x, y}) && (!target || d < (*target - goal_requested_m).norm())) target = c;
+      }
+    }
+  }
+  if (!target) return std::nullopt;
+  const Vec2 goal_m = *target;
   if (grid.SegmentTraversable(vehicle_m, goal_m, true)) return Path2{vehicle_m, goal_m};
   const auto& nodes = tree_.Nodes();
   int best = -1;
@@ -193,16 +209,24 @@ std::optional<Path2> FpasPlanner::ReactiveStage(const Vec2& vehicle_m, const Vec
   const double s = Sigmoid((vehicle_m - goal_m).norm(), options_.k1, options_.k2_m);
   int best = -1;
   double best_obj = 0.0;
+  double best_score = 0.0;
   for (std::size_t i = 1; i < nodes.size(); ++i) {
     if (nodes[i].path_gain == 0.0) continue;
     const double obj = Objective(nodes[i].path_gain, s, GoalDist(nodes[i].cost_m, nodes[i].position_m, goal_m));
-    if (best < 0 || obj > best_obj) {
+    // Commitment: the node the previous cycle chose keeps a bonus, so near-ties between random
+    // tree paths do not flip the vehicle's heading every cycle (not in the paper; see docs).
+    const bool previous = previous_target_m_ &&
+                          (nodes[i].position_m - *previous_target_m_).norm() < 0.5 * options_.rrt.min_node_spacing_m;
+    const double score = obj + (previous ? options_.path_commitment_m : 0.0);
+    if (best < 0 || score > best_score) {
       best = static_cast<int>(i);
       best_obj = obj;
+      best_score = score;
     }
   }
   if (best < 0) return std::nullopt;
   diagnostics_.best_objective = best_obj;
+  previous_target_m_ = nodes[static_cast<std::size_t>(best)].position_m;
   Path2 path;
   for (int v : tree_.PathTo(best)) path.push_back(nodes[static_cast<std::size_t>(v)].position_m);
   path.front() = vehicle_m;
@@ -250,10 +274,14 @@ std::optional<Path2> FpasPlanner::GraphPath(const Vec2& from_m, const Vec2& to_m
   }
   const auto goals = graph_.NodesWithin(to_m, std::max(to_radius_m, 1e-6));
   if (start < 0 || goals.empty()) return std::nullopt;
-  const int goal = goals.front();
+  // The node nearest `to`, or the next ones when removed (blocked) edges have cut it off.
+  std::size_t goal_rank = 0;
   for (int repair = 0; repair < 8; ++repair) {
-    auto nodes = DijkstraPath(graph_, start, goal);
-    if (!nodes) return std::nullopt;
+    auto nodes = DijkstraPath(graph_, start, goals[goal_rank]);
+    if (!nodes) {
+      if (++goal_rank >= std::min<std::size_t>(goals.size(), 3)) return std::nullopt;
+      continue;
+    }
     bool blocked = false;
     for (std::size_t i = 1; i < nodes->size() && !blocked; ++i) {
       const int a = (*nodes)[i - 1];

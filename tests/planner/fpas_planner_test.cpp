@@ -58,6 +58,19 @@ TEST(FpasPlanner, DrivesStraightToAKnownGoal) {
   EXPECT_NEAR(PathLength(r.path), std::hypot(8.0, 3.0), 1e-9);
 }
 
+TEST(FpasPlanner, AGoalNextToAWallIsApproachedToWithinTheTolerance) {
+  FpasPlanner planner;
+  TraversabilityGrid& grid = planner.MutableMap().MutableGrid();
+  OpenMap(grid);
+  FillRect(grid, Vec2(8.1, -3.0), Vec2(8.4, 3.0), CellState::kObstacle);
+  const Vec2 goal(7.9, 0.0);  // inside the wall's inflation
+  ASSERT_FALSE(grid.IsTraversableAt(goal));
+  const PlanResult r = planner.Plan(At(0, 0), goal);
+  EXPECT_EQ(r.stage, Stage::kDirectToGoal);
+  EXPECT_LT((r.path.back() - goal).norm(), planner.options().goal_tolerance_m);
+  EXPECT_TRUE(grid.IsTraversableAt(r.path.back()));
+}
+
 TEST(FpasPlanner, OpennessIsHighInTheOpenAndLowInACorridor) {
   FpasPlanner open;
   OpenMap(open.MutableMap().MutableGrid());
@@ -83,6 +96,20 @@ TEST(FpasPlanner, ReactiveStageHeadsForTheFrontierTowardTheGoal) {
   EXPECT_LT(std::abs(r.path.back().y()), 6.0);
   EXPECT_LT(planner.Diagnostics().best_objective, 0.0);
   EXPECT_EQ(planner.Diagnostics().tree_node_count, planner.Diagnostics().tree_parents.size());
+}
+
+TEST(FpasPlanner, ReactiveStageIgnoresPathsWithoutGainEvenTowardTheGoal) {
+  // Everything within 25 m is known except an unknown pocket 6 m west; the goal is far east.
+  // Only paths near the pocket have I != 0 (Eq. 5), so the path goes west, away from the goal.
+  FpasPlanner planner;
+  TraversabilityGrid& grid = planner.MutableMap().MutableGrid();
+  FillRect(grid, Vec2(-25, -25), Vec2(25, 25), CellState::kFree);
+  FillRect(grid, Vec2(-7.5, -1.5), Vec2(-5.5, 1.5), CellState::kUnknown);
+  const PlanResult r = planner.Plan(At(0, 0), Vec2(80, 0));
+  ASSERT_EQ(r.status, PlanStatus::kPathFound);
+  EXPECT_EQ(r.stage, Stage::kReactive);
+  EXPECT_LT(r.path.back().x(), -1.0);
+  EXPECT_FALSE(planner.Diagnostics().local_frontiers.empty());
 }
 
 TEST(FpasPlanner, AdaptiveSamplingSpacesGraphNodesByOpenness) {

@@ -89,6 +89,26 @@ TEST(OccupancyMap, LowBoxIsAStepTallBoxAnObstacle) {
   EXPECT_FALSE(grid.SegmentTraversable(Vec2(1.5, 0.1), Vec2(3.6, 0.1)));
 }
 
+TEST(OccupancyMap, SaturatedFreeSpaceStillTakesNewHitsAndClearsAgain) {
+  // Free space saturated over many scans, then a wall appears, then it goes away again: the
+  // saturated-free shortcut must neither hide the hits nor keep the wall forever.
+  SyntheticWorld empty;
+  SyntheticWorld walled;
+  walled.boxes.push_back(Box{Vec3(5.05, -3.0, 0.0), Vec3(5.35, 3.0, 2.5)});
+  OccupancyMap map;
+  const Vec2 wall_cell(4.95, 0.15);  // the voxel [4.8, 5.1) holds the face at x = 5.05
+  for (int i = 0; i < 10; ++i) map.InsertScan(SimulateScan(empty, kSensor));
+  EXPECT_EQ(map.Grid().CellAt(wall_cell).state, CellState::kFree);
+  EXPECT_EQ(map.Voxel(Vec3(4.95, 0.15, 0.75)), VoxelState::kFree);
+  for (int i = 0; i < 4; ++i) map.InsertScan(SimulateScan(walled, kSensor));
+  EXPECT_EQ(map.Voxel(Vec3(4.95, 0.15, 0.75)), VoxelState::kOccupied);
+  EXPECT_EQ(map.Grid().CellAt(wall_cell).state, CellState::kObstacle);
+  for (int i = 0; i < 20; ++i) map.InsertScan(SimulateScan(empty, kSensor));
+  EXPECT_EQ(map.Voxel(Vec3(4.95, 0.15, 0.75)), VoxelState::kFree);
+  EXPECT_EQ(map.Grid().CellAt(wall_cell).state, CellState::kFree);
+  EXPECT_TRUE(map.Grid().IsTraversableAt(wall_cell));
+}
+
 TEST(OccupancyMap, UpdateVoxelsDerivesColumnsDirectly) {
   OccupancyMap map;
   // A column at (1.05, 1.05): ground voxel occupied, free above -> free ground cell.
@@ -121,6 +141,17 @@ TEST(OccupancyMap, WritesABinaryOctreeOctovisCanOpen) {
   EXPECT_THROW(map.WriteBinary("/nonexistent-dir/x.bt"), InputError);
 }
 
+TEST(OccupancyMap, DropsSelfHitsCloserThanTheMinimumRange) {
+  OccupancyMap map;
+  PointScan scan;
+  scan.origin_world = kSensor;
+  scan.points_world = {(kSensor + Vec3(0.2, 0.0, -0.1)).cast<float>(), (kSensor + Vec3(3.0, 0.0, 0.0)).cast<float>()};
+  scan.is_return = {1, 1};
+  map.InsertScan(scan);
+  EXPECT_NE(map.Voxel(kSensor + Vec3(0.2, 0.0, -0.1)), VoxelState::kOccupied);
+  EXPECT_EQ(map.Voxel(kSensor + Vec3(3.0, 0.0, 0.0)), VoxelState::kOccupied);
+}
+
 TEST(OccupancyMap, RejectsMismatchedScan) {
   OccupancyMap map;
   PointScan scan;
@@ -140,6 +171,28 @@ TEST(TraversabilityGrid, InflationCountsFollowObstacleFlips) {
   grid.SetCell(wall, CellState::kFree, 0.0, true);
   EXPECT_EQ(grid.Cell({1, 1}).obstacles_near, 0);
   EXPECT_TRUE(grid.IsTraversable({1, 0}));
+}
+
+TEST(TraversabilityGrid, ForEachCellVisitsStoredCellsWithTheirIndices) {
+  TraversabilityGrid grid(0.5);
+  grid.SetCell({-70, 3}, CellState::kFree, 1.25, true);
+  grid.SetCell({5, -2}, CellState::kObstacle, 0.0, false);
+  int free = 0;
+  int obstacles = 0;
+  grid.ForEachCell([&](const CellIndex& index, const GridCell& cell) {
+    if (cell.state == CellState::kFree) {
+      ++free;
+      EXPECT_EQ(index, (CellIndex{-70, 3}));
+      EXPECT_FLOAT_EQ(cell.ground_z_m, 1.25F);
+    }
+    if (cell.state == CellState::kObstacle) {
+      ++obstacles;
+      EXPECT_EQ(index, (CellIndex{5, -2}));
+    }
+  });
+  EXPECT_EQ(free, 1);
+  EXPECT_EQ(obstacles, 1);
+  EXPECT_EQ(grid.CountState(CellState::kFree), 1U);
 }
 
 TEST(TraversabilityGrid, StepsAndUnknownBlockEdgesAndTheVehicleCanEscapeAWall) {

@@ -38,6 +38,9 @@ struct MapOptions {
   double free_range_m = 15.0;
   /// Hits farther than this are ignored (the LiDAR's 30 m).
   double hit_range_m = 30.0;
+  /// Rays ending closer than this are dropped entirely: self-hits on the vehicle's own body (a
+  /// VLP-16 reports nothing under ~0.3 m either).
+  double min_range_m = 0.3;
   /// The height band, relative to the reference ground height, that is inserted and classified:
   /// [-ground_window_m, ground_window_m + clearance_height_m]. Ground is searched within
   /// +-ground_window_m (slopes / ramps up to that rise stay traversable); anything occupied within
@@ -62,8 +65,11 @@ struct MapOptions {
   /// Threads computing ray keys (the OcTree update itself is single-threaded). 1 on this shared
   /// 2-core machine; see the benchmark for the trade-off.
   int key_threads = 1;
-  /// Every this many scans the inner nodes are refreshed and the tree pruned (memory). 0 = never.
-  int maintenance_every_scans = 100;
+  /// Every this many scans the inner nodes are refreshed and the tree pruned, halving memory
+  /// (19 -> 11 MB after a 150 m forest drive) but costing O(tree size) each time, which grows with
+  /// the route (~0.5 ms per scan on average at 150 m with 100). 0 = never (WriteBinary still
+  /// refreshes): ~0.13 MB per metre driven is affordable, a growing per-scan cost is not.
+  int maintenance_every_scans = 0;
   TraversabilityOptions traversability;
 };
 
@@ -73,7 +79,7 @@ enum class VoxelState : std::uint8_t { kUnknown, kFree, kOccupied };
 /// What one insertion did (diagnostics and benchmark counters).
 struct InsertStats {
   std::size_t rays = 0;
-  std::size_t free_keys = 0;       ///< distinct voxels cleared
+  std::size_t free_keys = 0;       ///< distinct voxels cleared (not already saturated free)
   std::size_t occupied_keys = 0;   ///< distinct voxels marked occupied
   std::size_t changed_voxels = 0;  ///< voxels whose state (unknown / free / occupied) changed
   std::size_t changed_columns = 0; ///< 2.5D cells re-derived
@@ -126,6 +132,15 @@ class OccupancyMap {
   std::vector<std::uint32_t> changed_columns_;  // scratch, reused between scans
   struct Scratch;
   std::unique_ptr<Scratch> scratch_;
+  // Which voxels of each column are at the free clamping threshold (a free update changes
+  // nothing there). A cache of OcTree state kept exact by ApplyUpdates; 64 voxels per column.
+  struct SaturatedFreeColumn {
+    std::int32_t base_kz = 0;
+    std::uint64_t bits = 0;
+  };
+  bool IsSaturatedFree(std::uint64_t packed_key) const;
+  void SetSaturatedFree(std::uint64_t packed_key, bool saturated);
+  TiledGrid<SaturatedFreeColumn> saturated_free_;
 };
 
 }  // namespace fpas::planner

@@ -66,6 +66,9 @@ EpisodeResult RunEpisode(const worlds::WorldSpec& world, const EpisodeOptions& o
   planner::FpasOptions planner_options = options.planner_options;
   planner_options.map.sensor_height_m = options.vehicle.lidar_height_m;
   planner_options.map.hit_range_m = std::min(planner_options.map.hit_range_m, options.lidar.max_range_m);
+  // The world ends at its bounds (no ground beyond): the planner must not plan or explore there.
+  planner_options.map.traversability.region_min_m = world.bounds.min_m;
+  planner_options.map.traversability.region_max_m = world.bounds.max_m;
   const std::unique_ptr<planner::Planner> planner = planner::MakePlanner(options.planner, planner_options);
 
   vehicles::PurePursuitOptions follower_options = options.follower;

@@ -57,9 +57,16 @@ void TraversabilityGrid::SetCell(const CellIndex& index, CellState state, double
   }
 }
 
+bool TraversabilityGrid::InRegion(const CellIndex& index) const {
+  const Vec2 c = CenterOf(index);
+  const double margin = options_.inflation_radius_m;
+  return c.x() >= options_.region_min_m.x() + margin && c.y() >= options_.region_min_m.y() + margin &&
+         c.x() <= options_.region_max_m.x() - margin && c.y() <= options_.region_max_m.y() - margin;
+}
+
 bool TraversabilityGrid::IsTraversable(const CellIndex& index) const {
   const GridCell& cell = Cell(index);
-  return cell.state == CellState::kFree && cell.obstacles_near == 0;
+  return cell.state == CellState::kFree && cell.obstacles_near == 0 && InRegion(index);
 }
 
 bool TraversabilityGrid::SegmentTraversable(const Vec2& a_world, const Vec2& b_world, bool escape_from_start) const {
@@ -98,7 +105,7 @@ bool TraversabilityGrid::SegmentTraversable(const Vec2& a_world, const Vec2& b_w
 }
 
 bool TraversabilityGrid::IsFrontierCell(const CellIndex& index) const {
-  if (Cell(index).state != CellState::kFree) return false;
+  if (Cell(index).state != CellState::kFree || !InRegion(index)) return false;
   bool any_unknown = false;
   static constexpr int kDx[4] = {1, -1, 0, 0};
   static constexpr int kDy[4] = {0, 0, 1, -1};

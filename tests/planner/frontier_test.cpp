@@ -23,6 +23,27 @@ TEST(FrontierCell, BordersFreeAndUnknownButNotObstacles) {
   EXPECT_FALSE(grid.IsFrontierCell({0, 0}));
 }
 
+TEST(FrontierCell, NoneAndNoTraversableCellsOutsideTheRegion) {
+  TraversabilityOptions options;
+  options.inflation_radius_m = 0.0;
+  options.region_min_m = Vec2(0.0, 0.0);
+  options.region_max_m = Vec2(10.0, 3.0);  // the world ends at x = 10
+  TraversabilityGrid grid(1.0, options);
+  testing::FillRect(grid, Vec2(0.0, 0.0), Vec2(12.0, 2.0), CellState::kFree);  // free ground seen past it
+  EXPECT_TRUE(grid.IsTraversable(grid.IndexOf(Vec2(9.5, 0.5))));
+  EXPECT_FALSE(grid.IsTraversable(grid.IndexOf(Vec2(10.5, 0.5))));
+  EXPECT_FALSE(grid.IsFrontierCell(grid.IndexOf(Vec2(11.5, 0.5))));  // borders unknown, but outside
+  EXPECT_TRUE(grid.IsFrontierCell(grid.IndexOf(Vec2(5.5, 1.5))));    // borders unknown row y = 2, inside
+  EXPECT_FALSE(grid.SegmentTraversable(Vec2(8.5, 0.5), Vec2(11.5, 0.5)));
+  // With inflation the region shrinks by the radius: the vehicle keeps its body inside.
+  options.inflation_radius_m = 0.6;
+  TraversabilityGrid inflated(1.0, options);
+  testing::FillRect(inflated, Vec2(0.0, 0.0), Vec2(12.0, 2.0), CellState::kFree);
+  EXPECT_FALSE(inflated.IsTraversable(inflated.IndexOf(Vec2(9.5, 1.5))));  // 0.5 m from the edge
+  EXPECT_FALSE(inflated.IsTraversable(inflated.IndexOf(Vec2(8.5, 0.5))));  // 0.5 m from y = 0
+  EXPECT_TRUE(inflated.IsTraversable(inflated.IndexOf(Vec2(8.5, 1.5))));
+}
+
 FrontierOptions SmallOptions() {
   FrontierOptions o;
   o.local_radius_m = 5.0;

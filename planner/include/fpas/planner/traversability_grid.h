@@ -6,6 +6,7 @@
 // count of obstacle cells within the clearance radius), so an edge check is a walk over cells.
 
 #include <cstdint>
+#include <limits>
 #include <utility>
 #include <vector>
 
@@ -33,6 +34,12 @@ struct TraversabilityOptions {
   double max_step_m = 0.35;
   /// Steepest average slope along an edge (start to end ground height over the edge length).
   double max_slope_deg = 25.0;
+  /// The region the vehicle may use (a world's bounds, a geofence). Cells whose centres lie closer
+  /// than the inflation radius to its edge, or outside it, are neither traversable nor frontiers:
+  /// beyond a world's edge there is no ground, which a LiDAR cannot tell from unexplored space.
+  /// Unbounded by default.
+  Vec2 region_min_m = Vec2::Constant(-std::numeric_limits<double>::infinity());
+  Vec2 region_max_m = Vec2::Constant(std::numeric_limits<double>::infinity());
 };
 
 class TraversabilityGrid {
@@ -78,6 +85,8 @@ class TraversabilityGrid {
   }
   /// Counts of known cells (free, obstacle), for diagnostics.
   std::size_t CountState(CellState state) const;
+  /// Inside the usable region (see TraversabilityOptions::region_min_m).
+  bool InRegion(const CellIndex& index) const;
 
  private:
   double resolution_m_;

@@ -6,6 +6,7 @@ fpas_add_module(planner
     src/occupancy_map.cpp
     src/frontiers.cpp
     src/graph.cpp
+    src/grid_search.cpp
     src/gain.cpp
     src/dynamic_rrt.cpp
     src/fpas_equations.cpp

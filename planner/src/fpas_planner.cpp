@@ -1,5 +1,7 @@
 #include "fpas/planner/fpas_planner.h"
 
+#include "fpas/planner/grid_search.h"
+
 #include <algorithm>
 #include <cmath>
 
@@ -190,6 +192,8 @@ std::optional<Path2> FpasPlanner::DirectPath(const Vec2& vehicle_m, const Vec2& 
     path.push_back(goal_m);
     return path;
   }
+  // Over known traversable cells: the goal's surroundings are mapped (docs/algorithm.md §6).
+  if (auto known = ShortestKnownPath(grid, vehicle_m, goal_m)) return known;
   // Through the global graph: only to a node with a traversable edge to the goal.
   for (int n : graph_.NodesWithin(goal_m, options_.delta_max_m * 2.0)) {
     if (!grid.SegmentTraversable(graph_.Node(n).head<2>(), goal_m)) continue;

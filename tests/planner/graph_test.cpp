@@ -1,7 +1,11 @@
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "fpas/common/rng.h"
 #include "fpas/planner/graph.h"
+#include "fpas/planner/grid_search.h"
+#include "fpas/planner/testing/synthetic_scan.h"
 
 namespace fpas::planner {
 namespace {
@@ -75,6 +79,55 @@ TEST(Graph, SpatialHashAgreesWithBruteForce) {
     ASSERT_EQ(g.NodesWithin(p, 5.0).size(), within);
   }
   EXPECT_EQ(g.NearestNode(Vec2(480, 470)), 400);
+}
+
+}  // namespace
+}  // namespace fpas::planner
+
+
+namespace fpas::planner {
+namespace {
+
+TEST(ShortestKnownPath, GoesThroughTheGapInAWall) {
+  TraversabilityOptions options;
+  options.inflation_radius_m = 0.0;
+  TraversabilityGrid grid(1.0, options);
+  testing::FillGridFromAscii(grid, {
+      "..........",
+      "..........",
+      "#######.##",
+      "..........",
+      "..........",
+  });
+  // From (0.5, 0.5) below the wall to (0.5, 4.5) above it: the only way is the gap at x = 7.
+  const auto path = ShortestKnownPath(grid, Vec2(0.5, 0.5), Vec2(0.5, 4.5));
+  ASSERT_TRUE(path.has_value());
+  EXPECT_EQ(path->front(), Vec2(0.5, 0.5));
+  EXPECT_EQ(path->back(), Vec2(0.5, 4.5));
+  bool through_gap = false;
+  for (const Vec2& p : *path) {
+    EXPECT_NE(grid.State(grid.IndexOf(p)), CellState::kObstacle);
+    through_gap = through_gap || grid.IndexOf(p) == CellIndex{7, 2};
+  }
+  EXPECT_TRUE(through_gap);
+  // The 8-connected optimum, by hand: diagonals may not cut a wall's corner, so the gap cell is
+  // entered and left straight: (0,0) -> (7,1) is one diagonal and six straight steps, then two
+  // straight steps through (7,2) to (7,3), then the mirror image to (0,4).
+  EXPECT_NEAR(PathLength(*path), 2.0 * (6.0 + std::sqrt(2.0)) + 2.0, 1e-9);
+}
+
+TEST(ShortestKnownPath, NoneThroughUnknownOrToAnObstacle) {
+  TraversabilityOptions options;
+  options.inflation_radius_m = 0.0;
+  TraversabilityGrid grid(1.0, options);
+  testing::FillGridFromAscii(grid, {
+      ".....",
+      "     ",
+      ".....",
+  });
+  EXPECT_FALSE(ShortestKnownPath(grid, Vec2(0.5, 0.5), Vec2(0.5, 2.5)).has_value());  // unknown row between
+  testing::FillGridFromAscii(grid, {"..#.."});
+  EXPECT_FALSE(ShortestKnownPath(grid, Vec2(0.5, 0.5), Vec2(2.5, 0.5)).has_value());  // goal on an obstacle
 }
 
 }  // namespace

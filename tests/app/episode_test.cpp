@@ -39,6 +39,19 @@ TEST(Episode, GoesAroundAWallToTheGoalWithoutCollision) {
   EXPECT_EQ(r.goals[0].optimal_distance_m, 22.0);
 }
 
+TEST(Episode, TheDefaultWorldForestSmallReachesAllThreeGoals) {
+  // The README's main job, as a test: every goal, no collision (seed 1; see docs/benchmarks.md).
+  const worlds::WorldSpec world = worlds::MakeBuiltinWorld("forest-small", 1);
+  EpisodeOptions o;
+  o.record_trajectory = false;
+  const EpisodeResult r = RunEpisode(world, o);
+  EXPECT_TRUE(r.success) << r.end_reason;
+  EXPECT_EQ(r.collisions, 0);
+  ASSERT_EQ(r.goals.size(), 3u);
+  for (const GoalMetrics& g : r.goals) EXPECT_TRUE(g.reached) << "goal " << g.index << ": " << g.status;
+  EXPECT_LT(r.travel_distance_m, 1.5 * 88.35);  // the omniscient optimum is 88.35 m
+}
+
 TEST(Episode, SameSeedSameMetrics) {
   worlds::WorldSpec world = worlds::MakeFlatWorld();
   world.goals = {Vec2(12, 4)};

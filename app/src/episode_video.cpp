@@ -37,25 +37,6 @@ Color HeightColor(double z, double z_low, double z_high) {
   return {ramp(t - 0.75), ramp(t - 0.5), ramp(t - 0.25), 1.0f};
 }
 
-std::shared_ptr<const render::Mesh> TerrainMesh(const worlds::HeightGrid& grid) {
-  std::vector<Eigen::Vector3f> vertices;
-  std::vector<std::array<std::int32_t, 3>> triangles;
-  for (int row = 0; row < grid.rows; ++row) {
-    for (int col = 0; col < grid.cols; ++col) {
-      vertices.emplace_back(static_cast<float>(grid.origin_m.x() + col * grid.cell_size_m),
-                            static_cast<float>(grid.origin_m.y() + row * grid.cell_size_m), grid.At(col, row));
-    }
-  }
-  for (int row = 0; row + 1 < grid.rows; ++row) {
-    for (int col = 0; col + 1 < grid.cols; ++col) {
-      const int i00 = row * grid.cols + col, i10 = i00 + 1, i01 = i00 + grid.cols, i11 = i01 + 1;
-      triangles.push_back({i00, i10, i11});
-      triangles.push_back({i00, i11, i01});
-    }
-  }
-  return render::MeshFromTriangles(vertices, triangles);
-}
-
 /// One batched mesh of coloured cubes (a draw call for all voxels, not one per voxel). Voxels of
 /// the ground itself are left out (they would carpet the picture): only those standing above it.
 std::shared_ptr<const render::Mesh> VoxelMesh(const octomap::OcTree& tree, const worlds::HeightGrid& terrain,
@@ -110,7 +91,9 @@ EpisodeVideo::EpisodeVideo(const worlds::WorldSpec& world, const VideoSettings& 
   renderer_ = std::make_unique<render::OsMesaRenderer>(settings_.width, settings_.height);
   encoder_ = std::make_unique<render::VideoEncoder>(settings_.file, settings_.width, settings_.height, render::VideoOptions{.fps = settings_.fps});
 
-  static_scene_.meshes.push_back({TerrainMesh(world.terrain), Eigen::Isometry3d::Identity(), Vec3::Ones(), kTerrain});
+  const worlds::TriangleMesh terrain = worlds::TriangulateTerrain(world.terrain);
+  static_scene_.meshes.push_back(
+      {render::MeshFromTriangles(terrain.vertices_m, terrain.triangles), Eigen::Isometry3d::Identity(), Vec3::Ones(), kTerrain});
   for (const worlds::BoxObstacle& box : world.boxes) {
     static_scene_.meshes.push_back({render::UnitCube(), box.T_world_box, box.half_extents_m, kObstacle});
   }

@@ -5,15 +5,17 @@
 
 namespace fpas::sim {
 
-// Owns (or keeps alive) the arrays a btTriangleIndexVertexArray points into.
+// Keeps alive the arrays a btTriangleIndexVertexArray points into (meshes are used in place).
 struct StaticGeometry::MeshData {
-  std::vector<btScalar> terrain_vertices;       // xyz triples, terrain only
-  std::vector<int> terrain_indices;             // terrain only
-  std::shared_ptr<const worlds::TriangleMesh> mesh;  // imported meshes are used in place
+  std::shared_ptr<const worlds::TriangleMesh> mesh;
   std::unique_ptr<btTriangleIndexVertexArray> interface;
 };
 
 namespace {
+
+// Bullet reads TriangleMesh's arrays in place.
+static_assert(sizeof(Eigen::Vector3f) == 3 * sizeof(btScalar));
+static_assert(sizeof(std::array<std::int32_t, 3>) == 3 * sizeof(int));
 
 constexpr int kCylinderSides = 32;
 
@@ -65,34 +67,17 @@ StaticGeometry::StaticGeometry(const worlds::WorldSpec& world) {
   // Terrain: one static triangle mesh over the height grid (BVH: 3-4x faster ray tests than
   // btHeightfieldTerrainShape, see docs/simulation.md).
   {
-    const worlds::HeightGrid& grid = world.terrain;
     auto data = std::make_unique<MeshData>();
-    data->terrain_vertices.reserve(static_cast<std::size_t>(grid.cols) * grid.rows * 3);
-    for (int row = 0; row < grid.rows; ++row) {
-      for (int col = 0; col < grid.cols; ++col) {
-        data->terrain_vertices.push_back(static_cast<btScalar>(grid.origin_m.x() + col * grid.cell_size_m));
-        data->terrain_vertices.push_back(static_cast<btScalar>(grid.origin_m.y() + row * grid.cell_size_m));
-        data->terrain_vertices.push_back(grid.At(col, row));
-      }
-    }
-    auto index = [&](int col, int row) { return row * grid.cols + col; };
-    for (int row = 0; row + 1 < grid.rows; ++row) {
-      for (int col = 0; col + 1 < grid.cols; ++col) {
-        // The same split as HeightGrid::HeightAt: (00, 10, 11) and (00, 11, 01), counter-clockwise
-        // seen from above so the faces point up.
-        const int i00 = index(col, row), i10 = index(col + 1, row), i01 = index(col, row + 1),
-                  i11 = index(col + 1, row + 1);
-        data->terrain_indices.insert(data->terrain_indices.end(), {i00, i10, i11, i00, i11, i01});
-      }
-    }
-    const int triangle_count = static_cast<int>(data->terrain_indices.size() / 3);
-    data->interface = MakeInterface(triangle_count, data->terrain_indices.data(), 3 * sizeof(int),
-                                    grid.cols * grid.rows, data->terrain_vertices.data(), 3 * sizeof(btScalar));
+    data->mesh = std::make_shared<const worlds::TriangleMesh>(worlds::TriangulateTerrain(world.terrain));
+    const worlds::TriangleMesh& terrain = *data->mesh;
+    data->interface = MakeInterface(static_cast<int>(terrain.triangles.size()), terrain.triangles.front().data(),
+                                    3 * sizeof(int), static_cast<int>(terrain.vertices_m.size()),
+                                    terrain.vertices_m.front().data(), sizeof(Eigen::Vector3f));
     auto shape = std::make_unique<btBvhTriangleMeshShape>(data->interface.get(), /*useQuantizedAabbCompression=*/true);
     parts_.push_back({shape.get(), btTransform::getIdentity(), BodyKind::kTerrain, "terrain"});
     shapes_.push_back(std::move(shape));
     mesh_data_.push_back(std::move(data));
-    triangle_count_ += static_cast<std::size_t>(triangle_count);
+    triangle_count_ += terrain.triangles.size();
   }
 
   // Boxes and cylinders become scaled instances of two shared unit meshes. Bullet ray-tests
@@ -118,8 +103,6 @@ StaticGeometry::StaticGeometry(const worlds::WorldSpec& world) {
     const worlds::TriangleMesh* mesh = instance.mesh.get();
     auto found = bvh_of_mesh.find(mesh);
     if (found == bvh_of_mesh.end()) {
-      static_assert(sizeof(Eigen::Vector3f) == 3 * sizeof(btScalar));
-      static_assert(sizeof(std::array<std::int32_t, 3>) == 3 * sizeof(int));
       auto data = std::make_unique<MeshData>();
       data->mesh = instance.mesh;
       data->interface = MakeInterface(static_cast<int>(mesh->triangles.size()), mesh->triangles.front().data(),

@@ -88,3 +88,29 @@ TEST(Registry, BuiltinNameWinsOverAFolderOfThatName) {
 
 }  // namespace
 }  // namespace fpas::worlds
+
+namespace fpas::worlds {
+namespace {
+
+TEST(HeightGrid, TriangulationAgreesWithHeightAt) {
+  HeightGrid grid;
+  grid.origin_m = Vec2(-3, 2);
+  grid.cell_size_m = 1.5;
+  grid.cols = 4;
+  grid.rows = 3;
+  grid.heights_m = {0.1f, 0.7f, -0.4f, 0.2f, 1.0f, 0.3f, 0.9f, -0.2f, 0.5f, 0.0f, 0.8f, 0.4f};
+  const TriangleMesh mesh = TriangulateTerrain(grid);
+  ASSERT_EQ(mesh.vertices_m.size(), 12u);
+  ASSERT_EQ(mesh.triangles.size(), 2u * 3u * 2u);
+  for (const auto& t : mesh.triangles) {
+    const Eigen::Vector3f& a = mesh.vertices_m[static_cast<std::size_t>(t[0])];
+    const Eigen::Vector3f& b = mesh.vertices_m[static_cast<std::size_t>(t[1])];
+    const Eigen::Vector3f& c = mesh.vertices_m[static_cast<std::size_t>(t[2])];
+    EXPECT_GT((b - a).cross(c - a).z(), 0.0f);  // faces up
+    const Eigen::Vector3f centroid = (a + b + c) / 3.0f;
+    EXPECT_NEAR(grid.HeightAt(Vec2(centroid.x(), centroid.y())), centroid.z(), 1e-5);
+  }
+}
+
+}  // namespace
+}  // namespace fpas::worlds

@@ -32,6 +32,27 @@ double HeightGrid::HeightAt(const Vec2& p_world) const {
   return h00 + v * (h01 - h00) + u * (h11 - h01);
 }
 
+TriangleMesh TriangulateTerrain(const HeightGrid& grid) {
+  TriangleMesh mesh;
+  mesh.source = "terrain";
+  mesh.vertices_m.reserve(static_cast<std::size_t>(grid.cols) * grid.rows);
+  for (int row = 0; row < grid.rows; ++row) {
+    for (int col = 0; col < grid.cols; ++col) {
+      mesh.vertices_m.emplace_back(static_cast<float>(grid.origin_m.x() + col * grid.cell_size_m),
+                                   static_cast<float>(grid.origin_m.y() + row * grid.cell_size_m), grid.At(col, row));
+    }
+  }
+  mesh.triangles.reserve(2 * static_cast<std::size_t>(grid.cols - 1) * (grid.rows - 1));
+  for (int row = 0; row + 1 < grid.rows; ++row) {
+    for (int col = 0; col + 1 < grid.cols; ++col) {
+      const std::int32_t i00 = row * grid.cols + col, i10 = i00 + 1, i01 = i00 + grid.cols, i11 = i01 + 1;
+      mesh.triangles.push_back({i00, i10, i11});  // below the diagonal (u >= v)
+      mesh.triangles.push_back({i00, i11, i01});  // above it
+    }
+  }
+  return mesh;
+}
+
 namespace {
 
 [[noreturn]] void Fail(const WorldSpec& world, const std::string& what) {

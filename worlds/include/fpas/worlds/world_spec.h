@@ -67,6 +67,11 @@ struct TriangleMesh {
   std::string source;  ///< file the mesh came from, for messages
 };
 
+/// The terrain as triangles in the world frame: one vertex per sample, two triangles per cell split
+/// along the same diagonal HeightGrid::HeightAt interpolates on, faces up. The physics ground and
+/// the rendered ground are both this mesh.
+TriangleMesh TriangulateTerrain(const HeightGrid& grid);
+
 /// A placed, scaled instance of a shared mesh.
 struct MeshInstance {
   std::shared_ptr<const TriangleMesh> mesh;  // shared: many instances, one immutable mesh

@@ -123,8 +123,9 @@ render::Camera EpisodeVideo::NextCamera(const EpisodeView& view) {
   Vec3 eye = vehicle, target = vehicle;
   switch (settings_.camera) {
     case CameraMode::kChase:
-      eye = vehicle - 6.0 * heading + Vec3(0, 0, 6.0);  // high enough to look over trunks and walls
-      target = vehicle + 3.0 * heading;
+      // Low behind the vehicle: under forest canopies (from 2.2 m) and tunnel ceilings (2.8 m).
+      eye = vehicle - 5.0 * heading + Vec3(0, 0, 1.6);
+      target = vehicle + 4.0 * heading + Vec3(0, 0, 0.2);
       break;
     case CameraMode::kTop:
       eye = vehicle + Vec3(0, -0.01, 45.0);

@@ -3,5 +3,6 @@
 fpas_add_module(render
   SOURCES src/mesh.cpp src/osmesa_renderer.cpp src/hud.cpp src/video_encoder.cpp src/top_down_plot.cpp
   PUBLIC_DEPS fpas::common
-  PRIVATE_DEPS PkgConfig::OSMESA PkgConfig::CAIRO PkgConfig::LIBAV)
+  # worlds: the shared unit meshes (plain data); render never sees Bullet or the planner.
+  PRIVATE_DEPS fpas::worlds PkgConfig::OSMESA PkgConfig::CAIRO PkgConfig::LIBAV)
 target_compile_definitions(fpas_render PRIVATE GL_GLEXT_PROTOTYPES)

@@ -97,11 +97,10 @@ EpisodeVideo::EpisodeVideo(const worlds::WorldSpec& world, const VideoSettings& 
   for (const worlds::BoxObstacle& box : world.boxes) {
     static_scene_.meshes.push_back({render::UnitCube(), box.T_world_box, box.half_extents_m, kObstacle});
   }
-  const auto cylinder = render::UnitCylinder(16);
   for (const worlds::CylinderObstacle& c : world.cylinders) {
     Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
     T.translation() = c.center_m;
-    static_scene_.meshes.push_back({cylinder, T, Vec3(c.radius_m, c.radius_m, 0.5 * c.height_m), kObstacle});
+    static_scene_.meshes.push_back({cylinder_mesh_, T, Vec3(c.radius_m, c.radius_m, 0.5 * c.height_m), kObstacle});
   }
   std::map<const worlds::TriangleMesh*, std::shared_ptr<const render::Mesh>> converted;
   for (const worlds::MeshInstance& m : world.meshes) {
@@ -162,12 +161,11 @@ void EpisodeVideo::OnFrame(const EpisodeView& view) {
   Eigen::Isometry3d T_body = state.T_world_chassis;
   T_body.translate(Vec3(0, 0, p.ground_clearance_m + 0.5 * p.body_height_m - p.center_of_mass_height_m));
   scene.meshes.push_back({render::UnitCube(), T_body, 0.5 * Vec3(p.body_length_m, p.body_width_m, p.body_height_m), kChassis});
-  const auto wheel_mesh = render::UnitCylinder(12);
   for (int w = 0; w < 4; ++w) {
     Eigen::Isometry3d T_wheel = vehicle.T_world_wheel(w);
     // Bullet's wheel frame has the axle along its local -y (our axle); the unit cylinder is along z.
     T_wheel.rotate(Eigen::AngleAxisd(kPi / 2, Vec3::UnitX()));
-    scene.meshes.push_back({wheel_mesh, T_wheel, Vec3(p.wheel_radius_m, p.wheel_radius_m, 0.5 * p.wheel_width_m), kWheel});
+    scene.meshes.push_back({wheel_mesh_, T_wheel, Vec3(p.wheel_radius_m, p.wheel_radius_m, 0.5 * p.wheel_width_m), kWheel});
   }
 
   // The map: occupied voxels near the vehicle, coloured by height.
@@ -224,7 +222,7 @@ void EpisodeVideo::OnFrame(const EpisodeView& view) {
     const Vec2& goal = view.world.goals[g];
     Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
     T.translation() = Vec3(goal.x(), goal.y(), view.world.terrain.HeightAt(goal) + 1.5);
-    scene.meshes.push_back({render::UnitCylinder(16), T, Vec3(0.4, 0.4, 1.5), g < view.goal_index ? kGoalDone : kGoal});
+    scene.meshes.push_back({cylinder_mesh_, T, Vec3(0.4, 0.4, 1.5), g < view.goal_index ? kGoalDone : kGoal});
   }
 
   const char* stage = planner::ToString(d.stage);

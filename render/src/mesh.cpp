@@ -1,6 +1,7 @@
 #include <cmath>
 
 #include "fpas/render/scene.h"
+#include "fpas/worlds/world_spec.h"
 
 namespace fpas::render {
 
@@ -25,33 +26,15 @@ std::shared_ptr<const Mesh> MeshFromTriangles(const std::vector<Eigen::Vector3f>
 
 std::shared_ptr<const Mesh> UnitCube() {
   static const std::shared_ptr<const Mesh> cube = [] {
-    std::vector<Eigen::Vector3f> v;
-    for (int i = 0; i < 8; ++i) v.emplace_back(i & 1 ? 1.0f : -1.0f, i & 2 ? 1.0f : -1.0f, i & 4 ? 1.0f : -1.0f);
-    return MeshFromTriangles(v, {{0, 2, 1}, {1, 2, 3}, {4, 5, 6}, {5, 7, 6}, {0, 1, 4}, {1, 5, 4},
-                                 {2, 6, 3}, {3, 6, 7}, {0, 4, 2}, {2, 4, 6}, {1, 3, 5}, {3, 7, 5}});
+    const auto mesh = worlds::UnitCubeMesh();
+    return MeshFromTriangles(mesh->vertices_m, mesh->triangles);
   }();
   return cube;
 }
 
 std::shared_ptr<const Mesh> UnitCylinder(int sides) {
-  std::vector<Eigen::Vector3f> v;
-  std::vector<std::array<std::int32_t, 3>> t;
-  for (int k = 0; k < sides; ++k) {
-    const double a = 2.0 * kPi * k / sides;
-    v.emplace_back(static_cast<float>(std::cos(a)), static_cast<float>(std::sin(a)), -1.0f);
-    v.emplace_back(static_cast<float>(std::cos(a)), static_cast<float>(std::sin(a)), 1.0f);
-  }
-  const int bottom = static_cast<int>(v.size());
-  v.emplace_back(0.0f, 0.0f, -1.0f);
-  v.emplace_back(0.0f, 0.0f, 1.0f);
-  for (int k = 0; k < sides; ++k) {
-    const int b0 = 2 * k, t0 = b0 + 1, b1 = 2 * ((k + 1) % sides), t1 = b1 + 1;
-    t.push_back({b0, b1, t1});
-    t.push_back({b0, t1, t0});
-    t.push_back({bottom, b1, b0});
-    t.push_back({bottom + 1, t0, t1});
-  }
-  return MeshFromTriangles(v, t);
+  const auto prism = worlds::UnitPrismMesh(sides);
+  return MeshFromTriangles(prism->vertices_m, prism->triangles);
 }
 
 bool ProjectToPixel(const Camera& camera, int width, int height, const Vec3& p_world, Vec2* pixel) {

@@ -28,39 +28,6 @@ std::unique_ptr<btTriangleIndexVertexArray> MakeInterface(int triangle_count, co
       vertex_stride_bytes);
 }
 
-/// The cube [-1, 1]^3, outward-facing triangles.
-std::shared_ptr<const worlds::TriangleMesh> UnitCubeMesh() {
-  auto mesh = std::make_shared<worlds::TriangleMesh>();
-  mesh->source = "unit cube";
-  for (int i = 0; i < 8; ++i) mesh->vertices_m.emplace_back(i & 1 ? 1.0f : -1.0f, i & 2 ? 1.0f : -1.0f, i & 4 ? 1.0f : -1.0f);
-  mesh->triangles = {{0, 2, 1}, {1, 2, 3}, {4, 5, 6}, {5, 7, 6}, {0, 1, 4}, {1, 5, 4},
-                     {2, 6, 3}, {3, 6, 7}, {0, 4, 2}, {2, 4, 6}, {1, 3, 5}, {3, 7, 5}};
-  return mesh;
-}
-
-/// A regular prism of circumradius 1 around z, from z = -1 to 1, with capped ends. With 32 sides
-/// its faces lie within 0.5 % of the radius of the circle (2.4 mm on a 0.5 m trunk).
-std::shared_ptr<const worlds::TriangleMesh> UnitPrismMesh(int sides) {
-  auto mesh = std::make_shared<worlds::TriangleMesh>();
-  mesh->source = "unit prism";
-  for (int k = 0; k < sides; ++k) {
-    const double a = 2.0 * kPi * k / sides;
-    for (float z : {-1.0f, 1.0f}) mesh->vertices_m.emplace_back(static_cast<float>(std::cos(a)), static_cast<float>(std::sin(a)), z);
-  }
-  const int bottom_center = static_cast<int>(mesh->vertices_m.size());
-  mesh->vertices_m.emplace_back(0.0f, 0.0f, -1.0f);
-  mesh->vertices_m.emplace_back(0.0f, 0.0f, 1.0f);
-  const int top_center = bottom_center + 1;
-  for (int k = 0; k < sides; ++k) {
-    const int b0 = 2 * k, t0 = 2 * k + 1, b1 = 2 * ((k + 1) % sides), t1 = b1 + 1;
-    mesh->triangles.push_back({b0, b1, t1});
-    mesh->triangles.push_back({b0, t1, t0});
-    mesh->triangles.push_back({bottom_center, b1, b0});
-    mesh->triangles.push_back({top_center, t0, t1});
-  }
-  return mesh;
-}
-
 }  // namespace
 
 StaticGeometry::StaticGeometry(const worlds::WorldSpec& world) {
@@ -85,11 +52,11 @@ StaticGeometry::StaticGeometry(const worlds::WorldSpec& world) {
   // convex cast that costs several microseconds per candidate (measured: docs/simulation.md).
   std::vector<worlds::MeshInstance> instances;
   instances.reserve(world.boxes.size() + world.cylinders.size() + world.meshes.size());
-  const auto unit_cube = UnitCubeMesh();
+  const auto unit_cube = worlds::UnitCubeMesh();
   for (const worlds::BoxObstacle& box : world.boxes) {
     instances.push_back({unit_cube, box.T_world_box, box.half_extents_m, box.name});
   }
-  const auto unit_prism = UnitPrismMesh(kCylinderSides);
+  const auto unit_prism = worlds::UnitPrismMesh(kCylinderSides);
   for (const worlds::CylinderObstacle& cylinder : world.cylinders) {
     Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
     T.translation() = cylinder.center_m;

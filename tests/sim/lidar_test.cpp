@@ -125,7 +125,7 @@ worlds::WorldSpec ClutteredWorld() {
   testing::AddBox(world, Vec3(6, -3, 0), Vec3(7, 3, 2.5), "wall");
   testing::AddCylinder(world, Vec2(-4, 2), 0.3, 3.0, "tree");
   testing::AddCylinder(world, Vec2(-2, -6), 0.8, 1.0, "stump");
-  worlds::MeshInstance cube{testing::CubeMesh(), Eigen::Isometry3d::Identity(), Vec3(2, 3, 1.5), "crate"};
+  worlds::MeshInstance cube{worlds::UnitCubeMesh(), Eigen::Isometry3d::Identity(), Vec3(1, 1.5, 0.75), "crate"};  // 2 x 3 x 1.5 m
   cube.T_world_mesh.translation() = Vec3(2, 7, 0.75);
   cube.T_world_mesh.linear() = Eigen::AngleAxisd(0.4, Vec3::UnitZ()).toRotationMatrix();
   world.meshes.push_back(cube);

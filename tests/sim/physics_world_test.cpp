@@ -43,7 +43,7 @@ TEST(PhysicsWorld, CountsTrianglesAndParts) {
   worlds::WorldSpec world = worlds::MakeFlatWorld();
   testing::AddBox(world, Vec3(1, 1, 0), Vec3(2, 2, 1), "b");
   testing::AddCylinder(world, Vec2(5, 5), 0.3, 2.0, "c");
-  world.meshes.push_back({testing::CubeMesh(), Eigen::Isometry3d::Identity(), Vec3::Ones(), "m1"});
+  world.meshes.push_back({worlds::UnitCubeMesh(), Eigen::Isometry3d::Identity(), Vec3::Ones(), "m1"});
   world.meshes.push_back({world.meshes.back().mesh, Eigen::Isometry3d::Identity(), Vec3(2, 2, 2), "m2"});
   PhysicsWorld physics(world);
   const std::size_t terrain_triangles = 2u * (world.terrain.cols - 1) * (world.terrain.rows - 1);

@@ -20,14 +20,4 @@ inline void AddCylinder(worlds::WorldSpec& world, const Vec2& center_m, double r
   world.cylinders.push_back({Vec3(center_m.x(), center_m.y(), 0.5 * height_m), radius_m, height_m, name});
 }
 
-/// A unit cube as a triangle mesh (12 triangles), for mesh-instance tests.
-inline std::shared_ptr<worlds::TriangleMesh> CubeMesh() {
-  auto mesh = std::make_shared<worlds::TriangleMesh>();
-  mesh->source = "cube (test)";
-  for (int i = 0; i < 8; ++i) mesh->vertices_m.emplace_back(i & 1 ? 0.5f : -0.5f, i & 2 ? 0.5f : -0.5f, i & 4 ? 0.5f : -0.5f);
-  mesh->triangles = {{0, 2, 1}, {1, 2, 3}, {4, 5, 6}, {5, 7, 6}, {0, 1, 4}, {1, 5, 4},
-                     {2, 6, 3}, {3, 6, 7}, {0, 4, 2}, {2, 4, 6}, {1, 3, 5}, {3, 7, 5}};
-  return mesh;
-}
-
 }  // namespace fpas::testing

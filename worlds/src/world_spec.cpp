@@ -32,6 +32,36 @@ double HeightGrid::HeightAt(const Vec2& p_world) const {
   return h00 + v * (h01 - h00) + u * (h11 - h01);
 }
 
+std::shared_ptr<const worlds::TriangleMesh> UnitCubeMesh() {
+  auto mesh = std::make_shared<worlds::TriangleMesh>();
+  mesh->source = "unit cube";
+  for (int i = 0; i < 8; ++i) mesh->vertices_m.emplace_back(i & 1 ? 1.0f : -1.0f, i & 2 ? 1.0f : -1.0f, i & 4 ? 1.0f : -1.0f);
+  mesh->triangles = {{0, 2, 1}, {1, 2, 3}, {4, 5, 6}, {5, 7, 6}, {0, 1, 4}, {1, 5, 4},
+                     {2, 6, 3}, {3, 6, 7}, {0, 4, 2}, {2, 4, 6}, {1, 3, 5}, {3, 7, 5}};
+  return mesh;
+}
+
+std::shared_ptr<const worlds::TriangleMesh> UnitPrismMesh(int sides) {
+  auto mesh = std::make_shared<worlds::TriangleMesh>();
+  mesh->source = "unit prism";
+  for (int k = 0; k < sides; ++k) {
+    const double a = 2.0 * kPi * k / sides;
+    for (float z : {-1.0f, 1.0f}) mesh->vertices_m.emplace_back(static_cast<float>(std::cos(a)), static_cast<float>(std::sin(a)), z);
+  }
+  const int bottom_center = static_cast<int>(mesh->vertices_m.size());
+  mesh->vertices_m.emplace_back(0.0f, 0.0f, -1.0f);
+  mesh->vertices_m.emplace_back(0.0f, 0.0f, 1.0f);
+  const int top_center = bottom_center + 1;
+  for (int k = 0; k < sides; ++k) {
+    const int b0 = 2 * k, t0 = 2 * k + 1, b1 = 2 * ((k + 1) % sides), t1 = b1 + 1;
+    mesh->triangles.push_back({b0, b1, t1});
+    mesh->triangles.push_back({b0, t1, t0});
+    mesh->triangles.push_back({bottom_center, b1, b0});
+    mesh->triangles.push_back({top_center, t0, t1});
+  }
+  return mesh;
+}
+
 TriangleMesh TriangulateTerrain(const HeightGrid& grid) {
   TriangleMesh mesh;
   mesh.source = "terrain";

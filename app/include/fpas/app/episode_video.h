@@ -46,6 +46,8 @@ class EpisodeVideo final : public EpisodeObserver {
 
   VideoSettings settings_;
   render::Scene static_scene_;  // terrain and obstacles, built once
+  std::shared_ptr<const render::Mesh> wheel_mesh_ = render::UnitCylinder(12);
+  std::shared_ptr<const render::Mesh> cylinder_mesh_ = render::UnitCylinder(16);
   std::unique_ptr<render::OsMesaRenderer> renderer_;
   std::unique_ptr<render::VideoEncoder> encoder_;
   bool have_camera_ = false;

@@ -72,6 +72,12 @@ struct TriangleMesh {
 /// the rendered ground are both this mesh.
 TriangleMesh TriangulateTerrain(const HeightGrid& grid);
 
+/// The cube [-1, 1]^3 (12 outward-facing triangles): scaled by half extents it is any box.
+std::shared_ptr<const TriangleMesh> UnitCubeMesh();
+/// A regular prism of circumradius 1 around z, z in [-1, 1], capped: scaled by (r, r, h / 2) it
+/// stands in for a cylinder (faces within 1 - cos(pi / sides) of the radius).
+std::shared_ptr<const TriangleMesh> UnitPrismMesh(int sides);
+
 /// A placed, scaled instance of a shared mesh.
 struct MeshInstance {
   std::shared_ptr<const TriangleMesh> mesh;  // shared: many instances, one immutable mesh

@@ -39,9 +39,7 @@ DriveResult RunDrive(const worlds::WorldSpec& world, const Path2& path, const Dr
   if (options.lidar_enabled) rig_options.lidar = options.lidar;
   SimRig rig(world, rig_options);
 
-  vehicles::PurePursuitOptions follower_options = options.follower;
-  follower_options.wheelbase_m = options.vehicle.wheelbase_m;
-  follower_options.max_steering_rad = options.vehicle.max_steering_rad;
+  const vehicles::PurePursuitOptions follower_options = FollowerFor(options.follower, options.vehicle);
   vehicles::PurePursuit follower(follower_options);
   follower.SetPath(path);
   vehicles::SpeedController speed_controller(options.speed_controller);

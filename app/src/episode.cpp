@@ -71,9 +71,7 @@ EpisodeResult RunEpisode(const worlds::WorldSpec& world, const EpisodeOptions& o
   planner_options.map.traversability.region_max_m = world.bounds.max_m;
   const std::unique_ptr<planner::Planner> planner = planner::MakePlanner(options.planner, planner_options);
 
-  vehicles::PurePursuitOptions follower_options = options.follower;
-  follower_options.wheelbase_m = options.vehicle.wheelbase_m;
-  follower_options.max_steering_rad = options.vehicle.max_steering_rad;
+  const vehicles::PurePursuitOptions follower_options = FollowerFor(options.follower, options.vehicle);
   vehicles::PurePursuit follower(follower_options);
   vehicles::SpeedController speed_controller(options.speed_controller);
   PoseEstimator estimator(options.drift, rig.vehicle().State().pose);

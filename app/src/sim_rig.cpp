@@ -2,6 +2,13 @@
 
 namespace fpas::app {
 
+vehicles::PurePursuitOptions FollowerFor(const vehicles::PurePursuitOptions& follower, const vehicles::VehicleParams& vehicle) {
+  vehicles::PurePursuitOptions options = follower;
+  options.wheelbase_m = vehicle.wheelbase_m;
+  options.max_steering_rad = vehicle.max_steering_rad;
+  return options;
+}
+
 SimRig::SimRig(const worlds::WorldSpec& world, const SimRigOptions& options) {
   physics_ = std::make_unique<sim::PhysicsWorld>(world, options.physics);
   vehicle_ = std::make_unique<vehicles::RaycastVehicle>(*physics_, options.vehicle, world.start);

@@ -9,6 +9,7 @@
 #include "fpas/sim/contact_monitor.h"
 #include "fpas/sim/lidar.h"
 #include "fpas/sim/physics_world.h"
+#include "fpas/vehicles/pure_pursuit.h"
 #include "fpas/vehicles/raycast_vehicle.h"
 #include "fpas/worlds/world_spec.h"
 
@@ -19,6 +20,10 @@ struct SimRigOptions {
   vehicles::VehicleParams vehicle;
   std::optional<sim::LidarOptions> lidar = sim::LidarOptions{};  ///< nullopt: no LiDAR
 };
+
+/// The follower's options with the car geometry (wheelbase, steering lock) taken from the vehicle
+/// it drives, so the two can never disagree.
+vehicles::PurePursuitOptions FollowerFor(const vehicles::PurePursuitOptions& follower, const vehicles::VehicleParams& vehicle);
 
 class SimRig {
  public:

@@ -95,6 +95,10 @@ Command AddRunCommand(CLI::App& app) {
   cmd->add_option("--save-map", args->save_map, "Write the final OctoMap (.bt, opens in octovis)");
   cmd->add_option("--speed", args->options.follower.cruise_speed_mps, "Cruise speed (m/s)")->capture_default_str();
   cmd->add_option("--lidar-azimuth-samples", args->options.lidar.azimuth_samples, "LiDAR samples per ring")->capture_default_str();
+  cmd->add_option("--lidar-rate", args->options.lidar.rate_hz, "LiDAR scan rate (Hz); the planner runs once per scan")
+      ->capture_default_str();
+  cmd->add_option("--map-threads", args->options.planner_options.map.key_threads, "Threads computing OctoMap ray keys")
+      ->capture_default_str();
   cmd->add_option("--lidar-noise", args->options.lidar.range_noise_stddev_m, "LiDAR range noise std dev (m)")->capture_default_str();
   cmd->add_option("--odometry-scale-error", args->options.drift.scale_error, "Injected odometry scale error (fraction)")
       ->capture_default_str();

@@ -48,7 +48,9 @@ void DynamicRrt::Reroot(const TraversabilityGrid& grid, const Vec2& root_m) {
     double parent_d2 = reach_m * reach_m;
     for (std::size_t j = 0; j < nodes_.size(); ++j) {
       const double d2 = (nodes_[j].position_m - candidate.position_m).squaredNorm();
-      if (d2 <= parent_d2 && grid.SegmentTraversable(nodes_[j].position_m, candidate.position_m)) {
+      // From the root (the vehicle), an edge may start inside the inflation: the vehicle drifts
+      // close to obstacles, and a tree that cannot leave its root would stall the planner.
+      if (d2 <= parent_d2 && grid.SegmentTraversable(nodes_[j].position_m, candidate.position_m, j == 0)) {
         parent = static_cast<int>(j);
         parent_d2 = d2;
       }
@@ -83,7 +85,7 @@ int DynamicRrt::Expand(const TraversabilityGrid& grid, const std::optional<Vec2>
     if (length < 1e-9) continue;
     if (length > options_.extension_m) sample = from + delta * (options_.extension_m / length);
     if (NearestDistance(sample) < options_.min_node_spacing_m) continue;
-    if (!grid.SegmentTraversable(from, sample)) continue;
+    if (!grid.SegmentTraversable(from, sample, nearest == 0)) continue;  // the root may escape the inflation
     RrtNode node;
     node.position_m = sample;
     node.ground_z_m = grid.GroundZ(sample);

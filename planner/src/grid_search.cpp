@@ -26,6 +26,9 @@ std::optional<Path2> ShortestKnownPath(const TraversabilityGrid& grid, const Vec
   std::vector<double> cost(static_cast<std::size_t>(width) * height, kInf);
   std::vector<std::int32_t> parent(cost.size(), -1);
   std::vector<std::uint8_t> closed(cost.size(), 0);
+  // A start inside the inflation (the vehicle drifted close to an obstacle) may leave it through
+  // non-obstacle cells; once on a traversable cell the search stays on traversable cells.
+  std::vector<std::uint8_t> escaping(cost.size(), 0);
 
   const double r = grid.resolution_m();
   auto heuristic = [&](const CellIndex& c) {  // octile distance: admissible on 8-connected moves
@@ -41,6 +44,7 @@ std::optional<Path2> ShortestKnownPath(const TraversabilityGrid& grid, const Vec
   std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> open;
   std::uint64_t order = 0;
   cost[local(start)] = 0.0;
+  escaping[local(start)] = grid.IsTraversable(start) ? 0 : 1;
   open.push({heuristic(start), order++, static_cast<std::int32_t>(local(start))});
 
   static constexpr int kDx[8] = {1, -1, 0, 0, 1, 1, -1, -1};
@@ -60,17 +64,26 @@ std::optional<Path2> ShortestKnownPath(const TraversabilityGrid& grid, const Vec
       break;
     }
     const double z = grid.Cell(c).ground_z_m;
+    const bool escape = escaping[i] != 0;
+    auto passable = [&](const CellIndex& n) {
+      return grid.IsTraversable(n) || (escape && grid.Cell(n).state != CellState::kObstacle);
+    };
     for (int k = 0; k < 8; ++k) {
       const CellIndex n{c.x + kDx[k], c.y + kDy[k]};
-      if (!inside(n) || closed[local(n)] || !grid.IsTraversable(n)) continue;
-      if (std::abs(grid.Cell(n).ground_z_m - z) > grid.options().max_step_m) continue;
+      if (!inside(n) || closed[local(n)] || !passable(n)) continue;
+      // Heights compare only where both grounds were observed (see SegmentTraversable).
+      if (grid.Cell(c).ground_observed && grid.Cell(n).ground_observed &&
+          std::abs(grid.Cell(n).ground_z_m - z) > grid.options().max_step_m) {
+        continue;
+      }
       // A diagonal move must not cut the corner of a non-traversable cell.
-      if (k >= 4 && (!grid.IsTraversable({c.x + kDx[k], c.y}) || !grid.IsTraversable({c.x, c.y + kDy[k]}))) continue;
+      if (k >= 4 && (!passable({c.x + kDx[k], c.y}) || !passable({c.x, c.y + kDy[k]}))) continue;
       const double g = cost[i] + (k < 4 ? r : r * std::sqrt(2.0));
       const std::size_t j = local(n);
       if (g < cost[j]) {
         cost[j] = g;
         parent[j] = static_cast<std::int32_t>(i);
+        escaping[j] = escape && !grid.IsTraversable(n) ? 1 : 0;
         open.push({g + heuristic(n), order++, static_cast<std::int32_t>(j)});
       }
     }

@@ -1,6 +1,8 @@
 #include "fpas/planner/traversability_grid.h"
 
+#include <algorithm>
 #include <cmath>
+#include <optional>
 
 #include "fpas/common/error.h"
 
@@ -85,21 +87,33 @@ bool TraversabilityGrid::SegmentTraversable(const Vec2& a_world, const Vec2& b_w
   };
   CellIndex previous_index = IndexOf(a_world);
   if (!passable(previous_index)) return false;
-  double previous_z = Cell(previous_index).ground_z_m;
-  const double start_z = previous_z;
+  // Heights are compared between cells whose ground was observed only: an unobserved free cell
+  // (rays passed over it) carries the reference height of the scan that classified it, i.e. the
+  // vehicle's own ground height at that moment, possibly metres away: it says nothing about the
+  // terrain there. Across unobserved cells the step limit still applies between the observed
+  // cells on either side (conservative on long slopes seen sparsely, never blind to a ledge).
+  const double slope = std::tan(DegToRad(options_.max_slope_deg));
+  std::optional<double> first_z, last_z;
+  auto check_height = [&](const CellIndex& index) {
+    const GridCell& cell = Cell(index);
+    if (!cell.ground_observed) return true;
+    const double z = cell.ground_z_m;
+    if (last_z && std::abs(z - *last_z) > options_.max_step_m) return false;
+    if (!first_z) first_z = z;
+    last_z = z;
+    return true;
+  };
+  if (!check_height(previous_index)) return false;
   for (int i = 1; i <= steps; ++i) {
     const CellIndex index = IndexOf(a_world + delta * (static_cast<double>(i) / steps));
     if (index == previous_index) continue;
     if (!passable(index)) return false;
-    const double z = Cell(index).ground_z_m;
-    if (std::abs(z - previous_z) > options_.max_step_m) return false;
+    if (!check_height(index)) return false;
     previous_index = index;
-    previous_z = z;
   }
   if (escaping) return false;  // never left the inflation: not a way out
-  if (length_m > resolution_m_) {
-    const double max_rise = std::tan(DegToRad(options_.max_slope_deg)) * length_m;
-    if (std::abs(previous_z - start_z) > max_rise) return false;
+  if (length_m > resolution_m_ && first_z) {
+    if (std::abs(*last_z - *first_z) > slope * length_m) return false;
   }
   return true;
 }

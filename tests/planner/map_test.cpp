@@ -77,7 +77,10 @@ TEST(OccupancyMap, ObservedGroundGivesTheCellItsHeight) {
 
 TEST(OccupancyMap, LowBoxIsAStepTallBoxAnObstacle) {
   SyntheticWorld world;
-  world.boxes.push_back(Box{Vec3(3.05, -1.0, 0.0), Vec3(4.0, 1.0, 0.5)});   // a 0.5 m step
+  // Ground heights are voxel centres (0.3 m): a ledge of 0.3-0.6 m can read as a one-voxel rise,
+  // the same as a slope crossing a voxel boundary (docs/algorithm.md, "2.5D view"); a ledge
+  // beyond two voxels is refused, as a step or by its occupied face.
+  world.boxes.push_back(Box{Vec3(3.05, -1.0, 0.0), Vec3(4.0, 1.0, 0.65)});  // a 0.65 m step
   world.boxes.push_back(Box{Vec3(-4.0, -1.0, 0.0), Vec3(-3.15, 1.0, 1.6)}); // a 1.6 m crate
   const auto owned = MapOf(world, 3);
   const OccupancyMap& map = *owned;

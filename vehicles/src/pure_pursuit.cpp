@@ -26,6 +26,10 @@ void ValidatePurePursuitOptions(const PurePursuitOptions& o) {
           o.reverse_enter_angle_rad, "must exceed reverse_exit_angle_rad and be at most pi");
   positive(o.stuck_timeout_s, "stuck_timeout_s");
   positive(o.stuck_distance_m, "stuck_distance_m");
+  if (!(o.recovery_distance_m >= 0.0) || !(o.recovery_timeout_s >= 0.0)) {
+    throw InputError("pure pursuit: recovery_distance_m and recovery_timeout_s must be >= 0 (got " +
+                     std::to_string(o.recovery_distance_m) + ", " + std::to_string(o.recovery_timeout_s) + ")");
+  }
   positive(o.search_ahead_m, "search_ahead_m");
   positive(o.wheelbase_m, "wheelbase_m");
   require(o.max_steering_rad > 0.0 && o.max_steering_rad < 1.5, "max_steering_rad", o.max_steering_rad, "must be in (0, 1.5)");
@@ -102,6 +106,26 @@ FollowerCommand PurePursuit::Update(const Pose2& rear_axle, double speed_mps, do
     status_.reached_end = true;
   }
   status_.stuck = !status_.reached_end && time_s - stuck_anchor_time_s_ > o.stuck_timeout_s;
+  if (status_.recovering) {
+    const bool done = (p - recovery_start_m_).norm() >= o.recovery_distance_m ||
+                      time_s - recovery_start_time_s_ >= o.recovery_timeout_s || status_.reached_end;
+    if (!done) return recovery_command_;
+    status_.recovering = false;
+    stuck_anchor_ = p;  // a fresh stuck clock for the next attempt
+    stuck_anchor_time_s_ = time_s;
+    status_.stuck = false;
+  } else if (status_.stuck && o.recovery_distance_m > 0.0) {
+    // Drive the other way from what failed with the steering mirrored: the heading keeps turning
+    // toward the path while the vehicle backs off (the middle leg of a three-point turn).
+    status_.recovering = true;
+    ++status_.recoveries;
+    recovery_start_m_ = p;
+    recovery_start_time_s_ = time_s;
+    const double direction = last_command_.speed_mps < 0.0 ? 1.0 : -1.0;
+    const double speed = direction > 0.0 ? std::min(o.reverse_speed_mps, o.cruise_speed_mps) : o.reverse_speed_mps;
+    recovery_command_ = {direction * speed, -last_command_.steering_rad, -last_command_.curvature_per_m};
+    return recovery_command_;
+  }
   if (status_.reached_end) {
     status_.lookahead_point = path_.back();
     return {0.0, 0.0, 0.0};
@@ -147,7 +171,8 @@ FollowerCommand PurePursuit::Update(const Pose2& rear_axle, double speed_mps, do
   speed = std::clamp(speed, std::min(o.min_speed_mps, base_speed), base_speed);
 
   const double steering = std::atan(o.wheelbase_m * curvature);
-  return {status_.reversing ? -speed : speed, steering, curvature};
+  last_command_ = {status_.reversing ? -speed : speed, steering, curvature};
+  return last_command_;
 }
 
 }  // namespace fpas::vehicles

@@ -2,7 +2,8 @@
 // Pure-pursuit path follower for a front-steered car. Steers the rear-axle centre along an arc
 // through a lookahead point on the path, scales the lookahead with speed, slows for sharp arcs
 // and near the path end, drives in reverse when the path starts behind the vehicle (backing out
-// of a dead end), and reports cross-track error and "stuck". Plain geometry: no Bullet.
+// of a dead end), reports cross-track error and "stuck", and backs out of a stuck pose (recovery).
+// Plain geometry: no Bullet.
 
 #include "fpas/common/geometry.h"
 #include "fpas/common/path.h"
@@ -30,8 +31,13 @@ struct PurePursuitOptions {
   double reverse_exit_angle_rad = 1.40;   // ~80 deg
   bool allow_reverse = true;
   /// "Stuck": moved less than stuck_distance_m within the last stuck_timeout_s, end not reached.
-  double stuck_timeout_s = 5.0;
+  double stuck_timeout_s = 4.0;
   double stuck_distance_m = 0.3;
+  /// Recovery when stuck (a corner jammed against a trunk, wheels spinning on a ledge): drive
+  /// the other way with the steering mirrored, so the nose swings toward the path, for this far or
+  /// this long, then follow again (Nav2's "back up" behaviour). 0 = no recovery, just report stuck.
+  double recovery_distance_m = 0.8;
+  double recovery_timeout_s = 3.0;
   /// The nearest path point is searched this far ahead of the last one (keeps a self-crossing
   /// path, like a figure-eight, from jumping to the other branch).
   double search_ahead_m = 4.0;
@@ -54,6 +60,8 @@ struct FollowerStatus {
   bool reversing = false;
   bool reached_end = false;
   bool stuck = false;
+  bool recovering = false;  ///< executing the stuck recovery manoeuvre
+  int recoveries = 0;       ///< recovery manoeuvres started since construction
 };
 
 class PurePursuit {
@@ -82,6 +90,11 @@ class PurePursuit {
   bool stuck_clock_started_ = false;
   Vec2 stuck_anchor_ = Vec2::Zero();
   double stuck_anchor_time_s_ = 0.0;
+  // The recovery manoeuvre under way.
+  Vec2 recovery_start_m_ = Vec2::Zero();
+  double recovery_start_time_s_ = 0.0;
+  FollowerCommand recovery_command_;
+  FollowerCommand last_command_;
 };
 
 /// Throws InputError naming the field if the options make no sense.

@@ -14,6 +14,23 @@ namespace {
 
 Vec3 Lift(const Vec2& p, double z) { return {p.x(), p.y(), z}; }
 
+// p itself when traversable, else the traversable cell centre nearest p within radius_m: a goal
+// or frontier inside the inflation (next to a wall) is served from there.
+std::optional<Vec2> NearestTraversableWithin(const TraversabilityGrid& grid, const Vec2& p, double radius_m) {
+  if (grid.IsTraversableAt(p)) return p;
+  std::optional<Vec2> best;
+  const CellIndex lo = grid.IndexOf(p - Vec2::Constant(radius_m));
+  const CellIndex hi = grid.IndexOf(p + Vec2::Constant(radius_m));
+  for (std::int32_t y = lo.y; y <= hi.y; ++y) {
+    for (std::int32_t x = lo.x; x <= hi.x; ++x) {
+      const Vec2 c = grid.CenterOf({x, y});
+      const double d = (c - p).norm();
+      if (d < radius_m && grid.IsTraversable({x, y}) && (!best || d < (*best - p).norm())) best = c;
+    }
+  }
+  return best;
+}
+
 }  // namespace
 
 FpasPlanner::FpasPlanner(const FpasOptions& options, std::string name)
@@ -155,21 +172,7 @@ std::optional<Path2> FpasPlanner::DirectPath(const Vec2& vehicle_m, const Vec2& 
   const TraversabilityGrid& grid = map_.Grid();
   // A goal inside the inflation (next to a wall) is served by the nearest traversable cell within
   // the goal tolerance: arriving there counts as reaching it.
-  std::optional<Vec2> target;
-  if (grid.IsTraversableAt(goal_requested_m)) {
-    target = goal_requested_m;
-  } else {
-    const double r = options_.goal_tolerance_m;
-    const CellIndex lo = grid.IndexOf(goal_requested_m - Vec2::Constant(r));
-    const CellIndex hi = grid.IndexOf(goal_requested_m + Vec2::Constant(r));
-    for (std::int32_t y = lo.y; y <= hi.y; ++y) {
-      for (std::int32_t x = lo.x; x <= hi.x; ++x) {
-        const Vec2 c = grid.CenterOf({x, y});
-        const double d = (c - goal_requested_m).norm();
-        if (d < r && grid.IsTraversable({x, y}) && (!target || d < (*target - goal_requested_m).norm())) target = c;
-      }
-    }
-  }
+  const std::optional<Vec2> target = NearestTraversableWithin(grid, goal_requested_m, options_.goal_tolerance_m);
   if (!target) return std::nullopt;
   const Vec2 goal_m = *target;
   if (grid.SegmentTraversable(vehicle_m, goal_m, true)) return Path2{vehicle_m, goal_m};
@@ -237,9 +240,13 @@ std::optional<Path2> FpasPlanner::ReactiveStage(const Vec2& vehicle_m, const Vec
   return path;
 }
 
-// Alg. 3 lines 11-12: the subgoal by Eq. 6, reached by Dijkstra on the global graph. Frontiers the
-// graph cannot reach are dropped (they are "unreachable") and the next one is tried.
+// Alg. 3 lines 11-12: the subgoal by Eq. 6, reached by Dijkstra on the global graph to the graph
+// node nearest it, then over known traversable cells to the frontier itself. A frontier seen from
+// afar (through a gap, down a corridor) may lie metres from any graph node: it is reachable when
+// one of the graph nodes nearest it joins it through known free space. Frontiers no nearby graph
+// node can join are dropped (they are "unreachable") and the next one is tried.
 std::optional<Path2> FpasPlanner::ReplanningStage(const Vec2& vehicle_m, const Vec2& goal_m) {
+  const TraversabilityGrid& grid = map_.Grid();
   std::vector<bool> tried(frontiers_.Global().size(), false);
   std::vector<std::size_t> unreachable;
   std::optional<Path2> path;
@@ -248,16 +255,31 @@ std::optional<Path2> FpasPlanner::ReplanningStage(const Vec2& vehicle_m, const V
     if (!index) break;
     tried[*index] = true;
     const Frontier& subgoal = frontiers_.Global()[*index];
-    if (graph_.NodesWithin(subgoal.position_m, options_.subgoal_connect_radius_m).empty()) {
-      unreachable.push_back(*index);
-      continue;
-    }
-    path = GraphPath(vehicle_m, subgoal.position_m, options_.subgoal_connect_radius_m);
-    if (path) {
+    const std::optional<Vec2> target = NearestTraversableWithin(grid, subgoal.position_m, options_.goal_tolerance_m);
+    std::vector<int> candidates = graph_.NodesWithin(subgoal.position_m, options_.subgoal_connect_radius_m);
+    if (candidates.empty() && graph_.NodeCount() > 0) candidates.push_back(graph_.NearestNode(subgoal.position_m));
+    if (candidates.size() > 3) candidates.resize(3);  // nearest first
+    bool connectable = false;
+    for (int node : candidates) {
+      if (!target) break;
+      const Vec2 node_m = graph_.Node(node).head<2>();
+      std::optional<Path2> tail;
+      if (grid.SegmentTraversable(node_m, *target)) {
+        tail = Path2{node_m, *target};
+      } else {
+        GridSearchOptions window;
+        window.window_margin_m = 4.0;  // a detour around the corner the frontier was seen past
+        tail = ShortestKnownPath(grid, node_m, *target, window);
+      }
+      if (!tail) continue;
+      connectable = true;
+      path = GraphPath(vehicle_m, node_m, 0.0);
+      if (!path) continue;
+      path->insert(path->end(), tail->begin() + 1, tail->end());
       diagnostics_.subgoal = Lift(subgoal.position_m, subgoal.ground_z_m);
-    } else if (graph_.NodeCount() > 0 && !path) {
-      unreachable.push_back(*index);
+      break;
     }
+    if (!connectable && graph_.NodeCount() > 0) unreachable.push_back(*index);
   }
   std::sort(unreachable.rbegin(), unreachable.rend());
   for (std::size_t i : unreachable) frontiers_.DropGlobal(i);

@@ -51,25 +51,27 @@ bool FrontierDetector::StillFrontier(const TraversabilityGrid& grid, const Front
 }
 
 void FrontierDetector::Update(const TraversabilityGrid& grid, const Vec2& vehicle_m) {
-  const double r2 = options_.local_radius_m * options_.local_radius_m;
-  auto in_range = [&](const Frontier& f) { return (f.position_m - vehicle_m).squaredNorm() <= r2; };
-  // Previous local frontiers that left the sensor range become global (merged when redundant).
-  for (const Frontier& f : local_) {
-    if (in_range(f)) continue;
-    bool redundant = false;
-    for (const Frontier& g : global_) {
-      redundant = redundant || (g.position_m - f.position_m).norm() < options_.global_merge_radius_m;
+  std::vector<Frontier> detected = DetectLocal(grid, vehicle_m);
+  auto covered = [&](const Frontier& f, const std::vector<Frontier>& set) {
+    for (const Frontier& g : set) {
+      if ((g.position_m - f.position_m).norm() < options_.global_merge_radius_m) return true;
     }
-    if (!redundant) global_.push_back(f);
+    return false;
+  };
+  // A previous local frontier the local detector no longer reports, but whose cells are still
+  // frontier cells, becomes global: it left the sensor range, or its cluster thinned below
+  // min_cells_per_cluster at the range's edge (a gap seen from afar). Merged when redundant.
+  for (const Frontier& f : local_) {
+    if (!covered(f, detected) && !covered(f, global_) && StillFrontier(grid, f)) global_.push_back(f);
   }
-  // Global frontiers back in range are the local detector's business again; stale ones go.
+  // Global frontiers the local detector reports again are its business again; stale ones go.
   std::vector<Frontier> kept;
   kept.reserve(global_.size());
   for (const Frontier& g : global_) {
-    if (!in_range(g) && StillFrontier(grid, g)) kept.push_back(g);
+    if (!covered(g, detected) && StillFrontier(grid, g)) kept.push_back(g);
   }
   global_ = std::move(kept);
-  local_ = DetectLocal(grid, vehicle_m);
+  local_ = std::move(detected);
 }
 
 void FrontierDetector::DropGlobal(std::size_t index) {

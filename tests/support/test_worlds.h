@@ -21,3 +21,49 @@ inline void AddCylinder(worlds::WorldSpec& world, const Vec2& center_m, double r
 }
 
 }  // namespace fpas::testing
+
+namespace fpas::testing {
+
+/// Walls 2.5 m high, 0.3 m thick, closing x in [-3, 21], y in [-4, 12] on flat ground. A wall
+/// at y = 2 splits it into a south corridor (the start) and a north hall (the goal), open only
+/// at its west end (x < -1). The corridor runs east toward the goal and bends north into a
+/// pocket (x 16.3..21, y 2..5) that is closed: the frontier nearest the goal leads into it, and
+/// only there is it seen to be a dead end. The way out is back west, through the gap.
+inline worlds::WorldSpec MazeWithDeadEndWorld() {
+  worlds::WorldSpec world = worlds::MakeFlatWorld();
+  world.name = "maze-dead-end";
+  const double h = 2.5;
+  AddBox(world, Vec3(-3.3, -4.3, 0), Vec3(21.3, -4.0, h), "south wall");
+  AddBox(world, Vec3(-3.3, 12.0, 0), Vec3(21.3, 12.3, h), "north wall");
+  AddBox(world, Vec3(-3.3, -4.0, 0), Vec3(-3.0, 12.0, h), "west wall");
+  AddBox(world, Vec3(21.0, -4.0, 0), Vec3(21.3, 12.0, h), "east wall");
+  AddBox(world, Vec3(-1.0, 2.0, 0), Vec3(16.3, 2.3, h), "corridor wall (open at its west end)");
+  AddBox(world, Vec3(16.0, 2.3, 0), Vec3(16.3, 5.3, h), "pocket west wall");
+  AddBox(world, Vec3(16.3, 5.0, 0), Vec3(21.0, 5.3, h), "pocket end (the dead end)");
+  world.start.position_m = Vec2(2, -2);
+  world.start.yaw_rad = 0.0;
+  world.goals = {Vec2(18, 7.5)};
+  return world;
+}
+
+/// A parking-hall stand-in: 0.6 m square pillars every 5 m under a ceiling slab at 2.4-2.7 m
+/// (above the vehicle: not an obstacle), and a wall at x = 14 with a 1.8 m door into the room
+/// where the goal is.
+inline worlds::WorldSpec GarageLikeWorld() {
+  worlds::WorldSpec world = worlds::MakeFlatWorld();
+  world.name = "garage-like";
+  AddBox(world, Vec3(-4, -8, 2.4), Vec3(24, 10, 2.7), "ceiling");
+  for (double x = 2.5; x < 13.0; x += 5.0) {
+    for (double y = -5.0; y <= 7.5; y += 5.0) {
+      AddBox(world, Vec3(x - 0.3, y - 0.3, 0), Vec3(x + 0.3, y + 0.3, 2.4), "pillar");
+    }
+  }
+  AddBox(world, Vec3(14.0, -8.0, 0), Vec3(14.3, 1.0, 2.4), "wall south of the door");
+  AddBox(world, Vec3(14.0, 2.8, 0), Vec3(14.3, 10.0, 2.4), "wall north of the door");
+  world.start.position_m = Vec2(0, 0);
+  world.start.yaw_rad = 0.0;
+  world.goals = {Vec2(20, 6), Vec2(1, 6)};
+  return world;
+}
+
+}  // namespace fpas::testing

@@ -26,7 +26,7 @@ namespace fpas::testing {
 
 /// Walls 2.5 m high, 0.3 m thick, closing x in [-3, 21], y in [-4, 12] on flat ground. A wall
 /// at y = 2 splits it into a south corridor (the start) and a north hall (the goal), open only
-/// at its west end (x < -1). The corridor runs east toward the goal and bends north into a
+/// at its west end (x < 0: 3 m, room for the car's U-turn at its 1.04 m turning radius). The corridor runs east toward the goal and bends north into a
 /// pocket (x 16.3..21, y 2..5) that is closed: the frontier nearest the goal leads into it, and
 /// only there is it seen to be a dead end. The way out is back west, through the gap.
 inline worlds::WorldSpec MazeWithDeadEndWorld() {
@@ -37,10 +37,10 @@ inline worlds::WorldSpec MazeWithDeadEndWorld() {
   AddBox(world, Vec3(-3.3, 12.0, 0), Vec3(21.3, 12.3, h), "north wall");
   AddBox(world, Vec3(-3.3, -4.0, 0), Vec3(-3.0, 12.0, h), "west wall");
   AddBox(world, Vec3(21.0, -4.0, 0), Vec3(21.3, 12.0, h), "east wall");
-  AddBox(world, Vec3(-1.0, 2.0, 0), Vec3(16.3, 2.3, h), "corridor wall (open at its west end)");
+  AddBox(world, Vec3(0.0, 2.0, 0), Vec3(16.3, 2.3, h), "corridor wall (open at its west end)");
   AddBox(world, Vec3(16.0, 2.3, 0), Vec3(16.3, 5.3, h), "pocket west wall");
   AddBox(world, Vec3(16.3, 5.0, 0), Vec3(21.0, 5.3, h), "pocket end (the dead end)");
-  world.start.position_m = Vec2(2, -2);
+  world.start.position_m = Vec2(3, -2);
   world.start.yaw_rad = 0.0;
   world.goals = {Vec2(18, 7.5)};
   return world;

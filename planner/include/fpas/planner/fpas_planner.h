@@ -48,7 +48,7 @@ struct FpasOptions {
   /// The vehicle is at the goal within this distance.
   double goal_tolerance_m = 1.0;
   /// Consecutive cycles without a new path before the goal is declared unreachable, counted only
-  /// once the previous path is used up or blocked (3 s at 10 Hz: the map settles after a turn).
+  /// once the previous path is used up or blocked (6 s at 5 Hz: the map settles after a turn).
   int unreachable_after_cycles = 30;
   /// Reactive stage: the tree node chosen last cycle gets this bonus on Obj (metres of GoalDist),
   /// so near-equal random paths do not make the heading flicker. 0 = the paper's plain argmax.

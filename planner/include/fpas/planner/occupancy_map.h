@@ -59,8 +59,8 @@ struct MapOptions {
   /// same voxels there anyway): ~30% fewer ray keys at 16 x 360, ~60% at 16 x 900.
   bool thin_near_rays = true;
   /// Free space is cleared by every D-th ray per scan, interleaved over D consecutive scans (hits
-  /// are inserted from every ray, every scan). At 10 Hz and 2 m/s the vehicle moves 0.2 m per
-  /// scan, so D = 2 sees the same space twice as cheaply, with free space at most one scan old.
+  /// are inserted from every ray, every scan). At 5 Hz and 2 m/s the vehicle moves 0.4 m per
+  /// scan, so D = 2 clears each subset every 0.8 m driven, with free space at most one scan old.
   int free_space_decimation = 2;
   /// Threads computing ray keys (the OcTree update itself is single-threaded). 1 on this shared
   /// 2-core machine; see the benchmark for the trade-off.

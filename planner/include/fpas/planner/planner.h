@@ -3,7 +3,7 @@
 // benchmarks and the renderer treat them alike. Drive it from the loop at the scan rate:
 //
 //   auto planner = MakePlanner("fpas", options);
-//   each scan (10 Hz):  planner->UpdateMap(scan, pose);            // timed: map_update_ms
+//   each scan (5 Hz):   planner->UpdateMap(scan, pose);            // timed: map_update_ms
 //                       PlanResult r = planner->Plan(pose, goal);    // timed: plan_ms
 //                       follow r.path (kPathFound), next goal (kGoalReached), stop (kUnreachable)
 //

@@ -26,7 +26,10 @@ struct LidarOptions {
   double max_range_m = 30.0;
   /// Returns closer than this are dropped (rays start here), as on the real sensor.
   double min_range_m = 0.3;
-  double rate_hz = 10.0;
+  /// 5 Hz, as in the paper's test environment (CMU's AEDE runs its VLP-16 at 5 Hz; see
+  /// ../shared/reference/anchors.md). The planner runs once per scan, so this also sets the planning
+  /// rate; 10 Hz doubles the LiDAR, map and planning cost per simulated second (docs/benchmarks.md).
+  double rate_hz = 5.0;
   /// Gaussian noise added to the range of each return (0 = exact).
   double range_noise_stddev_m = 0.0;
   std::uint64_t noise_seed = 1;

@@ -5,9 +5,11 @@
 
 #include <iostream>
 
+#include "bench_command.h"
 #include "commands.h"
 #include "drive_command.h"
 #include "plot_command.h"
+#include "report_command.h"
 #include "run_command.h"
 #include "fpas/common/error.h"
 #include "world_command.h"
@@ -23,6 +25,8 @@ int main(int argc, char** argv) {
   commands.push_back(fpas::app::AddDriveCommand(app));
   commands.push_back(fpas::app::AddPlotCommand(app));
   commands.push_back(fpas::app::AddWorldCommand(app));
+  commands.push_back(fpas::app::AddBenchCommand(app));
+  commands.push_back(fpas::app::AddReportCommand(app));
 
   try {
     app.parse(argc, argv);

@@ -38,6 +38,14 @@ TEST(Stats, MedianMeanRms) {
   EXPECT_DOUBLE_EQ(MaxAbs({1, -7, 3}), 7.0);
 }
 
+TEST(Stats, SampleStandardDeviationUsesNMinusOne) {
+  // Values 2, 4, 4, 4, 5, 5, 7, 9: squared deviations from the mean 5 sum to 32; 32 / 7.
+  EXPECT_DOUBLE_EQ(SampleStandardDeviation({2, 4, 4, 4, 5, 5, 7, 9}), std::sqrt(32.0 / 7.0));
+  EXPECT_DOUBLE_EQ(SampleStandardDeviation({3, 5}), std::sqrt(2.0));
+  EXPECT_DOUBLE_EQ(SampleStandardDeviation({42}), 0.0);
+  EXPECT_DOUBLE_EQ(SampleStandardDeviation({}), 0.0);
+}
+
 TEST(Path, LengthSumsSegments) {
   EXPECT_DOUBLE_EQ(PathLength({Vec2(0, 0), Vec2(3, 4), Vec2(3, 10)}), 11.0);
   EXPECT_DOUBLE_EQ(PathLength({Vec2(1, 1)}), 0.0);

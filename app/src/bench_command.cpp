@@ -59,8 +59,8 @@ std::string CommandLine(const BenchArguments& a, const std::vector<std::string>&
   std::string command = "fpas bench --worlds " + Join(worlds, ",") + " --planners " + Join(planners, ",") + " --seeds " +
                         std::to_string(a.seeds) + " --world-seed " + std::to_string(a.world_seed) + " --jobs " + std::to_string(a.jobs);
   if (!a.shard.empty()) command += " --shard " + a.shard;
-  if (a.timeout_s > 0.0) command += " --timeout " + nlohmann::json(a.timeout_s).dump();
-  if (a.max_sim_time_s > 0.0) command += " --max-sim-time " + nlohmann::json(a.max_sim_time_s).dump();
+  if (a.timeout_s > 0.0) command += " --timeout " + bench::NumberArgument(a.timeout_s);
+  if (a.max_sim_time_s > 0.0) command += " --max-sim-time " + bench::NumberArgument(a.max_sim_time_s);
   return command + " --out " + a.out_dir;
 }
 

@@ -27,6 +27,7 @@ class ProgressBar : public bench::SweepObserver {
     if (s.outcome != EpisodeOutcome::kCompleted) {
       std::fprintf(out_, "\r\033[K%s %s: %s\n", s.outcome == EpisodeOutcome::kFailed ? "FAILED" : "interrupted",
                    bench::EpisodeLabel(e).c_str(), s.reason.c_str());
+      last_line_.clear();
     }
     Draw(p);
   }
@@ -39,13 +40,18 @@ class ProgressBar : public bench::SweepObserver {
     const int filled = static_cast<int>(std::lround(fraction * kWidth));
     std::string bar(static_cast<std::size_t>(filled), '#');
     bar.append(static_cast<std::size_t>(kWidth - filled), '.');
-    std::fprintf(out_, "\r\033[K[%s] %zu/%zu done, %zu failed, %zu running, %s elapsed, %s", bar.c_str(), p.done(), p.total, p.failed,
-                 p.running, FormatDuration(p.elapsed_s).c_str(), Eta(p).c_str());
+    char line[256];
+    std::snprintf(line, sizeof line, "[%s] %zu/%zu done, %zu failed, %zu running, %s elapsed, %s", bar.c_str(), p.done(), p.total,
+                  p.failed, p.running, FormatDuration(p.elapsed_s).c_str(), Eta(p).c_str());
+    if (drawn_ && line == last_line_) return;  // the tick comes 4 times a second; redraw on change only
+    std::fprintf(out_, "\r\033[K%s", line);
     std::fflush(out_);
+    last_line_ = line;
     drawn_ = true;
   }
   std::FILE* out_;
   bool drawn_ = false;
+  std::string last_line_;
 };
 
 class ProgressLog : public bench::SweepObserver {

@@ -1,2 +1,5 @@
 add_test(NAME cli_test COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh $<TARGET_FILE:fpas> ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli_test PROPERTIES LABELS loop TIMEOUT 300)
+# The CI smoke sweep (fpas bench + fpas report on forest-small, 1 seed) and the sweep's failure paths.
+add_test(NAME bench_smoke_test COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/bench_smoke_test.sh $<TARGET_FILE:fpas>)
+set_tests_properties(bench_smoke_test PROPERTIES LABELS loop TIMEOUT 900)

@@ -72,5 +72,31 @@ expect "run bad camera"     2 "unknown camera 'drone'"      -- "$fpas" run --wor
 expect "run odd resolution" 2 "--resolution '641x360'"      -- "$fpas" run --world flat --goals "6,2" --video "$tmp/v.mp4" --resolution 641x360
 expect "run unknown planner" 2 "fpas"                       -- "$fpas" run --world flat --goals "6,2" --planner magic
 
+# fpas bench: bad input is refused before anything runs or is written.
+expect "bench unknown world"    2 "--worlds: unknown name 'mars'; valid: .*forest-small" -- "$fpas" bench --worlds mars --planners fpas --out "$tmp/b"
+expect "bench unknown planner"  2 "--planners: unknown name 'magic'; valid: fpas.*fpas-fixed" -- "$fpas" bench --planners fpas,magic --out "$tmp/b"
+expect "bench twice a planner"  2 "'fpas' is listed twice"  -- "$fpas" bench --planners fpas,fpas --out "$tmp/b"
+expect "bench shard too high"   2 "--shard '4/4': the shard index is 0-based" -- "$fpas" bench --planners fpas --shard 4/4 --out "$tmp/b"
+expect "bench shard malformed"  2 "--shard '1-4' is not 'i/N'" -- "$fpas" bench --planners fpas --shard 1-4 --out "$tmp/b"
+expect "bench zero jobs"        2 "--jobs 0: must be at least 1" -- "$fpas" bench --planners fpas --jobs 0 --out "$tmp/b"
+expect "bench jobs not a number" 2 "jobs"                   -- "$fpas" bench --planners fpas --jobs many --out "$tmp/b"
+expect "bench zero seeds"       2 "--seeds 0: must be at least 1" -- "$fpas" bench --planners fpas --seeds 0 --out "$tmp/b"
+expect "bench negative timeout" 2 "--timeout -1: must be >= 0" -- "$fpas" bench --planners fpas --timeout -1 --out "$tmp/b"
+expect "bench needs --out"      2 "--out is required"       -- "$fpas" bench --planners fpas
+if [ ! -e "$tmp/b" ]; then echo "ok   bad bench input wrote nothing"; passes=$((passes + 1)); else echo "FAIL bad bench input created $tmp/b"; failures=$((failures + 1)); fi
+
+# fpas report on the hand-made fixture: names the bad files, reports the rest (tests/app/report_test.cpp checks the cells).
+expect "report fixture"         0 "garage/fpas/seed-2/metrics.json field 'travel_distance_m' is not a number; left out" -- "$fpas" report "$src/tests/fixtures/report/sweep"
+expect "report fixture to file" 0 "wrote $tmp/report/report.md" -- "$fpas" report "$src/tests/fixtures/report/sweep" --out "$tmp/report/report.md"
+if diff -q "$tmp/report/report.md" "$src/tests/fixtures/report/expected.md" >/dev/null; then
+  echo "ok   report --out writes the expected table"; passes=$((passes + 1))
+else
+  echo "FAIL report --out differs from tests/fixtures/report/expected.md"; failures=$((failures + 1))
+fi
+expect "report csv"             0 "^paper,forest,all,fpas,travel_distance_m,2,430," -- "$fpas" report "$src/tests/fixtures/report/sweep" --format csv
+expect "report missing folder"  2 "sweep folder '$tmp/nope' does not exist" -- "$fpas" report "$tmp/nope"
+expect "report no episodes"     2 "holds no episode folder" -- "$fpas" report "$src/tests/fixtures"
+expect "report bad format"      2 "--format 'xml': use md or csv" -- "$fpas" report "$src/tests/fixtures/report/sweep" --format xml
+
 echo "$passes passed, $failures failed"
 [ "$failures" -eq 0 ]

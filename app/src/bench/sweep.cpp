@@ -87,6 +87,12 @@ std::filesystem::path EpisodeDirectory(const std::filesystem::path& sweep_dir, c
   return sweep_dir / episode.world / episode.planner / ("seed-" + std::to_string(episode.seed));
 }
 
+std::string NumberArgument(double value) {
+  char buffer[64];
+  const auto result = std::to_chars(buffer, buffer + sizeof buffer, value);
+  return std::string(buffer, result.ptr);
+}
+
 std::string EpisodeLabel(const SweepEpisode& episode) {
   return episode.world + "/" + episode.planner + "/seed-" + std::to_string(episode.seed);
 }

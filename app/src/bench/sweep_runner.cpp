@@ -6,7 +6,6 @@
 #include <algorithm>
 #include <cerrno>
 #include <cstring>
-#include <charconv>
 #include <chrono>
 #include <ctime>
 #include <deque>
@@ -28,13 +27,6 @@ constexpr const char* kStatusFile = "status.json";
 constexpr const char* kLogFile = "run.log";
 /// How often the loop wakes without a signal: redraws the progress line, checks timeouts.
 constexpr long kTickNanoseconds = 250'000'000;
-
-/// Shortest text that reads back as the same double ("600", "0.5").
-std::string NumberText(double value) {
-  char buffer[64];
-  const auto result = std::to_chars(buffer, buffer + sizeof buffer, value);
-  return std::string(buffer, result.ptr);
-}
 
 /// Blocks the signals the sweep waits for with sigtimedwait, for the sweep's duration.
 class ScopedSignalBlock {
@@ -236,7 +228,7 @@ class Sweep {
       s.outcome = r.interrupted && !exit.exited ? EpisodeOutcome::kInterrupted : EpisodeOutcome::kFailed;
       s.timed_out = r.timed_out && !exit.exited;
       if (s.timed_out) {
-        s.reason = "timed out after " + NumberText(options_.timeout_s) + " s of wall time (process group killed)";
+        s.reason = "timed out after " + NumberArgument(options_.timeout_s) + " s of wall time (process group killed)";
       } else if (s.outcome == EpisodeOutcome::kInterrupted) {
         s.reason = std::string("interrupted: the sweep received SIG") + sigabbrev_np(interrupt_signal_) + " and killed it";
       } else if (ran_to_the_end) {
@@ -288,7 +280,7 @@ std::vector<std::string> EpisodeCommand(const SweepEpisode& e, const SweepOption
                                    "--out",      EpisodeDirectory(options.sweep_dir, e).string()};
   if (options.max_sim_time_s > 0.0) {
     argv.push_back("--max-sim-time");
-    argv.push_back(NumberText(options.max_sim_time_s));
+    argv.push_back(NumberArgument(options.max_sim_time_s));
   }
   return argv;
 }
@@ -306,8 +298,8 @@ bool HasCompleteMetrics(const SweepEpisode& episode, const SweepOptions& options
 
 SweepPlan PlanSweep(const std::vector<SweepEpisode>& episodes, const SweepOptions& options) {
   if (options.jobs < 1) throw InputError("--jobs " + std::to_string(options.jobs) + ": must be at least 1");
-  if (!(options.timeout_s >= 0.0)) throw InputError("--timeout " + NumberText(options.timeout_s) + ": must be >= 0 (0: no limit)");
-  if (!(options.max_sim_time_s >= 0.0)) throw InputError("--max-sim-time " + NumberText(options.max_sim_time_s) + ": must be >= 0");
+  if (!(options.timeout_s >= 0.0)) throw InputError("--timeout " + NumberArgument(options.timeout_s) + ": must be >= 0 (0: no limit)");
+  if (!(options.max_sim_time_s >= 0.0)) throw InputError("--max-sim-time " + NumberArgument(options.max_sim_time_s) + ": must be >= 0");
   SweepPlan plan;
   for (const SweepEpisode& e : episodes) {
     if (HasCompleteMetrics(e, options)) {

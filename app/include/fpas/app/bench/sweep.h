@@ -48,6 +48,10 @@ std::vector<SweepEpisode> SelectShard(const std::vector<SweepEpisode>& episodes,
 /// DIR/<world>/<planner>/seed-<S>: the fixed layout every tool reads (report, plots).
 std::filesystem::path EpisodeDirectory(const std::filesystem::path& sweep_dir, const SweepEpisode& episode);
 
+/// The shortest text that reads back as the same number ("600", "0.5"): how the sweep writes
+/// numbers into command lines.
+std::string NumberArgument(double value);
+
 /// "forest/fpas/seed-3": how logs and messages name an episode.
 std::string EpisodeLabel(const SweepEpisode& episode);
 

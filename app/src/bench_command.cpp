@@ -22,17 +22,11 @@ namespace fpas::app {
 
 namespace {
 
-std::string Join(const std::vector<std::string>& names, const char* separator) {
-  std::string joined;
-  for (const std::string& n : names) joined += (joined.empty() ? "" : separator) + n;
-  return joined;
-}
-
 int HardwareCores() { return std::max(1, static_cast<int>(std::thread::hardware_concurrency())); }
 
 struct BenchArguments {
-  std::string worlds = Join(bench::DefaultSweepWorlds(), ",");
-  std::string planners = Join(bench::DefaultSweepPlanners(), ",");
+  std::string worlds = bench::JoinNames(bench::DefaultSweepWorlds(), ",");
+  std::string planners = bench::JoinNames(bench::DefaultSweepPlanners(), ",");
   int seeds = 10;
   std::uint64_t world_seed = 1;
   int jobs = HardwareCores();
@@ -55,9 +49,11 @@ std::string CpuModel() {
 }
 
 /// The sweep as one reproducible command line (every option explicit).
-std::string CommandLine(const BenchArguments& a, const std::vector<std::string>& worlds, const std::vector<std::string>& planners) {
-  std::string command = "fpas bench --worlds " + Join(worlds, ",") + " --planners " + Join(planners, ",") + " --seeds " +
-                        std::to_string(a.seeds) + " --world-seed " + std::to_string(a.world_seed) + " --jobs " + std::to_string(a.jobs);
+std::string CommandLine(const BenchArguments& a, const std::vector<std::string>& worlds,
+                        const std::vector<std::string>& planners) {
+  std::string command = "fpas bench --worlds " + bench::JoinNames(worlds, ",") + " --planners " +
+                        bench::JoinNames(planners, ",") + " --seeds " + std::to_string(a.seeds) + " --world-seed " +
+                        std::to_string(a.world_seed) + " --jobs " + std::to_string(a.jobs);
   if (!a.shard.empty()) command += " --shard " + a.shard;
   if (a.timeout_s > 0.0) command += " --timeout " + bench::NumberArgument(a.timeout_s);
   if (a.max_sim_time_s > 0.0) command += " --max-sim-time " + bench::NumberArgument(a.max_sim_time_s);
@@ -76,84 +72,95 @@ std::filesystem::path RecordFile(const BenchArguments& a, const bench::Shard& sh
 
 Command AddBenchCommand(CLI::App& app) {
   auto args = std::make_shared<BenchArguments>();
-  CLI::App* cmd = app.add_subcommand("bench", "Run every (world, planner, seed) episode as its own process: the paper's benchmark");
+  CLI::App* cmd =
+      app.add_subcommand("bench", "Run every (world, planner, seed) episode as its own process: the paper's benchmark");
   cmd->add_option("--worlds", args->worlds, "Comma-separated built-in worlds")->capture_default_str();
   cmd->add_option("--planners", args->planners, "Comma-separated planners")->capture_default_str();
   cmd->add_option("--seeds", args->seeds, "Seeds 1..N per world and planner")->capture_default_str();
-  cmd->add_option("--world-seed", args->world_seed, "Seed of the procedural worlds (the same for every episode)")->capture_default_str();
+  cmd->add_option("--world-seed", args->world_seed, "Seed of the procedural worlds (the same for every episode)")
+      ->capture_default_str();
   cmd->add_option("--jobs", args->jobs, "Episodes run in parallel (default: hardware cores)")->capture_default_str();
-  cmd->add_option("--shard", args->shard, "Run only slice i of N (0-based): the episodes at positions k with k % N == i");
-  cmd->add_option("--timeout", args->timeout_s, "Wall-clock limit per episode in seconds; the episode is killed and recorded failed (0: none)")
+  cmd->add_option("--shard", args->shard,
+                  "Run only slice i of N (0-based): the episodes at positions k with k % N == i");
+  cmd->add_option("--timeout", args->timeout_s,
+                  "Wall-clock limit per episode in seconds; the episode is killed and recorded failed (0: none)")
       ->capture_default_str();
-  cmd->add_option("--max-sim-time", args->max_sim_time_s, "Sim-time budget per episode, passed to run (0: run's default)")
+  cmd->add_option("--max-sim-time", args->max_sim_time_s,
+                  "Sim-time budget per episode, passed to run (0: run's default)")
       ->capture_default_str();
-  cmd->add_option("--out", args->out_dir, "Sweep folder: <world>/<planner>/seed-<S>/ per episode, bench.json")->required();
+  cmd->add_option("--out", args->out_dir, "Sweep folder: <world>/<planner>/seed-<S>/ per episode, bench.json")
+      ->required();
 
-  return {cmd, [args]() {
-            std::vector<std::string> world_names;
-            for (const worlds::BuiltinWorldInfo& w : worlds::BuiltinWorlds()) world_names.push_back(w.name);
-            const std::vector<std::string> worlds = bench::ParseNameList("--worlds", args->worlds, world_names);
-            const std::vector<std::string> planners = bench::ParseNameList("--planners", args->planners, planner::PlannerNames());
-            const bench::Shard shard = args->shard.empty() ? bench::Shard{} : bench::ParseShard(args->shard);
-            const std::vector<bench::SweepEpisode> all = bench::MakeEpisodeList(worlds, planners, args->seeds);
-            const std::vector<bench::SweepEpisode> episodes = bench::SelectShard(all, shard);
+  return {
+      cmd, [args]() {
+        std::vector<std::string> world_names;
+        for (const worlds::BuiltinWorldInfo& w : worlds::BuiltinWorlds()) world_names.push_back(w.name);
+        const std::vector<std::string> worlds = bench::ParseNameList("--worlds", args->worlds, world_names);
+        const std::vector<std::string> planners =
+            bench::ParseNameList("--planners", args->planners, planner::PlannerNames());
+        const bench::Shard shard = args->shard.empty() ? bench::Shard{} : bench::ParseShard(args->shard);
+        const std::vector<bench::SweepEpisode> all = bench::MakeEpisodeList(worlds, planners, args->seeds);
+        const std::vector<bench::SweepEpisode> episodes = bench::SelectShard(all, shard);
 
-            bench::SweepOptions options;
-            options.sweep_dir = args->out_dir;
-            options.world_seed = args->world_seed;
-            options.jobs = args->jobs;
-            options.timeout_s = args->timeout_s;
-            options.max_sim_time_s = args->max_sim_time_s;
-            bench::PlanSweep(episodes, options);  // every input error before anything is written
-            PrepareOutputDirectory(options.sweep_dir);
+        bench::SweepOptions options;
+        options.sweep_dir = args->out_dir;
+        options.world_seed = args->world_seed;
+        options.jobs = args->jobs;
+        options.timeout_s = args->timeout_s;
+        options.max_sim_time_s = args->max_sim_time_s;
+        bench::PlanSweep(episodes, options);  // every input error before anything is written
+        PrepareOutputDirectory(options.sweep_dir);
 
-            nlohmann::ordered_json record = {
-                {"schema", "fpas.bench/1"},
-                {"command", CommandLine(*args, worlds, planners)},
-                {"arguments",
-                 {{"worlds", worlds},
-                  {"planners", planners},
-                  {"seeds", args->seeds},
-                  {"world_seed", args->world_seed},
-                  {"jobs", args->jobs},
-                  {"shard", args->shard.empty() ? nlohmann::ordered_json(nullptr) : nlohmann::ordered_json(args->shard)},
-                  {"timeout_s", args->timeout_s},
-                  {"max_sim_time_s", args->max_sim_time_s},
-                  {"out", args->out_dir}}},
-                {"episodes", episodes.size()},
-                {"episodes_in_sweep", all.size()},
-                {"machine", {{"cpu_model", CpuModel()}, {"cores", HardwareCores()}}},
-                {"fpas_version", std::string(FPAS_GIT_DESCRIBE).empty() ? nlohmann::ordered_json(nullptr)
-                                                                         : nlohmann::ordered_json(FPAS_GIT_DESCRIBE)},
-                {"date_utc", bench::UtcTimestamp()}};
-            const std::filesystem::path record_file = RecordFile(*args, shard);
-            WriteFileAtomically(record_file, record.dump(2) + "\n");
+        nlohmann::ordered_json record = {
+            {"schema", "fpas.bench/1"},
+            {"command", CommandLine(*args, worlds, planners)},
+            {"arguments",
+             {{"worlds", worlds},
+              {"planners", planners},
+              {"seeds", args->seeds},
+              {"world_seed", args->world_seed},
+              {"jobs", args->jobs},
+              {"shard", args->shard.empty() ? nlohmann::ordered_json(nullptr) : nlohmann::ordered_json(args->shard)},
+              {"timeout_s", args->timeout_s},
+              {"max_sim_time_s", args->max_sim_time_s},
+              {"out", args->out_dir}}},
+            {"episodes", episodes.size()},
+            {"episodes_in_sweep", all.size()},
+            {"machine", {{"cpu_model", CpuModel()}, {"cores", HardwareCores()}}},
+            {"fpas_version", std::string(FPAS_GIT_DESCRIBE).empty() ? nlohmann::ordered_json(nullptr)
+                                                                    : nlohmann::ordered_json(FPAS_GIT_DESCRIBE)},
+            {"date_utc", bench::UtcTimestamp()}};
+        const std::filesystem::path record_file = RecordFile(*args, shard);
+        WriteFileAtomically(record_file, record.dump(2) + "\n");
 
-            const bool terminal = isatty(STDERR_FILENO) == 1;
-            std::unique_ptr<bench::SweepObserver> observer = terminal ? MakeProgressBar(stderr) : MakeProgressLog(stdout);
-            const bench::SweepSummary summary = bench::RunSweep(episodes, options, observer.get());
-            observer.reset();  // ends the progress line
+        const bool terminal = isatty(STDERR_FILENO) == 1;
+        std::unique_ptr<bench::SweepObserver> observer = terminal ? MakeProgressBar(stderr) : MakeProgressLog(stdout);
+        const bench::SweepSummary summary = bench::RunSweep(episodes, options, observer.get());
+        observer.reset();  // ends the progress line
 
-            const bench::SweepProgress& p = summary.progress;
-            record["result"] = {{"completed", p.completed},
-                                {"failed", p.failed},
-                                {"skipped", p.skipped},
-                                {"interrupted_by", summary.interrupt_signal == 0 ? nlohmann::ordered_json(nullptr)
-                                                                                 : nlohmann::ordered_json(std::string("SIG") +
-                                                                                                          sigabbrev_np(summary.interrupt_signal))},
-                                {"wall_time_s", summary.wall_time_s},
-                                {"finished_utc", bench::UtcTimestamp()}};
-            WriteFileAtomically(record_file, record.dump(2) + "\n");
+        const bench::SweepProgress& p = summary.progress;
+        record["result"] = {{"completed", p.completed},
+                            {"failed", p.failed},
+                            {"skipped", p.skipped},
+                            {"interrupted_by",
+                             summary.interrupt_signal == 0
+                                 ? nlohmann::ordered_json(nullptr)
+                                 : nlohmann::ordered_json(std::string("SIG") + sigabbrev_np(summary.interrupt_signal))},
+                            {"wall_time_s", summary.wall_time_s},
+                            {"finished_utc", bench::UtcTimestamp()}};
+        WriteFileAtomically(record_file, record.dump(2) + "\n");
 
-            std::printf("fpas bench: %zu episodes: %zu skipped (already complete), %zu completed, %zu failed; wall time %s\n", p.total,
-                        p.skipped, p.completed, p.failed, FormatDuration(summary.wall_time_s).c_str());
-            if (summary.interrupt_signal != 0) {
-              std::printf("fpas bench: stopped by SIG%s; rerun the same command to resume\n", sigabbrev_np(summary.interrupt_signal));
-              return 128 + summary.interrupt_signal;
-            }
-            std::printf("fpas bench: wrote %s; tables: fpas report %s\n", record_file.c_str(), args->out_dir.c_str());
-            return p.failed > 0 ? 1 : 0;
-          }};
+        std::printf(
+            "fpas bench: %zu episodes: %zu skipped (already complete), %zu completed, %zu failed; wall time %s\n",
+            p.total, p.skipped, p.completed, p.failed, FormatDuration(summary.wall_time_s).c_str());
+        if (summary.interrupt_signal != 0) {
+          std::printf("fpas bench: stopped by SIG%s; rerun the same command to resume\n",
+                      sigabbrev_np(summary.interrupt_signal));
+          return 128 + summary.interrupt_signal;
+        }
+        std::printf("fpas bench: wrote %s; tables: fpas report %s\n", record_file.c_str(), args->out_dir.c_str());
+        return p.failed > 0 ? 1 : 0;
+      }};
 }
 
 }  // namespace fpas::app

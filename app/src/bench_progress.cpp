@@ -41,8 +41,8 @@ class ProgressBar : public bench::SweepObserver {
     std::string bar(static_cast<std::size_t>(filled), '#');
     bar.append(static_cast<std::size_t>(kWidth - filled), '.');
     char line[256];
-    std::snprintf(line, sizeof line, "[%s] %zu/%zu done, %zu failed, %zu running, %s elapsed, %s", bar.c_str(), p.done(), p.total,
-                  p.failed, p.running, FormatDuration(p.elapsed_s).c_str(), Eta(p).c_str());
+    std::snprintf(line, sizeof line, "[%s] %zu/%zu done, %zu failed, %zu running, %s elapsed, %s", bar.c_str(),
+                  p.done(), p.total, p.failed, p.running, FormatDuration(p.elapsed_s).c_str(), Eta(p).c_str());
     if (drawn_ && line == last_line_) return;  // the tick comes 4 times a second; redraw on change only
     std::fprintf(out_, "\r\033[K%s", line);
     std::fflush(out_);
@@ -58,7 +58,8 @@ class ProgressLog : public bench::SweepObserver {
  public:
   explicit ProgressLog(std::FILE* out) : out_(out) {}
   void OnSweepStart(const SweepProgress& p) override {
-    std::fprintf(out_, "fpas bench: %zu episodes, %zu already complete (skipped), %zu to run\n", p.total, p.skipped, p.total - p.skipped);
+    std::fprintf(out_, "fpas bench: %zu episodes, %zu already complete (skipped), %zu to run\n", p.total, p.skipped,
+                 p.total - p.skipped);
     std::fflush(out_);
   }
   void OnEpisodeStart(const SweepEpisode& e, const SweepProgress&) override {
@@ -66,9 +67,11 @@ class ProgressLog : public bench::SweepObserver {
     std::fflush(out_);
   }
   void OnEpisodeEnd(const SweepEpisode& e, const EpisodeStatusRecord& s, const SweepProgress& p) override {
-    const char* verdict = s.outcome == EpisodeOutcome::kCompleted ? "completed" : s.outcome == EpisodeOutcome::kFailed ? "FAILED" : "interrupted";
-    std::fprintf(out_, "fpas bench: [%zu/%zu] %s %s in %.1f s: %s (%zu failed, %s)\n", p.done(), p.total, bench::EpisodeLabel(e).c_str(),
-                 verdict, s.wall_time_s, s.reason.c_str(), p.failed, Eta(p).c_str());
+    const char* verdict = s.outcome == EpisodeOutcome::kCompleted ? "completed"
+                          : s.outcome == EpisodeOutcome::kFailed  ? "FAILED"
+                                                                  : "interrupted";
+    std::fprintf(out_, "fpas bench: [%zu/%zu] %s %s in %.1f s: %s (%zu failed, %s)\n", p.done(), p.total,
+                 bench::EpisodeLabel(e).c_str(), verdict, s.wall_time_s, s.reason.c_str(), p.failed, Eta(p).c_str());
     std::fflush(out_);
   }
 
@@ -91,7 +94,9 @@ std::string FormatDuration(double seconds) {
   return text;
 }
 
-std::unique_ptr<bench::SweepObserver> MakeProgressBar(std::FILE* terminal) { return std::make_unique<ProgressBar>(terminal); }
+std::unique_ptr<bench::SweepObserver> MakeProgressBar(std::FILE* terminal) {
+  return std::make_unique<ProgressBar>(terminal);
+}
 
 std::unique_ptr<bench::SweepObserver> MakeProgressLog(std::FILE* log) { return std::make_unique<ProgressLog>(log); }
 

@@ -38,7 +38,8 @@ Command AddReportCommand(CLI::App& app) {
             }
             for (const bench::EpisodeEntry& e : folder.episodes) {
               if (e.status) {
-                std::cerr << "fpas report: note: " << (dir / e.world / e.planner / ("seed-" + std::to_string(e.seed))).string()
+                std::cerr << "fpas report: note: "
+                          << (dir / e.world / e.planner / ("seed-" + std::to_string(e.seed))).string()
                           << ": the episode failed (" << e.status->reason << "); counted as unsuccessful\n";
               }
             }

@@ -2,13 +2,14 @@
 // episodes (one did not reach goal 3), forest fpas-fixed with one good, one cut-off (corrupt),
 // one timed-out (status.json only) and one never-finished (log only) episode, and the garage with
 // a field of the wrong type. The numbers are chosen so every cell can be checked by hand.
+#include "fpas/app/bench/report.h"
+
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include <fstream>
 #include <sstream>
 
-#include "fpas/app/bench/report.h"
 #include "fpas/common/error.h"
 
 namespace fpas::app::bench {

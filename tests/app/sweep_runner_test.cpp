@@ -1,6 +1,8 @@
 // The sweep runner against a stand-in for `fpas run` (tests/fixtures/bench/fake_fpas.sh) that
 // ends in every way an episode can: success, goals not reached, a crash, a hang, bad input, no
 // metrics, someone else's metrics. Also the process group kill and Ctrl-C.
+#include "fpas/app/bench/sweep_runner.h"
+
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 #include <pthread.h>
@@ -13,7 +15,6 @@
 #include "fpas/app/bench/child_process.h"
 #include "fpas/app/bench/episode_records.h"
 #include "fpas/app/bench/sweep.h"
-#include "fpas/app/bench/sweep_runner.h"
 #include "fpas/common/error.h"
 #include "fpas/common/stopwatch.h"
 
@@ -115,7 +116,8 @@ TEST_F(SweepRunnerTest, RecordsEveryWayAnEpisodeEndsAndGoesOn) {
   EXPECT_TRUE(hung.timed_out);
   EXPECT_EQ(hung.term_signal, SIGKILL);
   EXPECT_EQ(hung.reason, "timed out after 1 s of wall time (process group killed)");
-  EXPECT_FALSE(fs::exists(EpisodeDirectory(dir_, episodes[3]) / "metrics.json.partial")) << "no half-written metrics left";
+  EXPECT_FALSE(fs::exists(EpisodeDirectory(dir_, episodes[3]) / "metrics.json.partial"))
+      << "no half-written metrics left";
   // Its child (same process group) died with it.
   pid_t child = 0;
   std::ifstream(EpisodeDirectory(dir_, episodes[3]) / "child.pid") >> child;
@@ -131,7 +133,8 @@ TEST_F(SweepRunnerTest, RecordsEveryWayAnEpisodeEndsAndGoesOn) {
   EXPECT_EQ(bad_input.exit_code, 2);
   EXPECT_EQ(bad_input.reason, "exit code 2; last log line: fpas: error: --world: the fake cannot load it");
   EXPECT_EQ(Status(episodes[5]).reason, "exit code 1 without a complete metrics.json");
-  EXPECT_THAT(Status(episodes[6]).reason, HasSubstr("metrics.json is wrong: it records world 'forest', planner 'fpas', seed 99"));
+  EXPECT_THAT(Status(episodes[6]).reason,
+              HasSubstr("metrics.json is wrong: it records world 'forest', planner 'fpas', seed 99"));
   for (std::size_t k = 2; k < 7; ++k) EXPECT_FALSE(HasMetrics(episodes[k])) << "a failed episode never looks complete";
 
   // The episode's own output went to run.log, and status.json names the command.
@@ -165,8 +168,9 @@ TEST_F(SweepRunnerTest, RefusesAFolderOfAnotherSweep) {
     RunSweep(episodes, options_);
     FAIL() << "expected InputError";
   } catch (const InputError& e) {
-    EXPECT_THAT(e.what(), HasSubstr("forest/fpas/seed-1/metrics.json' does not belong to this sweep: it is from world seed 1, "
-                                    "this sweep uses --world-seed 2"));
+    EXPECT_THAT(e.what(),
+                HasSubstr("forest/fpas/seed-1/metrics.json' does not belong to this sweep: it is from world seed 1, "
+                          "this sweep uses --world-seed 2"));
   }
 }
 

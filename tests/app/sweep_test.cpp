@@ -1,11 +1,12 @@
 // The episode list and its shards: no episode lost, none run twice, the order documented.
+#include "fpas/app/bench/sweep.h"
+
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <map>
 
-#include "fpas/app/bench/sweep.h"
 #include "fpas/app/bench/sweep_runner.h"
 #include "fpas/common/error.h"
 
@@ -29,8 +30,9 @@ TEST(EpisodeList, WorldThenPlannerThenSeedInTheGivenOrder) {
   ASSERT_EQ(list.size(), 8u);
   std::vector<std::string> labels;
   for (const SweepEpisode& e : list) labels.push_back(EpisodeLabel(e));
-  EXPECT_THAT(labels, ElementsAre("tunnel/fpas/seed-1", "tunnel/fpas/seed-2", "tunnel/fpas-fixed/seed-1", "tunnel/fpas-fixed/seed-2",
-                                  "forest/fpas/seed-1", "forest/fpas/seed-2", "forest/fpas-fixed/seed-1", "forest/fpas-fixed/seed-2"));
+  EXPECT_THAT(labels, ElementsAre("tunnel/fpas/seed-1", "tunnel/fpas/seed-2", "tunnel/fpas-fixed/seed-1",
+                                  "tunnel/fpas-fixed/seed-2", "forest/fpas/seed-1", "forest/fpas/seed-2",
+                                  "forest/fpas-fixed/seed-1", "forest/fpas-fixed/seed-2"));
   for (std::size_t k = 0; k < list.size(); ++k) EXPECT_EQ(list[k].index, k);
 }
 
@@ -56,7 +58,8 @@ TEST(Shards, PartitionTheEpisodeListExactly) {
         }
       }
       ASSERT_EQ(runs.size(), list.size()) << count << " shards lose an episode";
-      for (const auto& [index, times] : runs) EXPECT_EQ(times, 1) << "episode " << index << " with " << count << " shards";
+      for (const auto& [index, times] : runs)
+        EXPECT_EQ(times, 1) << "episode " << index << " with " << count << " shards";
       EXPECT_LE(largest - smallest, 1u) << "round-robin shards are balanced";
     }
   }
@@ -92,11 +95,13 @@ TEST(EpisodeCommand, RunsTheSameBinaryIntoTheFixedLayout) {
   options.world_seed = 3;
   const SweepEpisode e{"garage", "fpas-fixed", 7, 0};
   EXPECT_EQ(EpisodeDirectory(options.sweep_dir, e), "/data/sweep/garage/fpas-fixed/seed-7");
-  EXPECT_THAT(EpisodeCommand(e, options), ElementsAre("/opt/fpas", "run", "--world", "garage", "--world-seed", "3", "--seed", "7",
-                                                      "--planner", "fpas-fixed", "--out", "/data/sweep/garage/fpas-fixed/seed-7"));
+  EXPECT_THAT(EpisodeCommand(e, options),
+              ElementsAre("/opt/fpas", "run", "--world", "garage", "--world-seed", "3", "--seed", "7", "--planner",
+                          "fpas-fixed", "--out", "/data/sweep/garage/fpas-fixed/seed-7"));
   options.max_sim_time_s = 90.5;
   const std::vector<std::string> with_budget = EpisodeCommand(e, options);
-  EXPECT_THAT(std::vector<std::string>(with_budget.end() - 2, with_budget.end()), ElementsAre("--max-sim-time", "90.5"));
+  EXPECT_THAT(std::vector<std::string>(with_budget.end() - 2, with_budget.end()),
+              ElementsAre("--max-sim-time", "90.5"));
 }
 
 }  // namespace

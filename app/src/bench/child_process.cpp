@@ -52,7 +52,8 @@ void Check(int error, const char* what) {
 std::string Describe(const ExitStatus& status) {
   if (status.exited) return "exit code " + std::to_string(status.exit_code);
   const char* name = strsignal(status.term_signal);
-  return "killed by signal " + std::to_string(status.term_signal) + (name ? std::string(" (") + name + ")" : std::string());
+  return "killed by signal " + std::to_string(status.term_signal) +
+         (name ? std::string(" (") + name + ")" : std::string());
 }
 
 ChildProcess ChildProcess::Spawn(const std::vector<std::string>& argv, const std::filesystem::path& log_file,
@@ -65,13 +66,15 @@ ChildProcess ChildProcess::Spawn(const std::vector<std::string>& argv, const std
   sigemptyset(&no_signals);
   sigemptyset(&default_signals);
   for (int s : {SIGINT, SIGTERM, SIGHUP, SIGCHLD, SIGPIPE, SIGQUIT}) sigaddset(&default_signals, s);
-  Check(posix_spawnattr_setflags(&setup.attributes, POSIX_SPAWN_SETPGROUP | POSIX_SPAWN_SETSIGMASK | POSIX_SPAWN_SETSIGDEF),
+  Check(posix_spawnattr_setflags(&setup.attributes,
+                                 POSIX_SPAWN_SETPGROUP | POSIX_SPAWN_SETSIGMASK | POSIX_SPAWN_SETSIGDEF),
         "posix_spawnattr_setflags");
   Check(posix_spawnattr_setpgroup(&setup.attributes, 0), "posix_spawnattr_setpgroup");
   Check(posix_spawnattr_setsigmask(&setup.attributes, &no_signals), "posix_spawnattr_setsigmask");
   Check(posix_spawnattr_setsigdefault(&setup.attributes, &default_signals), "posix_spawnattr_setsigdefault");
   Check(posix_spawn_file_actions_addopen(&setup.actions, STDIN_FILENO, "/dev/null", O_RDONLY, 0), "stdin");
-  Check(posix_spawn_file_actions_addopen(&setup.actions, STDOUT_FILENO, log_file.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644),
+  Check(posix_spawn_file_actions_addopen(&setup.actions, STDOUT_FILENO, log_file.c_str(), O_WRONLY | O_CREAT | O_TRUNC,
+                                         0644),
         "stdout");
   Check(posix_spawn_file_actions_adddup2(&setup.actions, STDOUT_FILENO, STDERR_FILENO), "stderr");
 
@@ -81,7 +84,9 @@ ChildProcess ChildProcess::Spawn(const std::vector<std::string>& argv, const std
   const std::string path = executable.empty() ? argv.front() : executable.string();
   pid_t pid = -1;
   const int error = posix_spawn(&pid, path.c_str(), &setup.actions, &setup.attributes, args.data(), environ);
-  if (error != 0) throw std::system_error(error, std::generic_category(), "cannot start '" + path + "' (log " + log_file.string() + ")");
+  if (error != 0)
+    throw std::system_error(error, std::generic_category(),
+                            "cannot start '" + path + "' (log " + log_file.string() + ")");
   return ChildProcess(pid);
 }
 

@@ -43,7 +43,8 @@ class Fields {
   }
   std::uint64_t Unsigned(const std::string& name) const {
     const json& v = Get(name);
-    if (!v.is_number_integer() || v.get<std::int64_t>() < 0) throw FieldError("field '" + Name(name) + "' is not a non-negative whole number");
+    if (!v.is_number_integer() || v.get<std::int64_t>() < 0)
+      throw FieldError("field '" + Name(name) + "' is not a non-negative whole number");
     return v.get<std::uint64_t>();
   }
   int Int(const std::string& name) const {
@@ -142,9 +143,12 @@ std::optional<MetricsRecord> ReadMetricsFile(const std::filesystem::path& file, 
 
 const char* ToString(EpisodeOutcome outcome) {
   switch (outcome) {
-    case EpisodeOutcome::kCompleted: return "completed";
-    case EpisodeOutcome::kFailed: return "failed";
-    case EpisodeOutcome::kInterrupted: return "interrupted";
+    case EpisodeOutcome::kCompleted:
+      return "completed";
+    case EpisodeOutcome::kFailed:
+      return "failed";
+    case EpisodeOutcome::kInterrupted:
+      return "interrupted";
   }
   return "failed";
 }

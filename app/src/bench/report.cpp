@@ -7,7 +7,6 @@
 #include <map>
 #include <nlohmann/json.hpp>
 #include <set>
-#include <sstream>
 
 #include "fpas/app/bench/paper_numbers.h"
 #include "fpas/app/bench/sweep.h"
@@ -44,7 +43,8 @@ std::vector<fs::path> SortedSubfolders(const fs::path& dir) {
 
 /// bench.json and the shards' bench.shard-<i>-of-<N>.json.
 bool IsSweepRecordName(const std::string& name) {
-  return name == "bench.json" || (name.rfind("bench.shard-", 0) == 0 && name.size() > 5 && name.substr(name.size() - 5) == ".json");
+  return name == "bench.json" ||
+         (name.rfind("bench.shard-", 0) == 0 && name.size() > 5 && name.substr(name.size() - 5) == ".json");
 }
 
 std::optional<SweepRecord> ReadSweepRecord(const fs::path& file, std::string* problem) {
@@ -112,7 +112,8 @@ BenchFolder LoadBenchFolder(const fs::path& dir) {
   std::vector<fs::path> files;
   std::error_code error;
   for (const auto& entry : fs::directory_iterator(dir, error)) {
-    if (entry.is_regular_file(error) && IsSweepRecordName(entry.path().filename().string())) files.push_back(entry.path());
+    if (entry.is_regular_file(error) && IsSweepRecordName(entry.path().filename().string()))
+      files.push_back(entry.path());
   }
   std::sort(files.begin(), files.end());
   for (const fs::path& file : files) {
@@ -134,7 +135,8 @@ BenchFolder LoadBenchFolder(const fs::path& dir) {
       std::sort(seeds.begin(), seeds.end());
       for (const auto& [seed, seed_dir] : seeds) {
         ++episode_folders;
-        EpisodeEntry entry{world_dir.filename().string(), planner_dir.filename().string(), seed, std::nullopt, std::nullopt};
+        EpisodeEntry entry{world_dir.filename().string(), planner_dir.filename().string(), seed, std::nullopt,
+                           std::nullopt};
         const std::string where = entry.world + "/" + entry.planner + "/seed-" + std::to_string(seed);
         const fs::path metrics_file = seed_dir / "metrics.json";
         const fs::path status_file = seed_dir / "status.json";
@@ -142,8 +144,9 @@ BenchFolder LoadBenchFolder(const fs::path& dir) {
         if (fs::exists(metrics_file)) {
           if (std::optional<MetricsRecord> m = ReadMetricsFile(metrics_file, &problem)) {
             if (m->world != entry.world || m->planner != entry.planner || m->seed != seed) {
-              folder.problems.push_back({where + "/metrics.json", "records world '" + m->world + "', planner '" + m->planner +
-                                                                       "', seed " + std::to_string(m->seed) + ", not this folder's"});
+              folder.problems.push_back({where + "/metrics.json", "records world '" + m->world + "', planner '" +
+                                                                      m->planner + "', seed " +
+                                                                      std::to_string(m->seed) + ", not this folder's"});
               continue;
             }
             entry.metrics = std::move(m);
@@ -154,7 +157,8 @@ BenchFolder LoadBenchFolder(const fs::path& dir) {
           continue;
         }
         if (!fs::exists(status_file)) {
-          folder.problems.push_back({where + "/metrics.json", "is missing, and no status.json (the episode has not run, or is running)"});
+          folder.problems.push_back(
+              {where + "/metrics.json", "is missing, and no status.json (the episode has not run, or is running)"});
           continue;
         }
         const std::optional<EpisodeStatusRecord> status = ReadStatusFile(status_file, &problem);
@@ -164,9 +168,11 @@ BenchFolder LoadBenchFolder(const fs::path& dir) {
           entry.status = status;
           folder.episodes.push_back(std::move(entry));
         } else if (status->outcome == EpisodeOutcome::kInterrupted) {
-          folder.problems.push_back({where + "/metrics.json", "is missing: the episode was interrupted (resume the sweep)"});
+          folder.problems.push_back(
+              {where + "/metrics.json", "is missing: the episode was interrupted (resume the sweep)"});
         } else {
-          folder.problems.push_back({where + "/metrics.json", "is missing, though status.json says the episode completed"});
+          folder.problems.push_back(
+              {where + "/metrics.json", "is missing, though status.json says the episode completed"});
         }
       }
     }
@@ -226,8 +232,8 @@ Report BuildReport(const BenchFolder& folder) {
           }
         }
         const std::optional<PaperResult> paper = FindPaperResult(world, planner, goal_number);
-        report.paper_rows.push_back({world, goal_number, planner, Summarize(times_ms), Summarize(travels_m), PaperTime(paper),
-                                     PaperTravel(paper)});
+        report.paper_rows.push_back({world, goal_number, planner, Summarize(times_ms), Summarize(travels_m),
+                                     PaperTime(paper), PaperTravel(paper)});
       }
     }
 
@@ -277,17 +283,19 @@ Report BuildReport(const BenchFolder& folder) {
       // The paper's ablation has all three numbers for both variants (garage only).
       const std::optional<PaperResult> paper_fixed = FindPaperResult(world, "fpas-fixed", 0);
       const std::optional<PaperResult> paper_adaptive = FindPaperResult(world, "fpas", 0);
-      const bool in_paper_ablation = paper_fixed && paper_adaptive && paper_fixed->graph_nodes && paper_adaptive->graph_nodes;
+      const bool in_paper_ablation =
+          paper_fixed && paper_adaptive && paper_fixed->graph_nodes && paper_adaptive->graph_nodes;
       auto paper = [&](const std::optional<PaperResult>& r, double PaperResult::*field) -> std::optional<double> {
         return in_paper_ablation ? std::optional<double>((*r).*field) : std::nullopt;
       };
       report.ablation_rows.push_back({world, "graph_nodes", Summarize(nodes["fpas-fixed"]), Summarize(nodes["fpas"]),
                                       in_paper_ablation ? paper_fixed->graph_nodes : std::nullopt,
                                       in_paper_ablation ? paper_adaptive->graph_nodes : std::nullopt});
-      report.ablation_rows.push_back({world, "planner_time_ms", Summarize(times["fpas-fixed"]), Summarize(times["fpas"]),
-                                      paper(paper_fixed, &PaperResult::planner_time_ms), paper(paper_adaptive, &PaperResult::planner_time_ms)});
-      report.ablation_rows.push_back({world, "travel_distance_m", Summarize(travels["fpas-fixed"]), Summarize(travels["fpas"]),
-                                      paper(paper_fixed, &PaperResult::travel_distance_m),
+      report.ablation_rows.push_back({world, "planner_time_ms", Summarize(times["fpas-fixed"]),
+                                      Summarize(times["fpas"]), paper(paper_fixed, &PaperResult::planner_time_ms),
+                                      paper(paper_adaptive, &PaperResult::planner_time_ms)});
+      report.ablation_rows.push_back({world, "travel_distance_m", Summarize(travels["fpas-fixed"]),
+                                      Summarize(travels["fpas"]), paper(paper_fixed, &PaperResult::travel_distance_m),
                                       paper(paper_adaptive, &PaperResult::travel_distance_m)});
     }
   }

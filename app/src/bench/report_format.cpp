@@ -38,7 +38,8 @@ std::string Cell(const std::string& text) {
 
 std::string Percent(std::size_t part, std::size_t whole) {
   if (whole == 0) return "n/a";
-  return std::to_string(part) + "/" + std::to_string(whole) + " (" + Fixed(100.0 * static_cast<double>(part) / static_cast<double>(whole), 0) + " %)";
+  return std::to_string(part) + "/" + std::to_string(whole) + " (" +
+         Fixed(100.0 * static_cast<double>(part) / static_cast<double>(whole), 0) + " %)";
 }
 
 /// Relative change of the adaptive mean over the fixed one.
@@ -73,10 +74,13 @@ std::string CsvText(const std::string& text) {
 }
 
 void CsvRow(std::ostringstream& out, const std::string& table, const std::string& world, const std::string& goal,
-            const std::string& planner, const std::string& metric, const Summary& s, const std::optional<double>& paper) {
+            const std::string& planner, const std::string& metric, const Summary& s,
+            const std::optional<double>& paper) {
   out << table << ',' << CsvText(world) << ',' << goal << ',' << CsvText(planner) << ',' << metric << ',' << s.n << ',';
-  if (s.n > 0) out << CsvNumber(s.mean) << ',' << CsvNumber(s.sd) << ',' << CsvNumber(s.min) << ',' << CsvNumber(s.max);
-  else out << ",,,";
+  if (s.n > 0)
+    out << CsvNumber(s.mean) << ',' << CsvNumber(s.sd) << ',' << CsvNumber(s.min) << ',' << CsvNumber(s.max);
+  else
+    out << ",,,";
   out << ',' << (paper ? CsvNumber(*paper) : "") << '\n';
 }
 
@@ -92,8 +96,8 @@ std::string FormatMarkdown(const Report& report) {
   std::ostringstream out;
   out << "# fpas benchmark report\n\n";
   for (const SweepRecord& s : report.sweeps) {
-    out << "Sweep (" << s.file << "): `" << s.command << "` on " << s.date_utc << "; " << s.machine << "; fpas " << s.fpas_version
-        << ".\n\n";
+    out << "Sweep (" << s.file << "): `" << s.command << "` on " << s.date_utc << "; " << s.machine << "; fpas "
+        << s.fpas_version << ".\n\n";
   }
   out << "Episodes with metrics: " << report.episodes_with_metrics << "; failed runs: " << report.failed_runs;
   if (!report.problems.empty()) out << "; files left out: " << report.problems.size() << " (listed at the end)";
@@ -122,9 +126,9 @@ std::string FormatMarkdown(const Report& report) {
   out << "| world | planner | success | failed runs | collisions | suboptimality | map update (ms) | wall time (s) |\n";
   out << "|---|---|---:|---:|---:|---:|---:|---:|\n";
   for (const OutcomeRow& r : report.outcome_rows) {
-    out << "| " << r.world << " | " << r.planner << " | " << Percent(r.successes, r.episodes) << " | " << r.failed_runs << " | "
-        << MeanAndSpread(r.collisions, 2) << " | " << MeanAndSpread(r.suboptimality, 3) << " | " << MeanAndSpread(r.map_update_ms, 2)
-        << " | " << MeanAndSpread(r.wall_time_s, 1) << " |\n";
+    out << "| " << r.world << " | " << r.planner << " | " << Percent(r.successes, r.episodes) << " | " << r.failed_runs
+        << " | " << MeanAndSpread(r.collisions, 2) << " | " << MeanAndSpread(r.suboptimality, 3) << " | "
+        << MeanAndSpread(r.map_update_ms, 2) << " | " << MeanAndSpread(r.wall_time_s, 1) << " |\n";
   }
 
   out << "\n## Ablation: adaptive sampling (the paper's Table IV)\n\n";
@@ -159,11 +163,14 @@ std::string FormatCsv(const Report& report) {
   std::ostringstream out;
   out << "table,world,goal,planner,metric,n,mean,sd,min,max,paper\n";
   for (const PaperTableRow& r : report.paper_rows) {
-    CsvRow(out, "paper", r.world, GoalLabel(r.goal), r.planner, "planner_time_ms", r.planner_time_ms, r.paper_planner_time_ms);
-    CsvRow(out, "paper", r.world, GoalLabel(r.goal), r.planner, "travel_distance_m", r.travel_distance_m, r.paper_travel_distance_m);
+    CsvRow(out, "paper", r.world, GoalLabel(r.goal), r.planner, "planner_time_ms", r.planner_time_ms,
+           r.paper_planner_time_ms);
+    CsvRow(out, "paper", r.world, GoalLabel(r.goal), r.planner, "travel_distance_m", r.travel_distance_m,
+           r.paper_travel_distance_m);
   }
   for (const OutcomeRow& r : report.outcome_rows) {
-    CsvCount(out, r, "success_rate", r.episodes > 0 ? static_cast<double>(r.successes) / static_cast<double>(r.episodes) : 0.0);
+    CsvCount(out, r, "success_rate",
+             r.episodes > 0 ? static_cast<double>(r.successes) / static_cast<double>(r.episodes) : 0.0);
     CsvCount(out, r, "failed_runs", static_cast<double>(r.failed_runs));
     CsvRow(out, "outcome", r.world, "all", r.planner, "collisions", r.collisions, std::nullopt);
     CsvRow(out, "outcome", r.world, "all", r.planner, "suboptimality", r.suboptimality, std::nullopt);

@@ -10,12 +10,6 @@ namespace fpas::app::bench {
 
 namespace {
 
-std::string JoinNames(const std::vector<std::string>& names) {
-  std::string joined;
-  for (const std::string& n : names) joined += (joined.empty() ? "" : ", ") + n;
-  return joined;
-}
-
 /// A whole non-negative decimal number, nothing else (no sign, no spaces).
 bool ParseCount(const std::string& text, std::size_t* value) {
   if (text.empty()) return false;
@@ -26,24 +20,31 @@ bool ParseCount(const std::string& text, std::size_t* value) {
 
 }  // namespace
 
+std::string JoinNames(const std::vector<std::string>& names, const std::string& separator) {
+  std::string joined;
+  for (const std::string& n : names) joined += (joined.empty() ? "" : separator) + n;
+  return joined;
+}
+
 std::vector<std::string> DefaultSweepWorlds() { return {"forest", "tunnel", "garage"}; }
 
 std::vector<std::string> DefaultSweepPlanners() { return {"fpas", "dsvp-rrt", "far", "grid", "fpas-fixed"}; }
 
-std::vector<std::string> ParseNameList(const std::string& option, const std::string& text, const std::vector<std::string>& valid) {
+std::vector<std::string> ParseNameList(const std::string& option, const std::string& text,
+                                       const std::vector<std::string>& valid) {
   std::vector<std::string> names;
   std::stringstream items(text);
   for (std::string name; std::getline(items, name, ',');) {
     if (name.empty()) throw InputError(option + " '" + text + "': empty name in the list");
     if (std::find(valid.begin(), valid.end(), name) == valid.end()) {
-      throw InputError(option + ": unknown name '" + name + "'; valid: " + JoinNames(valid));
+      throw InputError(option + ": unknown name '" + name + "'; valid: " + JoinNames(valid, ", "));
     }
     if (std::find(names.begin(), names.end(), name) != names.end()) {
       throw InputError(option + ": '" + name + "' is listed twice (its episodes would run twice)");
     }
     names.push_back(name);
   }
-  if (names.empty()) throw InputError(option + ": give at least one name; valid: " + JoinNames(valid));
+  if (names.empty()) throw InputError(option + ": give at least one name; valid: " + JoinNames(valid, ", "));
   return names;
 }
 
@@ -56,13 +57,14 @@ Shard ParseShard(const std::string& text) {
   }
   if (shard.count == 0) throw InputError("--shard '" + text + "': N must be at least 1");
   if (shard.index >= shard.count) {
-    throw InputError("--shard '" + text + "': the shard index is 0-based, so i must be 0.." + std::to_string(shard.count - 1));
+    throw InputError("--shard '" + text + "': the shard index is 0-based, so i must be 0.." +
+                     std::to_string(shard.count - 1));
   }
   return shard;
 }
 
-std::vector<SweepEpisode> MakeEpisodeList(const std::vector<std::string>& worlds, const std::vector<std::string>& planners,
-                                          int seed_count) {
+std::vector<SweepEpisode> MakeEpisodeList(const std::vector<std::string>& worlds,
+                                          const std::vector<std::string>& planners, int seed_count) {
   if (seed_count < 1) throw InputError("--seeds " + std::to_string(seed_count) + ": must be at least 1");
   std::vector<SweepEpisode> episodes;
   for (const std::string& world : worlds) {

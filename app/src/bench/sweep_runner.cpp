@@ -5,8 +5,8 @@
 
 #include <algorithm>
 #include <cerrno>
-#include <cstring>
 #include <chrono>
+#include <cstring>
 #include <ctime>
 #include <deque>
 #include <fstream>
@@ -69,7 +69,8 @@ std::string LastLogLine(const std::filesystem::path& log) {
 
 /// Whether the metrics.json in dir is a complete record of this episode; *mismatch explains a
 /// record of some other episode.
-bool MetricsMatch(const SweepEpisode& e, const SweepOptions& options, const std::filesystem::path& file, std::string* mismatch) {
+bool MetricsMatch(const SweepEpisode& e, const SweepOptions& options, const std::filesystem::path& file,
+                  std::string* mismatch) {
   std::string problem;
   const std::optional<MetricsRecord> m = ReadMetricsFile(file, &problem);
   if (!m) return false;
@@ -164,7 +165,8 @@ class Sweep {
   }
 
   void Start(const SweepEpisode& e) {
-    RunningEpisode r{e, EpisodeDirectory(options_.sweep_dir, e), ChildProcess{}, Stopwatch{}, EpisodeStatusRecord{}, false, false};
+    RunningEpisode r{
+        e, EpisodeDirectory(options_.sweep_dir, e), ChildProcess{}, Stopwatch{}, EpisodeStatusRecord{}, false, false};
     r.status.world = e.world;
     r.status.world_seed = options_.world_seed;
     r.status.planner = e.planner;
@@ -230,9 +232,11 @@ class Sweep {
       if (s.timed_out) {
         s.reason = "timed out after " + NumberArgument(options_.timeout_s) + " s of wall time (process group killed)";
       } else if (s.outcome == EpisodeOutcome::kInterrupted) {
-        s.reason = std::string("interrupted: the sweep received SIG") + sigabbrev_np(interrupt_signal_) + " and killed it";
+        s.reason =
+            std::string("interrupted: the sweep received SIG") + sigabbrev_np(interrupt_signal_) + " and killed it";
       } else if (ran_to_the_end) {
-        s.reason = Describe(exit) + (mismatch.empty() ? " without a complete metrics.json" : " but metrics.json is wrong: " + mismatch);
+        s.reason = Describe(exit) +
+                   (mismatch.empty() ? " without a complete metrics.json" : " but metrics.json is wrong: " + mismatch);
       } else {
         s.reason = Describe(exit);
         const std::string last = LastLogLine(r.dir / kLogFile);
@@ -275,9 +279,18 @@ class Sweep {
 std::vector<std::string> EpisodeCommand(const SweepEpisode& e, const SweepOptions& options) {
   std::string exe = options.executable_name;
   if (exe.empty()) exe = options.executable.string();
-  std::vector<std::string> argv = {exe,          "run",        "--world", e.world, "--world-seed", std::to_string(options.world_seed),
-                                   "--seed",     std::to_string(e.seed), "--planner", e.planner,
-                                   "--out",      EpisodeDirectory(options.sweep_dir, e).string()};
+  std::vector<std::string> argv = {exe,
+                                   "run",
+                                   "--world",
+                                   e.world,
+                                   "--world-seed",
+                                   std::to_string(options.world_seed),
+                                   "--seed",
+                                   std::to_string(e.seed),
+                                   "--planner",
+                                   e.planner,
+                                   "--out",
+                                   EpisodeDirectory(options.sweep_dir, e).string()};
   if (options.max_sim_time_s > 0.0) {
     argv.push_back("--max-sim-time");
     argv.push_back(NumberArgument(options.max_sim_time_s));
@@ -291,15 +304,18 @@ bool HasCompleteMetrics(const SweepEpisode& episode, const SweepOptions& options
   std::string mismatch;
   const bool complete = MetricsMatch(episode, options, file, &mismatch);
   if (!mismatch.empty()) {
-    throw InputError("'" + file.string() + "' does not belong to this sweep: " + mismatch + "; use another --out folder");
+    throw InputError("'" + file.string() + "' does not belong to this sweep: " + mismatch +
+                     "; use another --out folder");
   }
   return complete;
 }
 
 SweepPlan PlanSweep(const std::vector<SweepEpisode>& episodes, const SweepOptions& options) {
   if (options.jobs < 1) throw InputError("--jobs " + std::to_string(options.jobs) + ": must be at least 1");
-  if (!(options.timeout_s >= 0.0)) throw InputError("--timeout " + NumberArgument(options.timeout_s) + ": must be >= 0 (0: no limit)");
-  if (!(options.max_sim_time_s >= 0.0)) throw InputError("--max-sim-time " + NumberArgument(options.max_sim_time_s) + ": must be >= 0");
+  if (!(options.timeout_s >= 0.0))
+    throw InputError("--timeout " + NumberArgument(options.timeout_s) + ": must be >= 0 (0: no limit)");
+  if (!(options.max_sim_time_s >= 0.0))
+    throw InputError("--max-sim-time " + NumberArgument(options.max_sim_time_s) + ": must be >= 0");
   SweepPlan plan;
   for (const SweepEpisode& e : episodes) {
     if (HasCompleteMetrics(e, options)) {

@@ -60,13 +60,13 @@ struct EpisodeStatusRecord {
   std::string planner;
   std::uint64_t seed = 0;
   EpisodeOutcome outcome = EpisodeOutcome::kFailed;
-  std::string reason;                 ///< e.g. "timed out after 600 s (process group killed)"
-  std::optional<int> exit_code;       ///< when the process exited
-  std::optional<int> term_signal;     ///< when a signal ended it
+  std::string reason;              ///< e.g. "timed out after 600 s (process group killed)"
+  std::optional<int> exit_code;    ///< when the process exited
+  std::optional<int> term_signal;  ///< when a signal ended it
   bool timed_out = false;
   double wall_time_s = 0.0;
-  std::string started_utc;            ///< ISO 8601
-  std::vector<std::string> command;   ///< argv of the episode's process
+  std::string started_utc;           ///< ISO 8601
+  std::vector<std::string> command;  ///< argv of the episode's process
 };
 
 /// status.json (schema fpas.episode-status/1).

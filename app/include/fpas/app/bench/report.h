@@ -25,8 +25,8 @@ struct EpisodeEntry {
   std::string world;
   std::string planner;
   std::uint64_t seed = 0;
-  std::optional<MetricsRecord> metrics;      ///< a complete metrics.json
-  std::optional<EpisodeStatusRecord> status; ///< set for a failed episode (no metrics)
+  std::optional<MetricsRecord> metrics;       ///< a complete metrics.json
+  std::optional<EpisodeStatusRecord> status;  ///< set for a failed episode (no metrics)
 };
 
 /// A file the report could not use: a path relative to the sweep folder and why.
@@ -45,8 +45,8 @@ struct SweepRecord {
 };
 
 struct BenchFolder {
-  std::vector<EpisodeEntry> episodes;  ///< usable ones: with metrics, or failed with a status
-  std::vector<FolderProblem> problems; ///< missing or corrupt files; those folders are left out
+  std::vector<EpisodeEntry> episodes;   ///< usable ones: with metrics, or failed with a status
+  std::vector<FolderProblem> problems;  ///< missing or corrupt files; those folders are left out
   std::vector<SweepRecord> sweeps;
 };
 
@@ -79,12 +79,12 @@ struct PaperTableRow {
 struct OutcomeRow {
   std::string world;
   std::string planner;
-  std::size_t episodes = 0;        ///< with metrics + failed processes
-  std::size_t successes = 0;       ///< every goal reached
-  std::size_t failed_runs = 0;     ///< crashed / timed out / no metrics
+  std::size_t episodes = 0;     ///< with metrics + failed processes
+  std::size_t successes = 0;    ///< every goal reached
+  std::size_t failed_runs = 0;  ///< crashed / timed out / no metrics
   Summary collisions;
-  Summary suboptimality;           ///< travel / omniscient optimum
-  Summary map_update_ms;           ///< per scan, over the episode
+  Summary suboptimality;  ///< travel / omniscient optimum
+  Summary map_update_ms;  ///< per scan, over the episode
   Summary wall_time_s;
 };
 

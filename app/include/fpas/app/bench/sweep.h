@@ -31,16 +31,20 @@ struct Shard {
 std::vector<std::string> DefaultSweepWorlds();
 std::vector<std::string> DefaultSweepPlanners();
 
+/// names joined with the separator ("a, b, c"), for messages and command lines.
+std::string JoinNames(const std::vector<std::string>& names, const std::string& separator);
+
 /// "a,b,c" -> names, each checked against `valid`. InputError naming the option, the bad name and
 /// the valid ones for an unknown name, a duplicate (it would run twice) or an empty list.
-std::vector<std::string> ParseNameList(const std::string& option, const std::string& text, const std::vector<std::string>& valid);
+std::vector<std::string> ParseNameList(const std::string& option, const std::string& text,
+                                       const std::vector<std::string>& valid);
 
 /// "i/N" with 0 <= i < N. InputError naming --shard and the value otherwise.
 Shard ParseShard(const std::string& text);
 
 /// Every (world, planner, seed) for seeds 1..seed_count, in the documented order.
-std::vector<SweepEpisode> MakeEpisodeList(const std::vector<std::string>& worlds, const std::vector<std::string>& planners,
-                                          int seed_count);
+std::vector<SweepEpisode> MakeEpisodeList(const std::vector<std::string>& worlds,
+                                          const std::vector<std::string>& planners, int seed_count);
 
 /// The episodes of one shard (position % count == index), in list order.
 std::vector<SweepEpisode> SelectShard(const std::vector<SweepEpisode>& episodes, const Shard& shard);

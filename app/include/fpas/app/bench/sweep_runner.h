@@ -43,7 +43,7 @@ struct SweepProgress {
   std::size_t failed = 0;     ///< failed in this sweep
   std::size_t running = 0;
   double elapsed_s = 0.0;
-  double eta_s = -1.0;        ///< estimated wall time to the end; < 0 while unknown
+  double eta_s = -1.0;  ///< estimated wall time to the end; < 0 while unknown
   std::size_t done() const { return skipped + completed + failed; }
 };
 
@@ -87,7 +87,8 @@ SweepPlan PlanSweep(const std::vector<SweepEpisode>& episodes, const SweepOption
 /// Blocks SIGCHLD, SIGINT, SIGTERM and SIGHUP in the calling thread while it runs: on one of the
 /// last three it kills every running episode's process group, records them as interrupted, starts
 /// nothing more and returns (interrupt_signal set).
-SweepSummary RunSweep(const std::vector<SweepEpisode>& episodes, const SweepOptions& options, SweepObserver* observer = nullptr);
+SweepSummary RunSweep(const std::vector<SweepEpisode>& episodes, const SweepOptions& options,
+                      SweepObserver* observer = nullptr);
 
 /// Now, in UTC, ISO 8601 ("2025-01-31T12:00:00Z"): a date stamp for records, never for logic.
 std::string UtcTimestamp();

@@ -227,8 +227,9 @@ class Sweep {
       std::string problem;
       s.reason = ReadMetricsFile(metrics, &problem)->end_reason;
     } else {
-      s.outcome = r.interrupted && !exit.exited ? EpisodeOutcome::kInterrupted : EpisodeOutcome::kFailed;
+      // Killed by the sweep: at its timeout (a failure of the episode) or at an interrupt (not its fault).
       s.timed_out = r.timed_out && !exit.exited;
+      s.outcome = r.interrupted && !exit.exited && !s.timed_out ? EpisodeOutcome::kInterrupted : EpisodeOutcome::kFailed;
       if (s.timed_out) {
         s.reason = "timed out after " + NumberArgument(options_.timeout_s) + " s of wall time (process group killed)";
       } else if (s.outcome == EpisodeOutcome::kInterrupted) {

@@ -105,6 +105,7 @@ EpisodeResult RunEpisode(const worlds::WorldSpec& world, const EpisodeOptions& o
   std::vector<double> plan_ms, map_ms, scan_ms;
   double leg_start_s = 0.0;
   std::size_t leg_start_collisions = 0;
+  int leg_start_recoveries = 0;
   bool have_path = false;
   Vec3 last_position = rig.vehicle().State().T_world_chassis.translation();
   PointScan last_scan;
@@ -125,6 +126,8 @@ EpisodeResult RunEpisode(const worlds::WorldSpec& world, const EpisodeOptions& o
     g.map_update_ms_median = Median(map_ms);
     g.graph_nodes = planner->Diagnostics().graph_node_count;
     g.collisions = static_cast<int>(rig.contacts().events().size() - leg_start_collisions);
+    g.recoveries = follower.status().recoveries - leg_start_recoveries;
+    leg_start_recoveries = follower.status().recoveries;
     g.sim_time_s = rig.time_s() - leg_start_s;
     g.final_distance_to_goal_m = (rig.vehicle().State().pose.position_m - g.goal_m).norm();
     plan_ms.clear();
@@ -216,6 +219,7 @@ EpisodeResult RunEpisode(const worlds::WorldSpec& world, const EpisodeOptions& o
   result.real_time_factor = result.wall_time_s > 0.0 ? result.sim_time_s / result.wall_time_s : 0.0;
   result.collision_events = rig.contacts().events();
   result.collisions = static_cast<int>(result.collision_events.size());
+  result.recoveries = follower.status().recoveries;
   result.success = true;
   for (const GoalMetrics& g : result.goals) {
     result.success = result.success && g.reached;
@@ -247,6 +251,7 @@ std::string MetricsJson(const EpisodeResult& r) {
                      {"replanning_cycles", g.replanning_cycles},
                      {"graph_nodes", g.graph_nodes},
                      {"collisions", g.collisions},
+                     {"recoveries", g.recoveries},
                      {"sim_time_s", g.sim_time_s},
                      {"final_distance_to_goal_m", g.final_distance_to_goal_m}});
   }
@@ -263,6 +268,7 @@ std::string MetricsJson(const EpisodeResult& r) {
                                        {"success", r.success},
                                        {"end_reason", r.end_reason},
                                        {"collisions", r.collisions},
+                                       {"recoveries", r.recoveries},
                                        {"travel_distance_m", r.travel_distance_m},
                                        {"optimal_distance_m", r.optimal_distance_m},
                                        {"sim_time_s", r.sim_time_s},

@@ -115,6 +115,31 @@ TEST(PurePursuit, ReportsStuckWithoutMotion) {
   EXPECT_FALSE(follower.status().stuck);
 }
 
+TEST(PurePursuit, BacksOutWithMirroredSteeringWhenStuckThenFollowsAgain) {
+  PurePursuitOptions o;
+  o.stuck_timeout_s = 2.0;
+  o.recovery_distance_m = 0.8;
+  o.recovery_timeout_s = 3.0;
+  PurePursuit follower(o);
+  follower.SetPath({Vec2(0, 0), Vec2(4, 0), Vec2(4, 4)});  // a left turn ahead
+  const Pose2 jammed{Vec2(3.5, 0), 0.0};
+  const FollowerCommand trying = follower.Update(jammed, 0.0, 0.0);
+  ASSERT_GT(trying.speed_mps, 0.0);
+  ASSERT_GT(trying.steering_rad, 0.0);  // turning left, forward
+  follower.Update(jammed, 0.0, 1.0);
+  const FollowerCommand backing = follower.Update(jammed, 0.0, 2.1);
+  EXPECT_TRUE(follower.status().recovering);
+  EXPECT_EQ(follower.status().recoveries, 1);
+  EXPECT_LT(backing.speed_mps, 0.0);                         // the other way...
+  EXPECT_NEAR(backing.steering_rad, -trying.steering_rad, 0.05);  // ...the heading still turning left
+  // Still recovering 0.5 m later; done after 0.8 m, and following forward again.
+  EXPECT_LT(follower.Update({Vec2(3.0, -0.1), 0.1}, -0.5, 2.6).speed_mps, 0.0);
+  const FollowerCommand again = follower.Update({Vec2(2.7, -0.2), 0.2}, -0.5, 3.0);
+  EXPECT_FALSE(follower.status().recovering);
+  EXPECT_GT(again.speed_mps, 0.0);
+  EXPECT_EQ(follower.status().recoveries, 1);
+}
+
 TEST(PurePursuit, FigureEightKeepsItsBranchAtTheCrossing) {
   Path2 path = testing::CircleArc(Vec2(0, 5), 5, -kPi / 2, 2 * kPi, 72);
   const Path2 lower = testing::CircleArc(Vec2(0, -5), 5, kPi / 2, -2 * kPi, 72);

@@ -57,6 +57,7 @@ struct GoalMetrics {
   int replanning_cycles = 0;  ///< cycles in which the replanning stage ran
   std::size_t graph_nodes = 0;  ///< global-graph size when the leg ended
   int collisions = 0;
+  int recoveries = 0;  ///< stuck recoveries the follower ran during this leg (backing out)
   double sim_time_s = 0.0;  ///< duration of this leg
   double final_distance_to_goal_m = 0.0;  ///< true distance when the leg ended
 };
@@ -69,6 +70,7 @@ struct EpisodeResult {
   std::vector<GoalMetrics> goals;
   bool success = false;  ///< every goal reached
   int collisions = 0;
+  int recoveries = 0;  ///< stuck recoveries over the episode
   std::vector<sim::ContactEvent> collision_events;
   double travel_distance_m = 0.0;
   double optimal_distance_m = 0.0;

@@ -1,5 +1,5 @@
 # Google Benchmark micro-benchmarks. Report medians: run with --benchmark_repetitions=5
-# --benchmark_report_aggregates_only=true (docs/benchmarks.md). Each is also registered in CTest
+# --benchmark_report_aggregates_only=true (docs/performance.md). Each is also registered in CTest
 # as a short smoke run, so they keep compiling and running.
 function(fpas_add_benchmark name)
   cmake_parse_arguments(ARG "" "" "SOURCES;DEPS" ${ARGN})

@@ -40,7 +40,7 @@ TEST(Episode, GoesAroundAWallToTheGoalWithoutCollision) {
 }
 
 TEST(Episode, TheDefaultWorldForestSmallReachesAllThreeGoals) {
-  // The README's main job, as a test: every goal, no collision (seed 1; see docs/benchmarks.md).
+  // The README's main job, as a test: every goal, no collision (seed 1; see docs/performance.md).
   const worlds::WorldSpec world = worlds::MakeBuiltinWorld("forest-small", 1);
   EpisodeOptions o;
   o.record_trajectory = false;

@@ -28,7 +28,7 @@ struct LidarOptions {
   double min_range_m = 0.3;
   /// 5 Hz, as in the paper's test environment (CMU's AEDE runs its VLP-16 at 5 Hz; see
   /// ../shared/reference/anchors.md). The planner runs once per scan, so this also sets the planning
-  /// rate; 10 Hz doubles the LiDAR, map and planning cost per simulated second (docs/benchmarks.md).
+  /// rate; 10 Hz doubles the LiDAR, map and planning cost per simulated second (docs/performance.md).
   double rate_hz = 5.0;
   /// Gaussian noise added to the range of each return (0 = exact).
   double range_noise_stddev_m = 0.0;

@@ -57,6 +57,10 @@ EpisodeResult RunEpisode(const worlds::WorldSpec& world, const EpisodeOptions& o
   if (!(options.max_sim_time_s >= 0.0) || !std::isfinite(options.max_sim_time_s)) {
     throw InputError("max_sim_time_s = " + std::to_string(options.max_sim_time_s) + ": must be >= 0 (0 picks a budget)");
   }
+  if (!(options.stall_timeout_s >= 0.0) || !(options.stall_radius_m > 0.0)) {
+    throw InputError("stall_timeout_s = " + std::to_string(options.stall_timeout_s) + ", stall_radius_m = " +
+                     std::to_string(options.stall_radius_m) + ": need timeout >= 0 (0 = off) and radius > 0");
+  }
   const int control_steps = StepsPerPeriod(options.physics.step_s, options.control_rate_hz, "control_rate_hz");
   const int scan_steps = StepsPerPeriod(options.physics.step_s, options.lidar.rate_hz, "lidar rate_hz");
 
@@ -113,6 +117,8 @@ EpisodeResult RunEpisode(const worlds::WorldSpec& world, const EpisodeOptions& o
   double total_travel_m = 0.0;
   std::int64_t frames = 0;
   const bool record_trajectory = options.record_trajectory || observer != nullptr;
+  Vec2 stall_anchor_m = rig.vehicle().State().pose.position_m;
+  double stall_anchor_s = 0.0;
   const Stopwatch wall;
 
   auto finish_leg = [&](const std::string& status) {
@@ -146,6 +152,10 @@ EpisodeResult RunEpisode(const worlds::WorldSpec& world, const EpisodeOptions& o
       total_travel_m += moved_m;
       last_position = position;
       estimator.Update(state.pose);
+      if ((state.pose.position_m - stall_anchor_m).norm() > options.stall_radius_m) {
+        stall_anchor_m = state.pose.position_m;
+        stall_anchor_s = rig.time_s();
+      }
       if (record_trajectory) result.trajectory.push_back({rig.time_s(), position, state.pose.yaw_rad, state.speed_mps});
       // The world ends at its bounds (the terrain stops there): driving off it ends the run.
       if (!world.bounds.Contains(state.pose.position_m) || position.z() < world.terrain.HeightAt(state.pose.position_m) - 1.0) {
@@ -206,6 +216,15 @@ EpisodeResult RunEpisode(const worlds::WorldSpec& world, const EpisodeOptions& o
       ++frames;
     }
 
+    if (options.stall_timeout_s > 0.0 && rig.time_s() - stall_anchor_s >= options.stall_timeout_s) {
+      finish_leg("stalled");
+      char where[64];
+      std::snprintf(where, sizeof where, "(%.1f, %.1f)", stall_anchor_m.x(), stall_anchor_m.y());
+      result.end_reason = "goal " + std::to_string(goal_index + 1) + ": stalled within " +
+                          std::to_string(static_cast<int>(options.stall_radius_m)) + " m of " + where + " for " +
+                          std::to_string(static_cast<int>(options.stall_timeout_s)) + " s";
+      break;
+    }
     if (rig.time_s() >= budget_s) {
       finish_leg("timeout");
       result.end_reason = "sim-time budget of " + std::to_string(static_cast<int>(budget_s)) + " s ran out";

@@ -91,6 +91,9 @@ Command AddRunCommand(CLI::App& app) {
   cmd->add_option("--goals", args->goals, "Goal sequence 'x,y;x,y;...' (default: the world's own)");
   cmd->add_option("--max-sim-time", args->options.max_sim_time_s, "Sim-time budget in seconds (0: 4 x optimal time + 60 s per goal)")
       ->capture_default_str();
+  cmd->add_option("--stall-timeout", args->options.stall_timeout_s,
+                  "End the episode as stalled after this long within 3 m of one spot (0: never)")
+      ->capture_default_str();
   cmd->add_option("--out", args->out_dir, "Write metrics.json and trajectory.csv into this directory");
   cmd->add_option("--save-map", args->save_map, "Write the final OctoMap (.bt, opens in octovis)");
   cmd->add_option("--speed", args->options.follower.cruise_speed_mps, "Cruise speed (m/s)")->capture_default_str();

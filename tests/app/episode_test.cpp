@@ -79,6 +79,21 @@ TEST(Episode, ReachesTheGoalWithInjectedOdometryDrift) {
   EXPECT_LT(r.goals[0].final_distance_to_goal_m, 1.5);
 }
 
+TEST(Episode, EndsAsStalledWhenTheVehicleStaysInOnePlace) {
+  worlds::WorldSpec world = worlds::MakeFlatWorld();
+  world.goals = {Vec2(30, 0)};
+  EpisodeOptions o = ShortEpisode();
+  o.stall_timeout_s = 4.0;
+  o.stall_radius_m = 50.0;  // 30 m away, so "staying in one place" for 4 s is certain
+  const EpisodeResult r = RunEpisode(world, o);
+  EXPECT_FALSE(r.success);
+  EXPECT_EQ(r.goals[0].status, "stalled");
+  EXPECT_NEAR(r.sim_time_s, 4.0, 0.05);
+  EXPECT_NE(r.end_reason.find("stalled"), std::string::npos) << r.end_reason;
+  o.stall_radius_m = 0.0;
+  EXPECT_THROW(RunEpisode(world, o), InputError);
+}
+
 TEST(Episode, MetricsJsonCarriesTheDocumentedFields) {
   worlds::WorldSpec world = worlds::MakeFlatWorld();
   world.goals = {Vec2(6, 0)};

@@ -35,6 +35,12 @@ struct EpisodeOptions {
   double control_rate_hz = 50.0;
   /// Sim-time budget for the whole episode; 0 picks 4 x (optimal length / cruise speed) + 60 s per goal.
   double max_sim_time_s = 0.0;
+  /// The episode ends as "stalled" when the vehicle stays within stall_radius_m of one spot for
+  /// stall_timeout_s of sim time without reaching the goal: a planner dithering between two
+  /// choices (seen in the tunnel: ~1100 s back and forth in one place) would otherwise burn the
+  /// whole budget. 0 disables it.
+  double stall_timeout_s = 120.0;
+  double stall_radius_m = 3.0;
   /// Keep the whole trajectory (trajectory.csv) at the control rate. (A video observer reads it
   /// for the trail, so it stays on when one is attached.)
   bool record_trajectory = true;
@@ -46,7 +52,7 @@ struct GoalMetrics {
   int index = 0;  ///< 1-based
   Vec2 goal_m = Vec2::Zero();
   bool reached = false;
-  std::string status;  ///< reached | unreachable | timeout | not attempted
+  std::string status;  ///< reached | unreachable | timeout | stalled | left the world | not attempted
   double travel_distance_m = 0.0;
   double optimal_distance_m = 0.0;  ///< omniscient optimum of this leg (0 if unknown)
   double planner_time_ms_mean = 0.0;

@@ -259,7 +259,6 @@ std::optional<Path2> FpasPlanner::ReplanningStage(const Vec2& vehicle_m, const V
     std::vector<int> candidates = graph_.NodesWithin(subgoal.position_m, options_.subgoal_connect_radius_m);
     if (candidates.empty() && graph_.NodeCount() > 0) candidates.push_back(graph_.NearestNode(subgoal.position_m));
     if (candidates.size() > 3) candidates.resize(3);  // nearest first
-    bool connectable = false;
     for (int node : candidates) {
       if (!target) break;
       const Vec2 node_m = graph_.Node(node).head<2>();
@@ -272,14 +271,14 @@ std::optional<Path2> FpasPlanner::ReplanningStage(const Vec2& vehicle_m, const V
         tail = ShortestKnownPath(grid, node_m, *target, window);
       }
       if (!tail) continue;
-      connectable = true;
       path = GraphPath(vehicle_m, node_m, 0.0);
       if (!path) continue;
       path->insert(path->end(), tail->begin() + 1, tail->end());
       diagnostics_.subgoal = Lift(subgoal.position_m, subgoal.ground_z_m);
       break;
     }
-    if (!connectable && graph_.NodeCount() > 0) unreachable.push_back(*index);
+    // Unreachable: no nearby graph node joins it, or Dijkstra cannot reach those that do.
+    if (!path && graph_.NodeCount() > 0) unreachable.push_back(*index);
   }
   std::sort(unreachable.rbegin(), unreachable.rend());
   for (std::size_t i : unreachable) frontiers_.DropGlobal(i);
@@ -291,36 +290,37 @@ std::optional<Path2> FpasPlanner::ReplanningStage(const Vec2& vehicle_m, const V
 // the current map are removed and the search repeated ("replan when the path ahead is blocked").
 std::optional<Path2> FpasPlanner::GraphPath(const Vec2& from_m, const Vec2& to_m, double to_radius_m) {
   const TraversabilityGrid& grid = map_.Grid();
-  int start = -1;
+  // Up to 4 nodes near the vehicle with a traversable way onto them: the nearest one may sit in a
+  // fragment the blocked-edge repairs cut off from the rest of the graph (seen in the garage: the
+  // vehicle's nearest node reached nothing, and every frontier was dropped as unreachable).
+  std::vector<int> starts;
   for (int n : graph_.NodesWithin(from_m, options_.delta_max_m * 2.0)) {
-    if (grid.SegmentTraversable(from_m, graph_.Node(n).head<2>(), true)) {
-      start = n;
-      break;
-    }
+    if (grid.SegmentTraversable(from_m, graph_.Node(n).head<2>(), true)) starts.push_back(n);
+    if (starts.size() == 4) break;
   }
   const auto goals = graph_.NodesWithin(to_m, std::max(to_radius_m, 1e-6));
-  if (start < 0 || goals.empty()) return std::nullopt;
+  if (starts.empty() || goals.empty()) return std::nullopt;
   // The node nearest `to`, or the next ones when removed (blocked) edges have cut it off.
-  std::size_t goal_rank = 0;
-  for (int repair = 0; repair < 8; ++repair) {
-    auto nodes = DijkstraPath(graph_, start, goals[goal_rank]);
-    if (!nodes) {
-      if (++goal_rank >= std::min<std::size_t>(goals.size(), 3)) return std::nullopt;
-      continue;
-    }
-    bool blocked = false;
-    for (std::size_t i = 1; i < nodes->size() && !blocked; ++i) {
-      const int a = (*nodes)[i - 1];
-      const int b = (*nodes)[i];
-      if (!grid.SegmentTraversable(graph_.Node(a).head<2>(), graph_.Node(b).head<2>())) {
-        graph_.RemoveEdge(a, b);
-        blocked = true;
+  for (std::size_t goal_rank = 0; goal_rank < std::min<std::size_t>(goals.size(), 3); ++goal_rank) {
+    for (int start : starts) {
+      for (int repair = 0; repair < 8; ++repair) {
+        auto nodes = DijkstraPath(graph_, start, goals[goal_rank]);
+        if (!nodes) break;
+        bool blocked = false;
+        for (std::size_t i = 1; i < nodes->size() && !blocked; ++i) {
+          const int a = (*nodes)[i - 1];
+          const int b = (*nodes)[i];
+          if (!grid.SegmentTraversable(graph_.Node(a).head<2>(), graph_.Node(b).head<2>())) {
+            graph_.RemoveEdge(a, b);
+            blocked = true;
+          }
+        }
+        if (blocked) continue;
+        Path2 path{from_m};
+        for (int n : *nodes) path.push_back(graph_.Node(n).head<2>());
+        return path;
       }
     }
-    if (blocked) continue;
-    Path2 path{from_m};
-    for (int n : *nodes) path.push_back(graph_.Node(n).head<2>());
-    return path;
   }
   return std::nullopt;
 }

@@ -1,10 +1,11 @@
 # The closed loops and their file formats, as a library the tests can drive.
 fpas_add_module(app
-  SOURCES src/sim_rig.cpp src/drive_episode.cpp src/episode.cpp src/episode_video.cpp src/io.cpp
+  SOURCES src/sim_rig.cpp src/drive_episode.cpp src/episode.cpp src/frame_state.cpp src/frame_renderer.cpp
+          src/episode_video.cpp src/episode_log.cpp src/io.cpp src/world_loader.cpp
           src/bench/sweep.cpp src/bench/child_process.cpp src/bench/sweep_runner.cpp src/bench/episode_records.cpp
           src/bench/paper_numbers.cpp src/bench/report.cpp src/bench/report_format.cpp
   PUBLIC_DEPS fpas::render fpas::planner fpas::vehicles fpas::sim fpas::worlds fpas::common
-  PRIVATE_DEPS nlohmann_json::nlohmann_json)
+  PRIVATE_DEPS nlohmann_json::nlohmann_json ZLIB::ZLIB)
 
 # The fpas command line: one source file per command, registered in main.cpp.
 add_executable(fpas
@@ -12,6 +13,7 @@ add_executable(fpas
   src/drive_command.cpp
   src/run_command.cpp
   src/plot_command.cpp
+  src/render_command.cpp
   src/world_command.cpp
   src/world_source.cpp
   src/bench_command.cpp

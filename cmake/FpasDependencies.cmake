@@ -25,3 +25,5 @@ pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
 # Offscreen OpenGL (link OSMesa only, never libGL) and the FFmpeg libraries for H.264 MP4.
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 pkg_check_modules(LIBAV REQUIRED IMPORTED_TARGET libavcodec libavformat libavutil libswscale)
+# zlib compresses the episode log (app/, fpas render).
+find_package(ZLIB REQUIRED)

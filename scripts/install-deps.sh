@@ -16,6 +16,7 @@ packages=(
   libcairo2-dev          # 2D pictures (PNG), HUD text
   libosmesa6-dev         # offscreen OpenGL rendering
   libavcodec-dev libavformat-dev libavutil-dev libswscale-dev  # H.264 MP4 encoding
+  zlib1g-dev             # episode log compression (fpas render)
   libstb-dev             # image decoding for ROS maps (PGM/PNG) and heightmaps
   libgtest-dev libgmock-dev
   libbenchmark-dev

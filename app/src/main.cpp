@@ -9,6 +9,7 @@
 #include "commands.h"
 #include "drive_command.h"
 #include "plot_command.h"
+#include "render_command.h"
 #include "report_command.h"
 #include "run_command.h"
 #include "fpas/common/error.h"
@@ -24,6 +25,7 @@ int main(int argc, char** argv) {
   commands.push_back(fpas::app::AddRunCommand(app));
   commands.push_back(fpas::app::AddDriveCommand(app));
   commands.push_back(fpas::app::AddPlotCommand(app));
+  commands.push_back(fpas::app::AddRenderCommand(app));
   commands.push_back(fpas::app::AddWorldCommand(app));
   commands.push_back(fpas::app::AddBenchCommand(app));
   commands.push_back(fpas::app::AddReportCommand(app));

@@ -7,7 +7,9 @@
 #include <sstream>
 
 #include "fpas/app/episode.h"
+#include "fpas/app/episode_log.h"
 #include "fpas/app/episode_video.h"
+#include "fpas/app/frame_state.h"
 #include "fpas/app/io.h"
 #include "fpas/common/error.h"
 #include "fpas/planner/planner.h"
@@ -34,6 +36,8 @@ struct RunArguments {
   std::string resolution = "1280x720";
   std::string camera = "chase";
   VideoSettings video;
+  int record_fps = 30;
+  bool no_record = false;
 };
 
 /// "x,y;x,y;..." -> goals. Throws InputError naming the bad item.
@@ -111,6 +115,9 @@ Command AddRunCommand(CLI::App& app) {
   cmd->add_option("--camera", args->camera, "Video camera: chase, top, overview")->capture_default_str();
   cmd->add_option("--odometry-yaw-drift", args->options.drift.yaw_drift_rad_per_m, "Injected heading drift (rad per m)")
       ->capture_default_str();
+  cmd->add_option("--record-fps", args->record_fps, "Episode-log frames per second of sim time (with --out; fpas render films it)")
+      ->capture_default_str();
+  cmd->add_flag("--no-record", args->no_record, "Do not write OUT/episode.fpaslog");
 
   return {cmd, [args]() {
             EpisodeOptions options = args->options;
@@ -134,15 +141,37 @@ Command AddRunCommand(CLI::App& app) {
               optimal.push_back(leg.optimum.reachable ? leg.optimum.length_m : 0.0);
             }
 
+            // Filming: one FrameCapture feeds the video and the episode log the same frames.
+            std::vector<FrameSink*> sinks;
             std::unique_ptr<EpisodeVideo> video;
             if (!args->video_file.empty()) {
               VideoSettings settings = args->video;
               settings.file = args->video_file;
               settings.camera = ParseCameraMode(args->camera);
               ParseResolution(args->resolution, &settings.width, &settings.height);
-              video = std::make_unique<EpisodeVideo>(world, settings);
+              video = std::make_unique<EpisodeVideo>(world, VehicleShape::Of(options.vehicle), settings);
+              sinks.push_back(video.get());
             }
-            EpisodeResult result = RunEpisode(world, options, optimal, video.get());
+            std::unique_ptr<EpisodeLogWriter> log;
+            if (!args->out_dir.empty() && !args->no_record) {
+              if (args->record_fps < 1 || args->record_fps > 240) {
+                throw InputError("--record-fps " + std::to_string(args->record_fps) + ": must be from 1 to 240");
+              }
+              EpisodeLogHeader header;
+              header.world = args->source;
+              header.world_fingerprint = WorldFingerprint(world);
+              header.goals = world.goals;
+              header.planner = options.planner;
+              header.seed = args->seed;
+              header.vehicle = VehicleShape::Of(options.vehicle);
+              header.voxel_resolution_m = options.planner_options.map.resolution_m;
+              header.frame_rate_hz = args->record_fps;
+              log = std::make_unique<EpisodeLogWriter>(std::filesystem::path(args->out_dir) / kEpisodeLogName, header);
+              sinks.push_back(log.get());
+            }
+            std::unique_ptr<FrameCapture> capture;
+            if (!sinks.empty()) capture = std::make_unique<FrameCapture>(sinks);
+            EpisodeResult result = RunEpisode(world, options, optimal, capture.get());
             result.world_seed = args->source.world_seed;
             result.world_source = args->source.world;
             PrintTable(result);
@@ -150,6 +179,13 @@ Command AddRunCommand(CLI::App& app) {
               video->Finish();
               std::printf("wrote %s: %d frames, rendering and encoding took %.2f s (%.1f frames/s)\n", args->video_file.c_str(),
                           video->frames(), video->render_seconds(), video->frames() / std::max(video->render_seconds(), 1e-9));
+            }
+            if (log) {
+              log->Finish();
+              std::printf("wrote %s: %lld frames, %.2f MB; recording took %.2f s (frames %.2f s, encoding %.2f s)\n",
+                          (std::filesystem::path(args->out_dir) / kEpisodeLogName).c_str(), static_cast<long long>(log->frames()),
+                          log->compressed_bytes() / 1e6, capture->capture_seconds() + log->write_seconds(), capture->capture_seconds(),
+                          log->write_seconds());
             }
             if (!args->out_dir.empty()) {
               const std::filesystem::path dir(args->out_dir);

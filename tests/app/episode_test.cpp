@@ -6,7 +6,10 @@
 
 #include "../support/test_worlds.h"
 #include "fpas/app/episode.h"
+#include "fpas/app/episode_log.h"
 #include "fpas/app/episode_video.h"
+#include "fpas/app/frame_renderer.h"
+#include "fpas/app/frame_state.h"
 #include "fpas/common/error.h"
 #include "fpas/worlds/registry.h"
 
@@ -134,8 +137,9 @@ TEST(EpisodeVideo, FilmingDoesNotChangeTheRunAndWritesTheClip) {
   const EpisodeResult plain = RunEpisode(world, o);
   const std::filesystem::path file = std::filesystem::temp_directory_path() / "fpas_episode_video_test.mp4";
   std::filesystem::remove(file);
-  EpisodeVideo video(world, {file, 5, 96, 64, CameraMode::kTop});
-  const EpisodeResult filmed = RunEpisode(world, o, {}, &video);
+  EpisodeVideo video(world, VehicleShape::Of(o.vehicle), {file, 5, 96, 64, CameraMode::kTop});
+  FrameCapture capture({&video});
+  const EpisodeResult filmed = RunEpisode(world, o, {}, &capture);
   video.Finish();
   ASSERT_TRUE(plain.success) << plain.end_reason;
   EXPECT_EQ(plain.travel_distance_m, filmed.travel_distance_m);
@@ -156,8 +160,196 @@ TEST(EpisodeVideo, BadSettingsAreInputErrors) {
   EXPECT_EQ(h, 720);
   EXPECT_THROW(ParseCameraMode("drone"), InputError);
   worlds::WorldSpec world = worlds::MakeFlatWorld();
-  EXPECT_THROW(EpisodeVideo(world, {"/tmp/clip.avi", 30, 64, 48, CameraMode::kChase}), InputError);
-  EXPECT_THROW(EpisodeVideo(world, {"/proc/none/clip.mp4", 30, 64, 48, CameraMode::kChase}), InputError);
+  EXPECT_THROW(EpisodeVideo(world, VehicleShape{}, {"/tmp/clip.avi", 30, 64, 48, CameraMode::kChase}), InputError);
+  EXPECT_THROW(EpisodeVideo(world, VehicleShape{}, {"/proc/none/clip.mp4", 30, 64, 48, CameraMode::kChase}), InputError);
+  EXPECT_THROW(EpisodeVideo(world, VehicleShape{}, {"/tmp/clip.mp4", 0, 64, 48, CameraMode::kChase}), InputError);
+}
+
+}  // namespace
+}  // namespace fpas::app
+
+namespace fpas::app {
+namespace {
+
+/// A wall and a tree between the start and the goal: the map gets occupied voxels to track.
+worlds::WorldSpec ObstacleWorld() {
+  worlds::WorldSpec world = worlds::MakeFlatWorld();
+  world.name = "obstacles";
+  testing::AddBox(world, Vec3(6, -3, 0), Vec3(6.4, 3, 2.0), "wall");
+  testing::AddCylinder(world, Vec2(3, 3), 0.3, 3.0, "tree");
+  world.goals = {Vec2(12, 1)};
+  return world;
+}
+
+EpisodeLogHeader HeaderFor(const worlds::WorldSpec& world, const EpisodeOptions& o, double fps) {
+  EpisodeLogHeader h;
+  h.world.world = world.name;
+  h.world_fingerprint = WorldFingerprint(world);
+  h.goals = world.goals;
+  h.planner = o.planner;
+  h.vehicle = VehicleShape::Of(o.vehicle);
+  h.voxel_resolution_m = o.planner_options.map.resolution_m;
+  h.frame_rate_hz = fps;
+  return h;
+}
+
+/// Keeps every frame it is handed (the "live" side of the comparisons).
+class FrameKeeper final : public FrameSink {
+ public:
+  explicit FrameKeeper(double rate_hz) : rate_hz_(rate_hz) {}
+  double frame_rate_hz() const override { return rate_hz_; }
+  void Consume(const FrameState& frame) override { frames.push_back(frame); }
+  std::vector<FrameState> frames;
+
+ private:
+  double rate_hz_;
+};
+
+/// The deterministic part of a run's metrics (wall-clock timings left out).
+void ExpectSameRun(const EpisodeResult& a, const EpisodeResult& b) {
+  EXPECT_EQ(a.success, b.success);
+  EXPECT_EQ(a.end_reason, b.end_reason);
+  EXPECT_EQ(a.travel_distance_m, b.travel_distance_m);
+  EXPECT_EQ(a.sim_time_s, b.sim_time_s);
+  EXPECT_EQ(a.collisions, b.collisions);
+  ASSERT_EQ(a.goals.size(), b.goals.size());
+  for (std::size_t g = 0; g < a.goals.size(); ++g) {
+    EXPECT_EQ(a.goals[g].status, b.goals[g].status);
+    EXPECT_EQ(a.goals[g].planner_cycles, b.goals[g].planner_cycles);
+    EXPECT_EQ(a.goals[g].replanning_cycles, b.goals[g].replanning_cycles);
+    EXPECT_EQ(a.goals[g].graph_nodes, b.goals[g].graph_nodes);
+    EXPECT_EQ(a.goals[g].final_distance_to_goal_m, b.goals[g].final_distance_to_goal_m);
+  }
+  ASSERT_EQ(a.trajectory.size(), b.trajectory.size());
+  for (std::size_t i = 0; i < a.trajectory.size(); ++i) ASSERT_EQ(a.trajectory[i].position_m, b.trajectory[i].position_m) << i;
+  EXPECT_EQ(a.final_graph_nodes, b.final_graph_nodes);
+}
+
+TEST(EpisodeLog, RecordingDoesNotChangeTheRun) {
+  const worlds::WorldSpec world = ObstacleWorld();
+  EpisodeOptions o;
+  o.max_sim_time_s = 60.0;
+  const EpisodeResult plain = RunEpisode(world, o);
+  ASSERT_TRUE(plain.success) << plain.end_reason;
+  const std::filesystem::path file = std::filesystem::temp_directory_path() / "fpas_recording_test.fpaslog";
+  EpisodeLogWriter log(file, HeaderFor(world, o, 30.0));
+  FrameCapture capture({&log});
+  const EpisodeResult recorded = RunEpisode(world, o, {}, &capture);
+  log.Finish();
+  ExpectSameRun(plain, recorded);
+  EXPECT_NEAR(static_cast<double>(log.frames()), recorded.sim_time_s * 30.0, 1.5);
+  EXPECT_EQ(EpisodeLogReader(file).frame_count(), log.frames());
+}
+
+/// Checks the incremental voxel tracker against a walk of the whole OcTree at every frame.
+class VoxelChecker final : public EpisodeObserver {
+ public:
+  double frame_rate_hz() const override { return rate_hz_; }
+  void OnFrame(const EpisodeView& view) override {
+    const FrameState frame = builder_.Capture(view);
+    ASSERT_NE(frame.voxels, nullptr);
+    EXPECT_EQ(frame.voxels->keys, OccupiedVoxelsAboveGround(view.planner.Map(), view.world.terrain)) << "at t = " << view.time_s;
+    max_voxels = std::max(max_voxels, frame.voxels->keys.size());
+    std::vector<std::uint64_t> gone;
+    std::set_difference(previous_.begin(), previous_.end(), frame.voxels->keys.begin(), frame.voxels->keys.end(), std::back_inserter(gone));
+    freed += gone.size();
+    previous_ = frame.voxels->keys;
+    ++frames;
+  }
+  double rate_hz_ = 10.0;
+  std::size_t max_voxels = 0;
+  std::size_t freed = 0;  ///< voxels that were occupied and no longer are
+  int frames = 0;
+
+ private:
+  FrameStateBuilder builder_;
+  std::vector<std::uint64_t> previous_;
+};
+
+TEST(FrameState, TheIncrementalVoxelSetEqualsTheWholeMapAtEveryFrame) {
+  const worlds::WorldSpec world = ObstacleWorld();
+  EpisodeOptions o;
+  o.max_sim_time_s = 60.0;
+  o.lidar.range_noise_stddev_m = 0.02;  // noisy returns flip voxels both ways
+  VoxelChecker at_scan_rate;  // one frame per scan: the incremental path
+  RunEpisode(world, o, {}, &at_scan_rate);
+  EXPECT_GT(at_scan_rate.max_voxels, 100u);  // the wall and the tree are in the map
+  EXPECT_GT(at_scan_rate.frames, 50);
+  EXPECT_GT(at_scan_rate.freed, 0u);  // the removal path ran too
+  VoxelChecker slower;  // frames rarer than scans: the full-walk fallback
+  slower.rate_hz_ = 3.0;
+  RunEpisode(world, o, {}, &slower);
+  EXPECT_GT(slower.frames, 15);
+}
+
+TEST(EpisodeLog, AFrameDrawnFromTheLogIsTheFrameDrawnLive) {
+  const worlds::WorldSpec world = ObstacleWorld();
+  EpisodeOptions o;
+  o.max_sim_time_s = 60.0;
+  const std::filesystem::path file = std::filesystem::temp_directory_path() / "fpas_live_vs_log_test.fpaslog";
+  EpisodeLogWriter log(file, HeaderFor(world, o, 10.0));
+  FrameKeeper live(10.0);
+  FrameCapture capture({&log, &live});
+  const EpisodeResult r = RunEpisode(world, o, {}, &capture);
+  log.Finish();
+  ASSERT_TRUE(r.success) << r.end_reason;
+
+  EpisodeLogReader reader(file);
+  ASSERT_EQ(reader.frame_count(), static_cast<std::int64_t>(live.frames.size()));
+  const FrameRenderSettings settings{CameraMode::kChase, 160, 96, 10.0};
+  FrameRenderer live_renderer(world, VehicleShape::Of(o.vehicle), settings);
+  FrameRenderer log_renderer(world, reader.header().vehicle, settings);
+  FrameState logged;
+  int compared = 0;
+  for (std::size_t i = 0; i < live.frames.size(); ++i) {
+    ASSERT_TRUE(reader.Next(&logged));
+    ASSERT_TRUE(SameFrame(logged, live.frames[i])) << "frame " << i;
+    const render::Image a = live_renderer.Render(live.frames[i]);
+    const render::Image& b = log_renderer.Render(logged);
+    if (i % 10 == 0 || i + 1 == live.frames.size()) {
+      EXPECT_EQ(a.bgra, b.bgra) << "frame " << i << " differs";
+      ++compared;
+    }
+  }
+  EXPECT_GT(compared, 5);
+  // Something of the run is in the picture: the frame is not the background alone.
+  const render::Image last = live_renderer.Render(live.frames.back());
+  int distinct = 0;
+  for (int y = 0; y < last.height; y += 4) distinct += last.RgbAt(80, y) != last.RgbAt(80, 0);
+  EXPECT_GT(distinct, 3);
+}
+
+TEST(EpisodeLog, FilmingALogGivesTheVideoTheLiveRunWouldHave) {
+  const worlds::WorldSpec world = ObstacleWorld();
+  EpisodeOptions o;
+  o.max_sim_time_s = 60.0;
+  const std::filesystem::path log_file = std::filesystem::temp_directory_path() / "fpas_film_log_test.fpaslog";
+  EpisodeLogWriter log(log_file, HeaderFor(world, o, 10.0));
+  FrameCapture capture({&log});
+  const EpisodeResult r = RunEpisode(world, o, {}, &capture);
+  log.Finish();
+
+  const std::filesystem::path video_file = std::filesystem::temp_directory_path() / "fpas_film_log_test.mp4";
+  {
+    EpisodeLogReader reader(log_file);
+    EpisodeVideo video(world, reader.header().vehicle, {video_file, 10, 128, 72, CameraMode::kOverview});
+    FilmEpisodeLog(reader, video);
+    video.Finish();
+  }
+  const render::VideoInfo info = render::ProbeVideo(video_file);
+  EXPECT_EQ(info.frames, log.frames());
+  EXPECT_EQ(info.width, 128);
+  EXPECT_EQ(info.height, 72);
+  EXPECT_EQ(info.codec, "h264");
+  EXPECT_EQ(info.pixel_format, "yuv420p");
+  // At half the log's rate every other logged frame.
+  {
+    EpisodeLogReader reader(log_file);
+    EpisodeVideo video(world, reader.header().vehicle, {video_file, 5, 128, 72, CameraMode::kTop});
+    FilmEpisodeLog(reader, video);
+    video.Finish();
+  }
+  EXPECT_NEAR(render::ProbeVideo(video_file).frames, r.sim_time_s * 5.0, 1.5);
 }
 
 }  // namespace

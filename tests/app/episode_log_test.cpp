@@ -1,0 +1,212 @@
+// The episode log on hand-made frames: every field round-trips bit-exact, and a truncated,
+// corrupt, foreign, future-version or missing log is an InputError naming the file.
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <string>
+
+#include "fpas/app/episode_log.h"
+#include "fpas/common/error.h"
+#include "fpas/common/rng.h"
+#include "fpas/worlds/registry.h"
+
+namespace fpas::app {
+namespace {
+
+std::filesystem::path TempFile(const std::string& name) { return std::filesystem::temp_directory_path() / name; }
+
+EpisodeLogHeader SmallHeader() {
+  EpisodeLogHeader h;
+  h.world.world = "flat";
+  h.world.world_seed = 7;
+  h.world.mesh_dirs = {"/a", "/b"};
+  h.world_fingerprint = WorldFingerprint(worlds::MakeFlatWorld());
+  h.goals = {Vec2(5, 1), Vec2(-3, 2)};
+  h.planner = "fpas-fixed";
+  h.seed = 3;
+  h.vehicle.body_length_m = 0.9;
+  h.voxel_resolution_m = 0.3;
+  h.frame_rate_hz = 10.0;
+  return h;
+}
+
+/// Frames that change the way a run does: the vehicle moves every frame, the scan and the planner
+/// every third, the map sometimes, the trail grows.
+std::vector<FrameState> SyntheticFrames(int count) {
+  Rng rng(42);
+  std::vector<FrameState> frames;
+  auto trail = std::make_shared<std::vector<Eigen::Vector3f>>();
+  auto voxels = std::make_shared<const VoxelSet>(VoxelSet{0.3, {}});
+  FrameState f;
+  for (int i = 0; i < count; ++i) {
+    f.time_s = 0.1 * i;
+    f.goal_index = static_cast<std::uint32_t>(std::min(i / 16, 2));  // 2 goals: 0, 1, then 2 = all reached
+    f.travel_distance_m = 0.2 * i;
+    f.planner_ms = 1.0 + rng.Uniform(0.0, 1.0);
+    f.stage = i % 5 == 0 ? planner::Stage::kReplanning : planner::Stage::kReactive;
+    Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+    T.rotate(Eigen::AngleAxisd(0.05 * i, Vec3::UnitZ()));
+    T.translation() = Vec3(0.2 * i, 0.01 * i, 0.2);
+    f.chassis = RigidPose::From(T);
+    for (std::size_t w = 0; w < 4; ++w) {
+      T.translate(Vec3(0.1, 0.2, 0.0));
+      f.wheels[w] = RigidPose::From(T);
+    }
+    if (i % 3 == 0) {
+      f.lidar_origin_world = Eigen::Vector3f(0.2f * i, 0.0f, 0.75f);
+      f.lidar_returns.clear();
+      for (int k = 0; k < 300; ++k) {
+        const double a = 2 * kPi * k / 300.0;
+        f.lidar_returns.push_back({static_cast<std::int16_t>(500 * std::cos(a) + rng.Uniform(-3, 3)),
+                                   static_cast<std::int16_t>(500 * std::sin(a)), static_cast<std::int16_t>(k % 7 == 0 ? -75 : 40)});
+      }
+      f.local_frontiers.clear();
+      for (int k = 0; k < 20 + i; ++k) f.local_frontiers.emplace_back(rng.Uniform(-10, 10), rng.Uniform(-10, 10), 0.0f);
+      std::reverse(f.global_frontiers.begin(), f.global_frontiers.end());  // the same points, re-ordered
+      f.global_frontiers.emplace_back(static_cast<float>(i), 1.0f, 0.0f);
+      f.tree_nodes.clear();
+      f.tree_parents.clear();
+      for (int k = 0; k < 50; ++k) {
+        f.tree_nodes.emplace_back(rng.Uniform(-5, 5), rng.Uniform(-5, 5), 0.0f);
+        f.tree_parents.push_back(k == 0 ? -1 : static_cast<std::int32_t>(rng.UniformInt(0, k - 1)));
+      }
+      f.graph_nodes.emplace_back(static_cast<float>(i), 2.0f, 0.0f);
+      if (f.graph_nodes.size() > 1) f.graph_edges.emplace_back(static_cast<std::int32_t>(f.graph_nodes.size() - 2), static_cast<std::int32_t>(f.graph_nodes.size() - 1));
+      f.path = {Eigen::Vector2f(0.2f * i, 0.0f), Eigen::Vector2f(0.2f * i + 3.0f, 1.0f)};
+    }
+    if (i % 4 == 1) {
+      VoxelSet next = *voxels;
+      if (!next.keys.empty() && i % 8 == 1) next.keys.erase(next.keys.begin());  // a voxel freed
+      for (int k = 0; k < 5; ++k) next.keys.push_back(PackVoxelKey(static_cast<std::uint16_t>(32768 + i), static_cast<std::uint16_t>(32768 + k), 32770));
+      std::sort(next.keys.begin(), next.keys.end());
+      voxels = std::make_shared<const VoxelSet>(std::move(next));
+    }
+    f.voxels = voxels;
+    for (int k = 0; k < 5; ++k) trail->emplace_back(0.04f * (5 * i + k), 0.0f, 0.2f);
+    f.trail = trail;
+    f.trail_size = trail->size();
+    frames.push_back(f);
+  }
+  return frames;
+}
+
+std::filesystem::path WriteLog(const std::string& name, const std::vector<FrameState>& frames) {
+  const std::filesystem::path file = TempFile(name);
+  std::filesystem::remove(file);
+  EpisodeLogWriter writer(file, SmallHeader());
+  for (const FrameState& f : frames) writer.Consume(f);
+  EXPECT_FALSE(std::filesystem::exists(file));  // only FILE.partial until Finish
+  writer.Finish();
+  return file;
+}
+
+std::string ReadBytes(const std::filesystem::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+void WriteBytes(const std::filesystem::path& file, const std::string& bytes) {
+  std::ofstream out(file, std::ios::binary | std::ios::trunc);
+  out << bytes;
+}
+
+/// The InputError's message, or "" when none was thrown.
+std::string OpenError(const std::filesystem::path& file) {
+  try {
+    EpisodeLogReader reader(file);
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(EpisodeLog, EveryFrameRoundTripsBitExact) {
+  const std::vector<FrameState> frames = SyntheticFrames(40);
+  const std::filesystem::path file = WriteLog("fpas_log_roundtrip.fpaslog", frames);
+  EpisodeLogReader reader(file);
+  const EpisodeLogHeader& h = reader.header();
+  EXPECT_EQ(h.world.world, "flat");
+  EXPECT_EQ(h.world.world_seed, 7u);
+  EXPECT_EQ(h.world.mesh_dirs, (std::vector<std::string>{"/a", "/b"}));
+  EXPECT_EQ(h.world_fingerprint, WorldFingerprint(worlds::MakeFlatWorld()));
+  ASSERT_EQ(h.goals.size(), 2u);
+  EXPECT_EQ(h.goals[1], Vec2(-3, 2));
+  EXPECT_EQ(h.planner, "fpas-fixed");
+  EXPECT_EQ(h.vehicle.body_length_m, 0.9);
+  EXPECT_EQ(h.frame_rate_hz, 10.0);
+  EXPECT_EQ(reader.frame_count(), 40);
+  FrameState f;
+  for (std::size_t i = 0; i < frames.size(); ++i) {
+    ASSERT_TRUE(reader.Next(&f));
+    EXPECT_TRUE(SameFrame(f, frames[i])) << "frame " << i;
+  }
+  EXPECT_FALSE(reader.Next(&f));
+}
+
+TEST(EpisodeLog, AnAbandonedLogLeavesNoFile) {
+  const std::filesystem::path file = TempFile("fpas_log_abandoned.fpaslog");
+  std::filesystem::remove(file);
+  {
+    EpisodeLogWriter writer(file, SmallHeader());
+    for (const FrameState& f : SyntheticFrames(3)) writer.Consume(f);
+  }  // destroyed without Finish (as when a run throws)
+  EXPECT_FALSE(std::filesystem::exists(file));
+  EXPECT_FALSE(std::filesystem::exists(std::filesystem::path(file) += ".partial"));
+}
+
+TEST(EpisodeLog, UnwritablePathIsAnInputError) {
+  EXPECT_THROW(EpisodeLogWriter("/proc/fpas/none.fpaslog", SmallHeader()), InputError);
+}
+
+TEST(EpisodeLog, TruncatedLogIsAnInputErrorNamingTheFile) {
+  const std::filesystem::path file = WriteLog("fpas_log_truncated.fpaslog", SyntheticFrames(40));
+  const std::string bytes = ReadBytes(file);
+  for (std::size_t keep : {std::size_t{5}, std::size_t{14}, bytes.size() / 2, bytes.size() - 3}) {
+    WriteBytes(file, bytes.substr(0, keep));
+    const std::string error = OpenError(file);
+    EXPECT_NE(error.find(file.string()), std::string::npos) << "kept " << keep << " bytes: '" << error << "'";
+    EXPECT_TRUE(error.find("truncated") != std::string::npos || error.find("corrupt") != std::string::npos) << error;
+  }
+}
+
+TEST(EpisodeLog, CorruptLogIsAnInputErrorNamingTheFile) {
+  const std::filesystem::path file = WriteLog("fpas_log_corrupt.fpaslog", SyntheticFrames(40));
+  const std::string bytes = ReadBytes(file);
+  // A flipped byte anywhere in the compressed data: zlib's checksum or its decoder catches it.
+  for (std::size_t at : {std::size_t{20}, bytes.size() / 3, bytes.size() / 2, bytes.size() - 2}) {
+    std::string damaged = bytes;
+    damaged[at] = static_cast<char>(damaged[at] ^ 0x5a);
+    WriteBytes(file, damaged);
+    const std::string error = OpenError(file);
+    EXPECT_NE(error.find(file.string()), std::string::npos) << "byte " << at << ": '" << error << "'";
+  }
+  WriteBytes(file, bytes + "extra");
+  EXPECT_NE(OpenError(file).find("corrupt"), std::string::npos);
+}
+
+TEST(EpisodeLog, ForeignFileFutureVersionAndMissingFileAreInputErrors) {
+  const std::filesystem::path file = TempFile("fpas_log_foreign.fpaslog");
+  WriteBytes(file, "hello, this is not a log at all");
+  EXPECT_NE(OpenError(file).find("is not an fpas episode log"), std::string::npos);
+  std::string bytes = ReadBytes(WriteLog("fpas_log_version.fpaslog", SyntheticFrames(2)));
+  bytes[8] = 9;  // version 9
+  WriteBytes(file, bytes);
+  EXPECT_NE(OpenError(file).find("version 9"), std::string::npos);
+  const std::filesystem::path missing = TempFile("fpas_log_missing_dir") / "episode.fpaslog";
+  EXPECT_NE(OpenError(missing).find(missing.string() + "' does not exist"), std::string::npos);
+}
+
+TEST(EpisodeLog, FingerprintTellsWorldsApart) {
+  const worlds::WorldSpec a = worlds::MakeBuiltinWorld("forest-small", 1);
+  EXPECT_EQ(WorldFingerprint(a), WorldFingerprint(worlds::MakeBuiltinWorld("forest-small", 1)));
+  EXPECT_NE(WorldFingerprint(a), WorldFingerprint(worlds::MakeBuiltinWorld("forest-small", 2)));
+  worlds::WorldSpec moved = a;
+  moved.cylinders.front().center_m.x() += 0.01;
+  EXPECT_NE(WorldFingerprint(a), WorldFingerprint(moved));
+}
+
+}  // namespace
+}  // namespace fpas::app

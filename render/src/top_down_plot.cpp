@@ -5,9 +5,9 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <system_error>
 
 #include "fpas/common/error.h"
+#include "png_file.h"
 
 namespace fpas::render {
 
@@ -39,7 +39,7 @@ Color TimeRamp(double t) {
   return {a.r + f * (b.r - a.r), a.g + f * (b.g - a.g), a.b + f * (b.b - a.b), 1.0f};
 }
 
-TopDownPlot::TopDownPlot(const Vec2& min_m, const Vec2& max_m, int width_px) : min_m_(min_m), max_m_(max_m) {
+TopDownPlot::TopDownPlot(const Vec2& min_m, const Vec2& max_m, int width_px, bool color_bar) : min_m_(min_m), max_m_(max_m) {
   const Vec2 size = max_m - min_m;
   if (!(size.x() > 0.0) || !(size.y() > 0.0) || width_px < 64 || width_px > 16384) {
     throw InputError("plot: the area must be non-empty and the width in [64, 16384] px (got " + std::to_string(width_px) + ")");
@@ -47,7 +47,7 @@ TopDownPlot::TopDownPlot(const Vec2& min_m, const Vec2& max_m, int width_px) : m
   map_width_px_ = width_px;
   scale_px_per_m_ = (width_px - 2.0 * kMarginPx) / size.x();
   height_px_ = static_cast<int>(std::lround(size.y() * scale_px_per_m_)) + 2 * kMarginPx;
-  width_px_ = map_width_px_ + kColorBarPx;
+  width_px_ = map_width_px_ + (color_bar ? kColorBarPx : 0);
   surface_ = std::make_unique<Surface>();
   surface_->surface = cairo_image_surface_create(CAIRO_FORMAT_RGB24, width_px_, height_px_);
   surface_->cr = cairo_create(surface_->surface);
@@ -188,16 +188,34 @@ void TopDownPlot::DrawTitle(const std::string& title) {
   cairo_restore(cr);
 }
 
-void TopDownPlot::WritePng(const std::filesystem::path& file) const {
-  std::filesystem::path partial = file;
-  partial += ".partial";
-  cairo_surface_flush(surface_->surface);
-  if (cairo_surface_write_to_png(surface_->surface, partial.c_str()) != CAIRO_STATUS_SUCCESS) {
-    throw InputError("cannot write PNG '" + file.string() + "'");
+void TopDownPlot::WritePng(const std::filesystem::path& file) const { WriteSurfacePng(surface_->surface, file); }
+
+void TopDownPlot::WritePngSideBySide(const std::vector<const TopDownPlot*>& panels, const std::filesystem::path& file) {
+  int width = 0, height = 0;
+  for (const TopDownPlot* panel : panels) {
+    width += panel->width_px_;
+    height = std::max(height, panel->height_px_);
   }
-  std::error_code error;
-  std::filesystem::rename(partial, file, error);
-  if (error) throw InputError("cannot move '" + partial.string() + "' to '" + file.string() + "': " + error.message());
+  if (panels.empty()) throw InputError("plot: no panels to write to '" + file.string() + "'");
+  cairo_surface_t* surface = cairo_image_surface_create(CAIRO_FORMAT_RGB24, width, height);
+  cairo_t* cr = cairo_create(surface);
+  cairo_set_source_rgb(cr, 1, 1, 1);
+  cairo_paint(cr);
+  double x = 0.0;
+  for (const TopDownPlot* panel : panels) {
+    cairo_surface_flush(panel->surface_->surface);
+    cairo_set_source_surface(cr, panel->surface_->surface, x, 0.0);
+    cairo_paint(cr);
+    x += panel->width_px_;
+  }
+  cairo_destroy(cr);
+  try {
+    WriteSurfacePng(surface, file);
+  } catch (...) {
+    cairo_surface_destroy(surface);
+    throw;
+  }
+  cairo_surface_destroy(surface);
 }
 
 }  // namespace fpas::render

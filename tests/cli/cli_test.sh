@@ -67,6 +67,44 @@ else
   echo "FAIL trajectory.png is not a 510 px wide PNG (width $png_width)"; failures=$((failures + 1))
 fi
 expect "plot missing dir"   2 "run folder '$tmp/nope' does not exist" -- "$fpas" plot "$tmp/nope"
+mkdir -p "$tmp/empty"
+expect "plot neither"       2 "neither a run folder .* nor a bench folder" -- "$fpas" plot "$tmp/empty"
+
+png_size() {  # WIDTHxHEIGHT from the IHDR chunk, or "not a PNG"
+  if [ "$(head -c 8 "$1" 2>/dev/null | od -An -tx1 | tr -d ' ')" != "89504e470d0a1a0a" ]; then echo "not a PNG"; return; fi
+  od -An -tu1 -j16 -N8 "$1" | awk '{printf "%dx%d", $1*16777216 + $2*65536 + $3*256 + $4, $5*16777216 + $6*65536 + $7*256 + $8}'
+}
+expect_png() {  # expect_png <file> <WIDTHxHEIGHT>
+  local size; size=$(png_size "$1")
+  if [ "$size" = "$2" ]; then echo "ok   $(basename "$1") is a $2 PNG"; passes=$((passes + 1));
+  else echo "FAIL $(basename "$1") is $size, expected a $2 PNG"; failures=$((failures + 1)); fi
+}
+
+# The episode log and fpas render (docs/rendering.md).
+if [ -s "$tmp/episode/episode.fpaslog" ]; then echo "ok   run recorded episode.fpaslog"; passes=$((passes + 1)); else echo "FAIL run did not record episode.fpaslog"; failures=$((failures + 1)); fi
+expect "render"             0 "wrote .*video-top.mp4: [1-9][0-9]* frames at 320x180, 30 fps, camera top" -- "$fpas" render "$tmp/episode" --camera top --resolution 320x180
+expect "render to a file"   0 "wrote $tmp/clip.mp4: [1-9][0-9]* frames at 160x90, 10 fps" -- "$fpas" render "$tmp/episode" --video "$tmp/clip.mp4" --resolution 160x90 --video-fps 10
+expect "render missing dir" 2 "run folder '$tmp/nope' does not exist" -- "$fpas" render "$tmp/nope"
+expect "render no log"      2 "episode log '$tmp/run/episode.fpaslog' does not exist" -- "$fpas" render "$tmp/run"
+expect "render bad camera"  2 "unknown camera 'drone'"      -- "$fpas" render "$tmp/episode" --camera drone
+expect "render odd size"    2 "--resolution '641x360'"      -- "$fpas" render "$tmp/episode" --resolution 641x360
+expect "render unwritable"  2 "cannot .*/proc/nope/clip.mp4" -- "$fpas" render "$tmp/episode" --video /proc/nope/clip.mp4
+expect "render not mp4"     2 "must end in .mp4"            -- "$fpas" render "$tmp/episode" --video "$tmp/clip.avi"
+mkdir -p "$tmp/cut" && cp "$tmp/episode/metrics.json" "$tmp/cut/" && head -c 3000 "$tmp/episode/episode.fpaslog" > "$tmp/cut/episode.fpaslog"
+expect "render truncated"   2 "episode log '$tmp/cut/episode.fpaslog' is (truncated|corrupt)" -- "$fpas" render "$tmp/cut"
+expect "run bad record fps" 2 "--record-fps 0"              -- "$fpas" run --world flat --goals "6,2" --out "$tmp/r0" --record-fps 0
+expect "run no record"      0 "result: success"             -- "$fpas" run --world flat --goals "6,2" --out "$tmp/norec" --no-record
+if [ ! -e "$tmp/norec/episode.fpaslog" ]; then echo "ok   --no-record writes no log"; passes=$((passes + 1)); else echo "FAIL --no-record wrote a log"; failures=$((failures + 1)); fi
+
+# A tiny bench folder (WORLD/PLANNER/seed-N) and its figures.
+for planner in fpas fpas-fixed; do
+  "$fpas" run --world flat --goals "6,2" --planner "$planner" --out "$tmp/bench/flat/$planner/seed-1" --no-record > /dev/null 2>&1
+done
+expect "bench plot"         0 "wrote .*graphs-flat-seed-1.png" -- "$fpas" plot "$tmp/bench" --width 600
+expect_png "$tmp/bench/graphs-flat-seed-1.png" 600x300
+expect_png "$tmp/bench/planner-time.png" 600x360
+expect_png "$tmp/bench/travel-distance.png" 600x360
+expect "bench plot narrow"  2 "at least 200 px"             -- "$fpas" plot "$tmp/bench" --width 150
 expect "run bad goals"      2 "--goals: item 2 '7' is not 'x,y'" -- "$fpas" run --world flat --goals "6,2;7"
 expect "run bad camera"     2 "unknown camera 'drone'"      -- "$fpas" run --world flat --goals "6,2" --video "$tmp/v.mp4" --camera drone
 expect "run odd resolution" 2 "--resolution '641x360'"      -- "$fpas" run --world flat --goals "6,2" --video "$tmp/v.mp4" --resolution 641x360

@@ -20,8 +20,8 @@ Color TimeRamp(double t);
 class TopDownPlot {
  public:
   /// A canvas showing [min_m, max_m] at width_px wide (height from the aspect ratio), plus a
-  /// margin on the right for a colour bar.
-  TopDownPlot(const Vec2& min_m, const Vec2& max_m, int width_px);
+  /// margin on the right for a colour bar unless color_bar is false.
+  TopDownPlot(const Vec2& min_m, const Vec2& max_m, int width_px, bool color_bar = true);
   ~TopDownPlot();
   TopDownPlot(const TopDownPlot&) = delete;
   TopDownPlot& operator=(const TopDownPlot&) = delete;
@@ -39,6 +39,8 @@ class TopDownPlot {
   void DrawTitle(const std::string& title);
   /// Writes FILE.partial, then renames it. Throws InputError when it cannot.
   void WritePng(const std::filesystem::path& file) const;
+  /// The panels left to right in one PNG (as high as the highest), e.g. two graphs to compare.
+  static void WritePngSideBySide(const std::vector<const TopDownPlot*>& panels, const std::filesystem::path& file);
 
   int width_px() const { return width_px_; }
   int height_px() const { return height_px_; }

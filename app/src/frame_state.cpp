@@ -3,6 +3,8 @@
 #include <octomap/octomap.h>
 
 #include <algorithm>
+#include <array>
+#include <bit>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -24,12 +26,48 @@ bool IsAboveGround(std::uint64_t key, double resolution_m, const worlds::HeightG
   return c.z() >= terrain.HeightAt(c.head<2>()) + kAboveGroundM;
 }
 
-bool IsOccupied(const octomap::OcTree& tree, std::uint64_t key) {
-  const octomap::OcTreeKey k(static_cast<std::uint16_t>(key & 0xffff), static_cast<std::uint16_t>((key >> 16) & 0xffff),
-                             static_cast<std::uint16_t>((key >> 32) & 0xffff));
-  const octomap::OcTreeNode* node = tree.search(k);
-  return node != nullptr && tree.isNodeOccupied(node);
-}
+/// OcTree::search for a run of keys that lie close together: each descent starts from the
+/// deepest node the previous key's path shares with this one instead of the root (a 16-level
+/// descent is most of a lookup; neighbouring keys share all but the last few levels). Same
+/// answers as search(); valid while the tree does not change.
+class OcTreeLookup {
+ public:
+  explicit OcTreeLookup(const octomap::OcTree& tree) : tree_(tree) { path_[0] = tree.getRoot(); }
+
+  bool IsOccupied(std::uint64_t packed) {
+    const octomap::OcTreeNode* node = Search(packed);
+    return node != nullptr && tree_.isNodeOccupied(node);
+  }
+
+ private:
+  const octomap::OcTreeNode* Search(std::uint64_t packed) {
+    if (path_[0] == nullptr) return nullptr;
+    const octomap::OcTreeKey key(static_cast<std::uint16_t>(packed & 0xffff), static_cast<std::uint16_t>((packed >> 16) & 0xffff),
+                                 static_cast<std::uint16_t>((packed >> 32) & 0xffff));
+    const unsigned depth = tree_.getTreeDepth();
+    // The node at depth d is fixed by the keys' bits above (depth - d): shared while those agree.
+    const unsigned diff = static_cast<unsigned>((key[0] ^ last_[0]) | (key[1] ^ last_[1]) | (key[2] ^ last_[2]));
+    int d = std::min(valid_depth_, static_cast<int>(depth) - static_cast<int>(std::bit_width(diff)));
+    d = std::max(d, 0);
+    last_ = key;
+    for (; d < static_cast<int>(depth); ++d) {
+      const octomap::OcTreeNode* node = path_[static_cast<std::size_t>(d)];
+      const unsigned child = octomap::computeChildIdx(key, static_cast<int>(depth) - 1 - d);
+      if (!tree_.nodeChildExists(node, child)) {
+        valid_depth_ = d;
+        return tree_.nodeHasChildren(node) ? nullptr : node;  // a pruned leaf covers the key
+      }
+      path_[static_cast<std::size_t>(d) + 1] = tree_.getNodeChild(node, child);
+    }
+    valid_depth_ = static_cast<int>(depth);
+    return path_[depth];
+  }
+
+  const octomap::OcTree& tree_;
+  std::array<const octomap::OcTreeNode*, 17> path_{};  // path_[d]: the last key's node at depth d
+  octomap::OcTreeKey last_{0, 0, 0};
+  int valid_depth_ = 0;  // path_[0..valid_depth_] belong to last_
+};
 
 std::uint64_t Pack(const octomap::OcTreeKey& k) { return PackVoxelKey(k[0], k[1], k[2]); }
 
@@ -133,13 +171,14 @@ void FrameStateBuilder::UpdateVoxels(const EpisodeView& view) {
     keys = OccupiedVoxelsAboveGround(map, view.world.terrain);
   } else {
     const octomap::OcTree& tree = map.Tree();
+    OcTreeLookup lookup(tree);
     const std::vector<std::uint64_t>& before = voxels_->keys;
     // Freed voxels can only lie within the scan's free-space range (plus a voxel's diagonal).
     const Vec3 origin = view.last_scan.origin_world;
     const double reach_m = map.options().free_range_m + 2.0 * resolution_m;
     keys.reserve(before.size() + 64);
     for (std::uint64_t key : before) {
-      if ((VoxelCenter(key, resolution_m) - origin).squaredNorm() > reach_m * reach_m || IsOccupied(tree, key)) keys.push_back(key);
+      if ((VoxelCenter(key, resolution_m) - origin).squaredNorm() > reach_m * reach_m || lookup.IsOccupied(key)) keys.push_back(key);
     }
     // New occupied voxels can only lie at the end points of the scan's returns.
     std::vector<std::uint64_t> candidates;
@@ -154,8 +193,9 @@ void FrameStateBuilder::UpdateVoxels(const EpisodeView& view) {
     candidates.erase(std::unique(candidates.begin(), candidates.end()), candidates.end());
     std::vector<std::uint64_t> added;
     for (std::uint64_t key : candidates) {
-      if (!std::binary_search(before.begin(), before.end(), key) && IsOccupied(tree, key) &&
-          IsAboveGround(key, resolution_m, view.world.terrain)) {
+      // Most returns are ground: the cheap height test first spares their lookups.
+      if (IsAboveGround(key, resolution_m, view.world.terrain) && !std::binary_search(before.begin(), before.end(), key) &&
+          lookup.IsOccupied(key)) {
         added.push_back(key);
       }
     }

@@ -158,7 +158,18 @@ Command AddRunCommand(CLI::App& app) {
                 throw InputError("--record-fps " + std::to_string(args->record_fps) + ": must be from 1 to 240");
               }
               EpisodeLogHeader header;
+              // Paths made absolute, so fpas render finds the world from any folder.
               header.world = args->source;
+              // (A regular file wins over a built-in name, as in worlds::LoadWorld; a folder does not.)
+              const auto absolute_if = [](std::string& path, bool is_folder) {
+                std::error_code error;
+                if (!path.empty() && (is_folder ? std::filesystem::is_directory(path, error) : std::filesystem::is_regular_file(path, error))) {
+                  path = std::filesystem::absolute(path).string();
+                }
+              };
+              absolute_if(header.world.world, false);
+              absolute_if(header.world.scenario, false);
+              for (std::string& d : header.world.mesh_dirs) absolute_if(d, true);
               header.world_fingerprint = WorldFingerprint(world);
               header.goals = world.goals;
               header.planner = options.planner;

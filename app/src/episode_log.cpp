@@ -26,8 +26,8 @@ constexpr std::uint8_t kFrameRecord = 'F';
 constexpr std::uint8_t kEndRecord = 'E';
 /// A list longer than this is a corrupt count, not data (a scan has 10^4 returns, a map 10^6 voxels).
 constexpr std::uint64_t kMaxListLength = std::uint64_t{1} << 26;
-/// zlib level 3: on forest-small level 6 writes 8 % less (4.02 vs 4.37 MB) in twice the time,
-/// level 1 4 % more for a few % less time.
+/// zlib level 3: on forest-small level 6 writes 8 % less (2.58 vs 2.79 MB) in twice the time,
+/// level 1 5 % more in about the same time.
 constexpr int kCompressionLevel = 3;
 constexpr std::size_t kChunkBytes = 1 << 16;
 

@@ -4,16 +4,14 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
-#include <map>
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <limits>
-#include <set>
 #include <type_traits>
 
+#include "fpas/app/bench/report.h"
 #include "fpas/app/io.h"
 #include "fpas/common/error.h"
-#include "fpas/common/stats.h"
 #include "fpas/render/bar_chart.h"
 #include "fpas/render/top_down_plot.h"
 #include "fpas/worlds/ground_truth.h"
@@ -140,164 +138,107 @@ int PlotRun(const fs::path& dir, int width_px) {
   return 0;
 }
 
-// ---- A bench folder: DIR/<world>/<planner>/seed-<S>/metrics.json ------------------------------
+// ---- A bench folder: DIR/<world>/<planner>/seed-<S>/ (read as `fpas report` reads it) ---------
 
-struct BenchRun {
-  std::string world;    ///< the world's folder name
-  std::string planner;  ///< the planner's folder name
-  std::uint64_t seed = 0;
-  fs::path dir;
-  nlohmann::json metrics;
-  double planner_ms = 0.0;  ///< mean planner time per cycle over the whole run
-  double travel_m = 0.0;
-  bool success = false;
-};
-
-/// "seed-<digits>" -> the number.
-bool ParseSeedFolder(const std::string& name, std::uint64_t* seed) {
-  if (name.rfind("seed-", 0) != 0 || name.size() == 5) return false;
-  for (std::size_t i = 5; i < name.size(); ++i) {
-    if (name[i] < '0' || name[i] > '9') return false;
-  }
-  *seed = std::stoull(name.substr(5));
-  return true;
-}
-
-std::vector<fs::path> SortedSubfolders(const fs::path& dir) {
-  std::vector<fs::path> folders;
+/// A folder is a bench folder when it has some WORLD/PLANNER/seed-N/ below it.
+bool HasEpisodeFolder(const fs::path& dir) {
   std::error_code error;
-  for (const fs::directory_entry& e : fs::directory_iterator(dir, error)) {
-    if (e.is_directory()) folders.push_back(e.path());
-  }
-  std::sort(folders.begin(), folders.end());
-  return folders;
-}
-
-std::vector<BenchRun> FindBenchRuns(const fs::path& dir) {
-  std::vector<BenchRun> runs;
-  for (const fs::path& world_dir : SortedSubfolders(dir)) {
-    for (const fs::path& planner_dir : SortedSubfolders(world_dir)) {
-      for (const fs::path& seed_dir : SortedSubfolders(planner_dir)) {
-        BenchRun run;
-        if (!ParseSeedFolder(seed_dir.filename().string(), &run.seed) || !fs::exists(seed_dir / "metrics.json")) continue;
-        run.world = world_dir.filename().string();
-        run.planner = planner_dir.filename().string();
-        run.dir = seed_dir;
-        runs.push_back(std::move(run));
+  for (const fs::directory_entry& world : fs::directory_iterator(dir, error)) {
+    if (!world.is_directory(error)) continue;
+    for (const fs::directory_entry& planner : fs::directory_iterator(world.path(), error)) {
+      if (!planner.is_directory(error)) continue;
+      for (const fs::directory_entry& seed : fs::directory_iterator(planner.path(), error)) {
+        const std::string name = seed.path().filename().string();
+        if (seed.is_directory(error) && name.size() > 5 && name.rfind("seed-", 0) == 0 &&
+            name.find_first_not_of("0123456789", 5) == std::string::npos) {
+          return true;
+        }
       }
     }
   }
-  return runs;
+  return false;
 }
 
-void ReadBenchMetrics(BenchRun& run) {
-  const fs::path file = run.dir / "metrics.json";
-  run.metrics = ReadJson(file);
-  run.success = run.metrics.value("success", false);
-  run.travel_m = Field<double>(run.metrics, "travel_distance_m", file);
-  // Per-goal means weighted by their cycles: the mean over every cycle of the run.
-  double total_ms = 0.0, cycles = 0.0;
-  if (run.metrics.contains("goals")) {
-    for (const auto& g : run.metrics["goals"]) {
-      const double n = g.value("planner_cycles", 0.0);
-      total_ms += n * g.value("planner_time_ms_mean", 0.0);
-      cycles += n;
-    }
-  }
-  run.planner_ms = cycles > 0.0 ? total_ms / cycles : 0.0;
-}
-
-/// fpas and fpas-fixed first (the paper's comparison), then the others by name.
-std::vector<std::string> PlannerOrder(const std::vector<BenchRun>& runs) {
-  std::set<std::string> names;
-  for (const BenchRun& r : runs) names.insert(r.planner);
-  std::vector<std::string> order;
-  for (const char* first : {"fpas", "fpas-fixed"}) {
-    if (names.erase(first) != 0) order.emplace_back(first);
-  }
-  order.insert(order.end(), names.begin(), names.end());
-  return order;
-}
-
-/// Sample standard deviation (0 for fewer than two values): the spread over seeds.
-double Spread(const std::vector<double>& values) {
-  if (values.size() < 2) return 0.0;
-  const double mean = Mean(values);
-  double sum = 0.0;
-  for (double v : values) sum += (v - mean) * (v - mean);
-  return std::sqrt(sum / static_cast<double>(values.size() - 1));
+fs::path EpisodeFolder(const fs::path& dir, const bench::EpisodeEntry& e) {
+  return dir / e.world / e.planner / ("seed-" + std::to_string(e.seed));
 }
 
 /// The paper's Fig. 7 for one world and seed: the global graph of fpas and of fpas-fixed side by
 /// side over the ground-truth map, node counts in the titles.
-void PlotGraphComparison(const BenchRun& adaptive, const BenchRun& fixed, int width_px, const fs::path& file) {
-  const worlds::WorldSpec world = WorldOfRun(adaptive.metrics, adaptive.dir / "metrics.json");
+void PlotGraphComparison(const fs::path& adaptive_dir, const fs::path& fixed_dir, int width_px, const fs::path& file) {
+  const worlds::WorldSpec world = WorldOfRun(ReadJson(adaptive_dir / "metrics.json"), adaptive_dir / "metrics.json");
   const worlds::OccupancyGrid2 obstacles = worlds::RasterizeObstacles(world, worlds::GroundTruthOptions{});
   const int panel_px = std::max(64, width_px / 2);
   std::vector<std::unique_ptr<render::TopDownPlot>> panels;
-  for (const BenchRun* run : {&adaptive, &fixed}) {
+  for (const auto& [run_dir, label] : {std::pair{adaptive_dir, "adaptive sampling (fpas)"}, std::pair{fixed_dir, "fixed sampling (fpas-fixed)"}}) {
     auto plot = std::make_unique<render::TopDownPlot>(world.bounds.min_m, world.bounds.max_m, panel_px, false);
     DrawWorld(*plot, world, obstacles);
-    plot->DrawPolyline(TrailOf(ReadTrajectoryCsv(run->dir / "trajectory.csv")), {0.6f, 0.6f, 0.6f, 1.0f}, 1.5);
-    const std::size_t nodes = DrawGraph(*plot, run->dir / "graph.json");
-    plot->DrawTitle(std::string(run == &adaptive ? "adaptive sampling" : "fixed sampling") + " (" + run->planner + "): " +
-                    std::to_string(nodes) + " nodes");
+    plot->DrawPolyline(TrailOf(ReadTrajectoryCsv(run_dir / "trajectory.csv")), {0.6f, 0.6f, 0.6f, 1.0f}, 1.5);
+    const std::size_t nodes = DrawGraph(*plot, run_dir / "graph.json");
+    plot->DrawTitle(std::string(label) + ": " + std::to_string(nodes) + " nodes");
     panels.push_back(std::move(plot));
   }
   render::TopDownPlot::WritePngSideBySide({panels[0].get(), panels[1].get()}, file);
   std::printf("wrote %s\n", file.c_str());
 }
 
-int PlotBench(const fs::path& dir, std::vector<BenchRun> runs, int width_px) {
+int PlotBench(const fs::path& dir, int width_px) {
   if (width_px < 200) throw InputError("--width " + std::to_string(width_px) + ": a bench folder's charts need at least 200 px");
-  for (BenchRun& run : runs) ReadBenchMetrics(run);
-  std::vector<std::string> worlds_in_order;
-  for (const BenchRun& r : runs) {
-    if (std::find(worlds_in_order.begin(), worlds_in_order.end(), r.world) == worlds_in_order.end()) worlds_in_order.push_back(r.world);
+  const bench::BenchFolder folder = bench::LoadBenchFolder(dir);
+  for (const bench::FolderProblem& p : folder.problems) {
+    std::fprintf(stderr, "fpas: warning: %s: %s (left out)\n", (dir / p.path).c_str(), p.why.c_str());
   }
-  const std::vector<std::string> planners = PlannerOrder(runs);
 
   // Fig. 7: every world and seed with both an fpas and an fpas-fixed run that wrote its graph.
   int comparisons = 0;
-  for (const BenchRun& a : runs) {
-    if (a.planner != "fpas" || !fs::exists(a.dir / "graph.json")) continue;
-    for (const BenchRun& b : runs) {
-      if (b.planner != "fpas-fixed" || b.world != a.world || b.seed != a.seed || !fs::exists(b.dir / "graph.json")) continue;
-      PlotGraphComparison(a, b, width_px, dir / ("graphs-" + a.world + "-seed-" + std::to_string(a.seed) + ".png"));
+  for (const bench::EpisodeEntry& a : folder.episodes) {
+    if (a.planner != "fpas" || !a.metrics || !fs::exists(EpisodeFolder(dir, a) / "graph.json")) continue;
+    for (const bench::EpisodeEntry& b : folder.episodes) {
+      if (b.planner != "fpas-fixed" || b.world != a.world || b.seed != a.seed || !b.metrics ||
+          !fs::exists(EpisodeFolder(dir, b) / "graph.json")) {
+        continue;
+      }
+      PlotGraphComparison(EpisodeFolder(dir, a), EpisodeFolder(dir, b), width_px,
+                          dir / ("graphs-" + a.world + "-seed-" + std::to_string(a.seed) + ".png"));
       ++comparisons;
     }
   }
   if (comparisons == 0) std::printf("no world and seed has both an fpas and an fpas-fixed run with graph.json: no graph comparison\n");
 
-  // The paper's tables as bar charts: mean over seeds, error bars = standard deviation over seeds.
-  render::BarChart time_chart{"Planner time per planning cycle (mean over seeds, bars: standard deviation)", "planner time per cycle (ms)",
+  // The paper's tables (the report's whole-episode rows) as bar charts: one group per world, one
+  // bar per planner, error bars = standard deviation over seeds, the paper's value as a mark.
+  const bench::Report report = bench::BuildReport(folder);
+  std::vector<std::string> worlds_in_order, planners;
+  for (const bench::PaperTableRow& row : report.paper_rows) {
+    if (row.goal != 0) continue;
+    if (std::find(worlds_in_order.begin(), worlds_in_order.end(), row.world) == worlds_in_order.end()) worlds_in_order.push_back(row.world);
+    if (std::find(planners.begin(), planners.end(), row.planner) == planners.end()) planners.push_back(row.planner);
+  }
+  render::BarChart time_chart{"Planner time per step (successful runs: mean over goals; bars: sd over seeds)", "planner time per step (ms)",
                               worlds_in_order, {}};
-  render::BarChart distance_chart{"Travel distance over the goal sequence (successful runs; bars: standard deviation)",
-                                  "travel distance (m)", worlds_in_order, {}};
-  std::printf("%-16s %-12s %5s %8s %18s %20s\n", "world", "planner", "runs", "success", "planner ms/cycle", "travel m (success)");
+  render::BarChart distance_chart{"Total travel distance (successful runs; bars: sd over seeds)", "travel distance (m)", worlds_in_order, {}};
+  const double nan = std::numeric_limits<double>::quiet_NaN();
   for (std::size_t p = 0; p < planners.size(); ++p) {
-    render::BarSeries time_series{planners[p], render::SeriesColor(p), {}, {}, {}};
-    render::BarSeries distance_series{planners[p], render::SeriesColor(p), {}, {}, {}};
+    render::BarSeries time_series{planners[p], render::SeriesColor(p), {}, {}, {}, {}};
+    render::BarSeries distance_series = time_series;
     for (const std::string& world : worlds_in_order) {
-      std::vector<double> times, distances;
-      int count = 0;
-      for (const BenchRun& r : runs) {
-        if (r.world != world || r.planner != planners[p]) continue;
-        ++count;
-        times.push_back(r.planner_ms);
-        if (r.success) distances.push_back(r.travel_m);
-      }
-      const double nan = std::numeric_limits<double>::quiet_NaN();
-      time_series.values.push_back(times.empty() ? nan : Mean(times));
-      time_series.errors.push_back(Spread(times));
-      time_series.notes.push_back(times.empty() ? "" : "n=" + std::to_string(times.size()));
-      distance_series.values.push_back(distances.empty() ? nan : Mean(distances));
-      distance_series.errors.push_back(Spread(distances));
-      distance_series.notes.push_back(count == 0 ? "" : std::to_string(distances.size()) + "/" + std::to_string(count) + " ok");
-      if (count > 0) {
-        std::printf("%-16s %-12s %5d %8zu %10.2f +- %5.2f %12.2f +- %5.2f\n", world.c_str(), planners[p].c_str(), count, distances.size(),
-                    Mean(times), Spread(times), distances.empty() ? 0.0 : Mean(distances), Spread(distances));
-      }
+      const auto row = std::find_if(report.paper_rows.begin(), report.paper_rows.end(), [&](const bench::PaperTableRow& r) {
+        return r.goal == 0 && r.world == world && r.planner == planners[p];
+      });
+      const auto outcome = std::find_if(report.outcome_rows.begin(), report.outcome_rows.end(),
+                                        [&](const bench::OutcomeRow& r) { return r.world == world && r.planner == planners[p]; });
+      const bool have = row != report.paper_rows.end() && row->planner_time_ms.n > 0;
+      const std::string note = outcome == report.outcome_rows.end()
+                                   ? ""
+                                   : std::to_string(outcome->successes) + "/" + std::to_string(outcome->episodes) + " ok";
+      time_series.values.push_back(have ? row->planner_time_ms.mean : nan);
+      time_series.errors.push_back(have ? row->planner_time_ms.sd : 0.0);
+      time_series.references.push_back(row != report.paper_rows.end() ? row->paper_planner_time_ms.value_or(nan) : nan);
+      time_series.notes.push_back(note);
+      distance_series.values.push_back(have ? row->travel_distance_m.mean : nan);
+      distance_series.errors.push_back(have ? row->travel_distance_m.sd : 0.0);
+      distance_series.references.push_back(row != report.paper_rows.end() ? row->paper_travel_distance_m.value_or(nan) : nan);
+      distance_series.notes.push_back(note);
     }
     time_chart.series.push_back(std::move(time_series));
     distance_chart.series.push_back(std::move(distance_series));
@@ -306,7 +247,7 @@ int PlotBench(const fs::path& dir, std::vector<BenchRun> runs, int width_px) {
   render::WriteBarChartPng(time_chart, width_px, height_px, dir / "planner-time.png");
   std::printf("wrote %s\n", (dir / "planner-time.png").c_str());
   render::WriteBarChartPng(distance_chart, width_px, height_px, dir / "travel-distance.png");
-  std::printf("wrote %s\n", (dir / "travel-distance.png").c_str());
+  std::printf("wrote %s (the numbers: fpas report %s)\n", (dir / "travel-distance.png").c_str(), dir.c_str());
   return 0;
 }
 
@@ -316,11 +257,10 @@ int Plot(const PlotArguments& args) {
   if (args.width_px < 64 || args.width_px > 16384) throw InputError("--width " + std::to_string(args.width_px) + ": must be from 64 to 16384");
   PrepareOutputDirectory(dir);  // the figures go beside the data: fail now, not after the work
   if (fs::exists(dir / "metrics.json")) return PlotRun(dir, args.width_px);
-  std::vector<BenchRun> runs = FindBenchRuns(dir);
-  if (runs.empty()) {
-    throw InputError("'" + dir.string() + "' is neither a run folder (metrics.json) nor a bench folder (WORLD/PLANNER/seed-N/metrics.json)");
+  if (!HasEpisodeFolder(dir)) {
+    throw InputError("'" + dir.string() + "' is neither a run folder (metrics.json) nor a bench folder (WORLD/PLANNER/seed-N/)");
   }
-  return PlotBench(dir, std::move(runs), args.width_px);
+  return PlotBench(dir, args.width_px);
 }
 
 }  // namespace

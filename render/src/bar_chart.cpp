@@ -56,9 +56,16 @@ void WriteBarChartPng(const BarChart& chart, int width_px, int height_px, const 
   const double font = std::clamp(height_px / 40.0, 11.0, 20.0);
   const double left = 5.0 * font, right = width_px - 1.5 * font, top = 4.5 * font, bottom = height_px - 3.5 * font;
   double y_max = 0.0;
+  bool any_reference = false;
   for (const BarSeries& s : chart.series) {
     for (std::size_t g = 0; g < s.values.size(); ++g) {
       if (std::isfinite(s.values[g])) y_max = std::max(y_max, s.values[g] + (g < s.errors.size() ? s.errors[g] : 0.0));
+    }
+    for (double r : s.references) {
+      if (std::isfinite(r)) {
+        y_max = std::max(y_max, r);
+        any_reference = true;
+      }
     }
   }
   if (!(y_max > 0.0)) y_max = 1.0;
@@ -101,8 +108,8 @@ void WriteBarChartPng(const BarChart& chart, int width_px, int height_px, const 
     Text(cr, chart.groups[g], slot_x + 0.5 * slot, bottom + 1.3 * font, 0.9 * font, false, 0.5);
     for (std::size_t s = 0; s < chart.series.size(); ++s) {
       const BarSeries& series = chart.series[s];
-      if (g >= series.values.size() || !std::isfinite(series.values[g])) continue;
       const double x = slot_x + 0.1 * slot + bar_w * static_cast<double>(s);
+      if (g >= series.values.size() || !std::isfinite(series.values[g])) continue;
       const double v = series.values[g];
       cairo_set_source_rgba(cr, series.color.r, series.color.g, series.color.b, series.color.a);
       cairo_rectangle(cr, x + 0.05 * bar_w, to_y(v), 0.9 * bar_w, bottom - to_y(v));
@@ -128,9 +135,38 @@ void WriteBarChartPng(const BarChart& chart, int width_px, int height_px, const 
     }
   }
 
+  // Reference marks, over the bars.
+  for (std::size_t g = 0; g < chart.groups.size(); ++g) {
+    for (std::size_t s = 0; s < chart.series.size(); ++s) {
+      const BarSeries& series = chart.series[s];
+      if (g >= series.references.size() || !std::isfinite(series.references[g])) continue;
+      const double x = left + slot * static_cast<double>(g) + 0.1 * slot + bar_w * static_cast<double>(s);
+      cairo_set_source_rgb(cr, 0, 0, 0);
+      cairo_set_line_width(cr, 3.0);
+      cairo_move_to(cr, x, to_y(series.references[g]));
+      cairo_line_to(cr, x + bar_w, to_y(series.references[g]));
+      cairo_stroke(cr);
+    }
+  }
+  cairo_set_line_width(cr, 1.0);
+
   // Legend, top right.
   double legend_y = 2.9 * font;
   double legend_x = right;
+  if (any_reference) {
+    cairo_select_font_face(cr, "sans-serif", CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_NORMAL);
+    cairo_set_font_size(cr, 0.85 * font);
+    cairo_text_extents_t extents;
+    cairo_text_extents(cr, chart.reference_label.c_str(), &extents);
+    legend_x -= extents.x_advance + 2.2 * font;
+    cairo_set_source_rgb(cr, 0, 0, 0);
+    cairo_set_line_width(cr, 3.0);
+    cairo_move_to(cr, legend_x, legend_y - 0.3 * font);
+    cairo_line_to(cr, legend_x + 0.9 * font, legend_y - 0.3 * font);
+    cairo_stroke(cr);
+    cairo_set_line_width(cr, 1.0);
+    Text(cr, chart.reference_label, legend_x + 1.2 * font, legend_y, 0.85 * font, false, 0.0);
+  }
   for (std::size_t s = chart.series.size(); s-- > 0;) {
     const BarSeries& series = chart.series[s];
     cairo_select_font_face(cr, "sans-serif", CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_NORMAL);

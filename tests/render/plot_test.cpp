@@ -7,6 +7,7 @@
 #include <cmath>
 #include <filesystem>
 #include <limits>
+#include <vector>
 
 #include "fpas/common/error.h"
 #include "fpas/render/bar_chart.h"
@@ -44,8 +45,8 @@ TEST(BarChart, AValidPngOfTheRequestedSizeWithTheBarsInTheirColours) {
   std::filesystem::remove(file);
   const double nan = std::numeric_limits<double>::quiet_NaN();
   BarChart chart{"title", "ms", {"a", "b"}, {}};
-  chart.series.push_back({"tall", SeriesColor(0), {10.0, 10.0}, {1.0, 0.0}, {"n=3", ""}});
-  chart.series.push_back({"missing in a", SeriesColor(1), {nan, 5.0}, {0.0, 0.0}, {}});
+  chart.series.push_back({"tall", SeriesColor(0), {10.0, 10.0}, {1.0, 0.0}, {"n=3", ""}, {4.0, nan}});
+  chart.series.push_back({"missing in a", SeriesColor(1), {nan, 5.0}, {0.0, 0.0}, {}, {}});
   WriteBarChartPng(chart, 640, 400, file);
   const Png png(file);
   ASSERT_TRUE(png.valid());
@@ -53,11 +54,23 @@ TEST(BarChart, AValidPngOfTheRequestedSizeWithTheBarsInTheirColours) {
   EXPECT_EQ(png.height(), 400);
   // Find the colours along a horizontal line low in the plot (every bar reaches down to it).
   int tall = 0, short_bar = 0;
+  std::vector<int> tall_starts;  // where each run of the tall series' colour begins
   for (int x = 0; x < 640; ++x) {
     const auto rgb = png.RgbAt(x, 330);
-    tall += Near(rgb, SeriesColor(0));
+    const bool is_tall = Near(rgb, SeriesColor(0));
+    if (is_tall && (x == 0 || !Near(png.RgbAt(x - 1, 330), SeriesColor(0)))) tall_starts.push_back(x);
+    tall += is_tall;
     short_bar += Near(rgb, SeriesColor(1));
   }
+  // The reference mark (4 in group a, none in group b) crosses the bar in black, off its error bar.
+  ASSERT_EQ(tall_starts.size(), 2u);
+  const auto black_rows = [&](int x) {
+    int n = 0;
+    for (int y = 150; y < 360; ++y) n += png.RgbAt(x, y) == std::array<int, 3>{0, 0, 0};
+    return n;
+  };
+  EXPECT_GE(black_rows(tall_starts[0] + 8), 2);
+  EXPECT_EQ(black_rows(tall_starts[1] + 8), 0);
   EXPECT_GT(tall, 2 * 50);          // two bars of ~100 px each
   EXPECT_GT(short_bar, 50);         // one bar (the NaN slot is empty)
   EXPECT_LT(short_bar, tall);        // one bar against two

@@ -19,6 +19,9 @@ struct BarSeries {
   std::vector<double> errors;
   /// Text under each bar's value (e.g. "n=3"); may be empty.
   std::vector<std::string> notes;
+  /// A reference value per group drawn as a black mark across the bar (e.g. the paper's number);
+  /// NaN or missing: none.
+  std::vector<double> references;
 };
 
 struct BarChart {
@@ -26,6 +29,7 @@ struct BarChart {
   std::string y_label;
   std::vector<std::string> groups;
   std::vector<BarSeries> series;
+  std::string reference_label = "paper";  ///< legend entry of the reference marks (shown when any is set)
 };
 
 /// A colour per series index, distinct for the first eight.

@@ -49,6 +49,9 @@ struct VideoEncoder::Codec {
     int status = avcodec_send_frame(encoder, input);
     if (status < 0) throw std::runtime_error("video: encoding failed: " + AvError(status));
     while ((status = avcodec_receive_packet(encoder, packet)) >= 0) {
+      // Each frame lasts one tick of 1 / fps. Left 0, the muxer guesses the last frame's duration
+      // and at some rates the MP4 edit list then ends a frame early (players show one less).
+      if (packet->duration == 0) packet->duration = 1;
       av_packet_rescale_ts(packet, encoder->time_base, stream->time_base);
       packet->stream_index = stream->index;
       status = av_interleaved_write_frame(format, packet);

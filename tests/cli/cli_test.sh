@@ -92,6 +92,14 @@ expect "render unwritable"  2 "cannot .*/proc/nope/clip.mp4" -- "$fpas" render "
 expect "render not mp4"     2 "must end in .mp4"            -- "$fpas" render "$tmp/episode" --video "$tmp/clip.avi"
 mkdir -p "$tmp/cut" && cp "$tmp/episode/metrics.json" "$tmp/cut/" && head -c 3000 "$tmp/episode/episode.fpaslog" > "$tmp/cut/episode.fpaslog"
 expect "render truncated"   2 "episode log '$tmp/cut/episode.fpaslog' is (truncated|corrupt)" -- "$fpas" render "$tmp/cut"
+# A world file: the log names it by its absolute path (render works from any folder) and refuses
+# it once edited.
+printf 'name: yard\nbounds: {min: [-10, -10], max: [10, 10]}\nterrain: flat\nboxes:\n  - {pose: [4, 0, 1], size: [0.4, 4, 2]}\nstart: {position: [0, 0], yaw: 0}\ngoals: [[7, 1]]\n' > "$tmp/yard.yaml"
+fpas_abs=$(realpath "$fpas")
+(cd "$tmp" && "$fpas_abs" run --world yard.yaml --out "$tmp/yard" > /dev/null 2>&1)
+expect "render a world file" 0 "wrote .*video-top.mp4"      -- "$fpas" render "$tmp/yard" --camera top --resolution 160x90
+sed -i 's/size: \[0.4, 4, 2\]/size: [0.4, 5, 2]/' "$tmp/yard.yaml"
+expect "render edited world" 2 "world '$tmp/yard.yaml' .* no longer matches" -- "$fpas" render "$tmp/yard" --resolution 160x90
 expect "run bad record fps" 2 "--record-fps 0"              -- "$fpas" run --world flat --goals "6,2" --out "$tmp/r0" --record-fps 0
 expect "run no record"      0 "result: success"             -- "$fpas" run --world flat --goals "6,2" --out "$tmp/norec" --no-record
 if [ ! -e "$tmp/norec/episode.fpaslog" ]; then echo "ok   --no-record writes no log"; passes=$((passes + 1)); else echo "FAIL --no-record wrote a log"; failures=$((failures + 1)); fi

@@ -27,3 +27,19 @@ pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 pkg_check_modules(LIBAV REQUIRED IMPORTED_TARGET libavcodec libavformat libavutil libswscale)
 # zlib compresses the episode log (app/, fpas render).
 find_package(ZLIB REQUIRED)
+# OpenCV contour extraction (cv::findContours, cv::approxPolyDP) for the far baseline in planner/:
+# core + imgproc only. Debian's OpenCVConfig.cmake ships in libopencv-dev, which pulls in every
+# OpenCV module (~140 packages); with just libopencv-core-dev and libopencv-imgproc-dev installed
+# the two libraries are found directly. Either way: one target, fpas::opencv.
+find_package(OpenCV QUIET COMPONENTS core imgproc)
+add_library(fpas_opencv INTERFACE)
+add_library(fpas::opencv ALIAS fpas_opencv)
+if(OpenCV_FOUND)
+  target_link_libraries(fpas_opencv INTERFACE opencv_core opencv_imgproc)
+else()
+  find_path(FPAS_OPENCV_INCLUDE_DIR opencv2/imgproc.hpp PATH_SUFFIXES opencv4 REQUIRED)
+  find_library(FPAS_OPENCV_CORE_LIBRARY opencv_core REQUIRED)
+  find_library(FPAS_OPENCV_IMGPROC_LIBRARY opencv_imgproc REQUIRED)
+  target_include_directories(fpas_opencv SYSTEM INTERFACE ${FPAS_OPENCV_INCLUDE_DIR})
+  target_link_libraries(fpas_opencv INTERFACE ${FPAS_OPENCV_IMGPROC_LIBRARY} ${FPAS_OPENCV_CORE_LIBRARY})
+endif()

@@ -1,3 +1,3 @@
 fpas_add_module(common
-  SOURCES src/stats.cpp src/geometry.cpp
+  SOURCES src/stats.cpp src/geometry.cpp src/occupancy_grid2.cpp
   PUBLIC_DEPS Eigen3::Eigen)

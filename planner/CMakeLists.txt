@@ -1,5 +1,6 @@
-# planner/: the OctoMap map, the 2.5D traversability view, frontiers, graph search and FPAS.
-# Depends on common + OctoMap only (never Bullet, rendering, YAML or the CLI).
+# planner/: the OctoMap map, the 2.5D traversability view, frontiers, graph search, FPAS and the
+# baselines. Depends on common, OctoMap and OpenCV (core + imgproc, the far baseline's contours;
+# private) only: never Bullet, rendering, YAML or the CLI.
 fpas_add_module(planner
   SOURCES
     src/traversability_grid.cpp
@@ -11,9 +12,17 @@ fpas_add_module(planner
     src/dynamic_rrt.cpp
     src/fpas_equations.cpp
     src/fpas_planner.cpp
+    src/dsvp_graph.cpp
+    src/obstacle_layer.cpp
+    src/baseline_planner.cpp
+    src/far_contours.cpp
+    src/far_planner.cpp
+    src/d_star_lite.cpp
+    src/grid_planner.cpp
+    src/oracle_planner.cpp
     src/planner.cpp
   PUBLIC_DEPS fpas::common
-  PRIVATE_DEPS ${OCTOMAP_LIBRARIES} Threads::Threads)
+  PRIVATE_DEPS ${OCTOMAP_LIBRARIES} Threads::Threads fpas::opencv)
 # OctoMap headers stay private: only occupancy_map.cpp includes them (the public header
 # forward-declares octomap::OcTree), except for users of OccupancyMap::Tree().
 target_include_directories(fpas_planner SYSTEM PUBLIC ${OCTOMAP_INCLUDE_DIRS})

@@ -18,6 +18,7 @@ packages=(
   libavcodec-dev libavformat-dev libavutil-dev libswscale-dev  # H.264 MP4 encoding
   zlib1g-dev             # episode log compression (fpas render)
   libstb-dev             # image decoding for ROS maps (PGM/PNG) and heightmaps
+  libopencv-core-dev libopencv-imgproc-dev  # contour extraction for the far baseline
   libgtest-dev libgmock-dev
   libbenchmark-dev
 )

@@ -2,12 +2,14 @@
 
 #include <cmath>
 #include <cstdio>
+#include <optional>
 #include <nlohmann/json.hpp>
 
 #include "fpas/app/sim_rig.h"
 #include "fpas/common/error.h"
 #include "fpas/common/stats.h"
 #include "fpas/common/stopwatch.h"
+#include "fpas/worlds/ground_truth.h"
 
 namespace fpas::app {
 
@@ -73,7 +75,11 @@ EpisodeResult RunEpisode(const worlds::WorldSpec& world, const EpisodeOptions& o
   // The world ends at its bounds (no ground beyond): the planner must not plan or explore there.
   planner_options.map.traversability.region_min_m = world.bounds.min_m;
   planner_options.map.traversability.region_max_m = world.bounds.max_m;
-  const std::unique_ptr<planner::Planner> planner = planner::MakePlanner(options.planner, planner_options);
+  // The oracle plans on the ground truth: the same rasterization as the optimum's (not inflated).
+  std::optional<OccupancyGrid2> truth;
+  planner::PlannerPrior prior;
+  if (planner::NeedsGroundTruth(options.planner)) prior.ground_truth_obstacles = &truth.emplace(worlds::RasterizeObstacles(world, {}));
+  const std::unique_ptr<planner::Planner> planner = planner::MakePlanner(options.planner, planner_options, prior);
 
   const vehicles::PurePursuitOptions follower_options = FollowerFor(options.follower, options.vehicle);
   vehicles::PurePursuit follower(follower_options);

@@ -1,6 +1,7 @@
 #include "fpas/planner/fpas_planner.h"
 
 #include "fpas/planner/grid_search.h"
+#include "fpas/planner/path_tools.h"
 
 #include <algorithm>
 #include <cmath>
@@ -17,18 +18,7 @@ Vec3 Lift(const Vec2& p, double z) { return {p.x(), p.y(), z}; }
 // p itself when traversable, else the traversable cell centre nearest p within radius_m: a goal
 // or frontier inside the inflation (next to a wall) is served from there.
 std::optional<Vec2> NearestTraversableWithin(const TraversabilityGrid& grid, const Vec2& p, double radius_m) {
-  if (grid.IsTraversableAt(p)) return p;
-  std::optional<Vec2> best;
-  const CellIndex lo = grid.IndexOf(p - Vec2::Constant(radius_m));
-  const CellIndex hi = grid.IndexOf(p + Vec2::Constant(radius_m));
-  for (std::int32_t y = lo.y; y <= hi.y; ++y) {
-    for (std::int32_t x = lo.x; x <= hi.x; ++x) {
-      const Vec2 c = grid.CenterOf({x, y});
-      const double d = (c - p).norm();
-      if (d < radius_m && grid.IsTraversable({x, y}) && (!best || d < (*best - p).norm())) best = c;
-    }
-  }
-  return best;
+  return NearestAcceptedPoint(grid, p, radius_m, [&](const CellIndex& c) { return grid.IsTraversable(c); });
 }
 
 }  // namespace
@@ -40,6 +30,7 @@ FpasPlanner::FpasPlanner(const FpasOptions& options, std::string name)
       frontiers_(options.frontiers),
       tree_(options.rrt),
       gain_(options.gain),
+      dsvp_graph_(options.dsvp_graph),
       rng_(options.seed) {
   if (options.delta_min_m <= 0.0 || options.delta_max_m <= options.delta_min_m) {
     throw InputError("FpasOptions: need 0 < delta_min_m < delta_max_m (got " + std::to_string(options.delta_min_m) +
@@ -143,12 +134,7 @@ PlanResult FpasPlanner::Plan(const Pose2& pose_estimate, const Vec2& goal_m) {
   ++cycles_without_path_;
   // A transient failure: keep following the previous path while it stays traversable.
   if (previous_path_.size() >= 2) {
-    std::size_t closest = 0;
-    for (std::size_t i = 0; i < previous_path_.size(); ++i) {
-      if ((previous_path_[i] - vehicle).norm() < (previous_path_[closest] - vehicle).norm()) closest = i;
-    }
-    Path2 rest{vehicle};
-    rest.insert(rest.end(), previous_path_.begin() + static_cast<std::ptrdiff_t>(closest) + 1, previous_path_.end());
+    const Path2 rest = RemainingPath(previous_path_, vehicle);
     bool ok = rest.size() >= 2;
     for (std::size_t i = 1; ok && i < rest.size(); ++i) ok = grid.SegmentTraversable(rest[i - 1], rest[i], i == 1);
     if (ok) {
@@ -328,7 +314,13 @@ std::optional<Path2> FpasPlanner::GraphPath(const Vec2& from_m, const Vec2& to_m
 // Alg. 3 lines 4-10, run every cycle: nodes of tree paths with I > 0 (and the vehicle's own
 // position, so the driven route stays connected) join the graph when Eq. 8 accepts their spacing.
 void FpasPlanner::UpdateGlobalGraph(const Vec2& vehicle_m, double openness) {
-  TryAddGraphNode(Lift(vehicle_m, map_.Grid().GroundZ(vehicle_m)), openness);
+  const bool dsvp = options_.graph_rule == FpasOptions::GraphRule::kDsvp;  // dsvp-rrt: DSVP's rules
+  const Vec3 keypose = Lift(vehicle_m, map_.Grid().GroundZ(vehicle_m));
+  if (dsvp) {
+    dsvp_graph_.AddKeypose(graph_, map_.Grid(), keypose);
+  } else {
+    TryAddGraphNode(keypose, openness);
+  }
   const auto& nodes = tree_.Nodes();
   std::vector<bool> on_informative_path(nodes.size(), false);
   for (std::size_t i = nodes.size(); i-- > 1;) {
@@ -336,7 +328,13 @@ void FpasPlanner::UpdateGlobalGraph(const Vec2& vehicle_m, double openness) {
     if (on_informative_path[i] && nodes[i].parent > 0) on_informative_path[static_cast<std::size_t>(nodes[i].parent)] = true;
   }
   for (std::size_t i = 1; i < nodes.size(); ++i) {  // parents first: the graph grows outward
-    if (on_informative_path[i]) TryAddGraphNode(Lift(nodes[i].position_m, nodes[i].ground_z_m), openness);
+    if (!on_informative_path[i]) continue;
+    const Vec3 p = Lift(nodes[i].position_m, nodes[i].ground_z_m);
+    if (dsvp) {
+      dsvp_graph_.AddPathVertex(graph_, map_.Grid(), p);
+    } else {
+      TryAddGraphNode(p, openness);
+    }
   }
 }
 
@@ -362,27 +360,10 @@ void FpasPlanner::TryAddGraphNode(const Vec3& p, double openness) {
 // Greedy traversable shortcuts (look-ahead <= 10 m), then waypoints every path_spacing_m.
 Path2 FpasPlanner::Finish(Path2 path) const {
   const TraversabilityGrid& grid = map_.Grid();
-  Path2 shortcut{path.front()};
-  std::size_t i = 0;
-  while (i + 1 < path.size()) {
-    std::size_t next = i + 1;
-    double along = (path[i + 1] - path[i]).norm();
-    for (std::size_t j = i + 2; j < path.size(); ++j) {
-      along += (path[j] - path[j - 1]).norm();
-      if (along > 10.0) break;
-      if (grid.SegmentTraversable(path[i], path[j], i == 0)) next = j;
-    }
-    shortcut.push_back(path[next]);
-    i = next;
-  }
-  Path2 out{shortcut.front()};
-  for (std::size_t k = 1; k < shortcut.size(); ++k) {
-    const Vec2 a = shortcut[k - 1];
-    const Vec2 b = shortcut[k];
-    const int pieces = std::max(1, static_cast<int>(std::ceil((b - a).norm() / options_.path_spacing_m)));
-    for (int s = 1; s <= pieces; ++s) out.push_back(a + (b - a) * (static_cast<double>(s) / pieces));
-  }
-  return out;
+  const Path2 shortcut = ShortcutPath(path, 10.0, [&](const Vec2& a, const Vec2& b, bool first) {
+    return grid.SegmentTraversable(a, b, first);
+  });
+  return ResamplePath(shortcut, options_.path_spacing_m);
 }
 
 void FpasPlanner::FillDiagnostics() {

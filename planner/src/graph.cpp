@@ -111,35 +111,89 @@ std::vector<std::pair<int, int>> Graph::EdgeList() const {
 }
 
 std::optional<std::vector<int>> DijkstraPath(const Graph& graph, int start, int goal) {
+  auto path = DijkstraPath(graph, std::vector<NodeCost>{{start, 0.0}}, std::vector<NodeCost>{{goal, 0.0}});
+  if (!path) return std::nullopt;
+  return std::move(path->nodes);
+}
+
+namespace {
+
+// Dijkstra from the sources (with their start costs) until every node cheaper than stop_cost_m is
+// settled or `done` says the answer is known. Returns dist and parent per node.
+struct Search {
+  std::vector<double> dist;
+  std::vector<int> parent;
+};
+template <class Done>
+Search RunDijkstra(const Graph& graph, const std::vector<NodeCost>& sources, double stop_cost_m, Done&& done) {
   const auto n = graph.NodeCount();
-  if (start < 0 || goal < 0 || static_cast<std::size_t>(start) >= n || static_cast<std::size_t>(goal) >= n) {
-    return std::nullopt;
-  }
-  std::vector<double> dist(n, std::numeric_limits<double>::infinity());
-  std::vector<int> parent(n, -1);
+  Search s{std::vector<double>(n, std::numeric_limits<double>::infinity()), std::vector<int>(n, -1)};
   using Item = std::pair<double, int>;
   std::priority_queue<Item, std::vector<Item>, std::greater<>> open;
-  dist[static_cast<std::size_t>(start)] = 0.0;
-  open.push({0.0, start});
+  for (const NodeCost& src : sources) {
+    if (src.node < 0 || static_cast<std::size_t>(src.node) >= n) continue;
+    if (src.cost_m < s.dist[static_cast<std::size_t>(src.node)]) {
+      s.dist[static_cast<std::size_t>(src.node)] = src.cost_m;
+      open.push({src.cost_m, src.node});
+    }
+  }
   while (!open.empty()) {
     const auto [d, u] = open.top();
     open.pop();
-    if (d > dist[static_cast<std::size_t>(u)]) continue;
-    if (u == goal) break;
+    if (d > s.dist[static_cast<std::size_t>(u)]) continue;
+    if (d > stop_cost_m || done(u, d)) break;
     for (const Graph::Edge& e : graph.Neighbours(u)) {
       const double nd = d + e.cost_m;
-      if (nd < dist[static_cast<std::size_t>(e.to)]) {
-        dist[static_cast<std::size_t>(e.to)] = nd;
-        parent[static_cast<std::size_t>(e.to)] = u;
+      if (nd < s.dist[static_cast<std::size_t>(e.to)]) {
+        s.dist[static_cast<std::size_t>(e.to)] = nd;
+        s.parent[static_cast<std::size_t>(e.to)] = u;
         open.push({nd, e.to});
       }
     }
   }
-  if (!std::isfinite(dist[static_cast<std::size_t>(goal)])) return std::nullopt;
-  std::vector<int> path;
-  for (int v = goal; v != -1; v = parent[static_cast<std::size_t>(v)]) path.push_back(v);
-  std::reverse(path.begin(), path.end());
+  return s;
+}
+
+}  // namespace
+
+std::optional<MultiPath> DijkstraPath(const Graph& graph, const std::vector<NodeCost>& sources,
+                                      const std::vector<NodeCost>& targets) {
+  const auto n = graph.NodeCount();
+  // Per node, the cheapest way off the graph to a target (a node may be listed twice).
+  std::unordered_map<int, double> exit_cost;
+  for (const NodeCost& t : targets) {
+    if (t.node < 0 || static_cast<std::size_t>(t.node) >= n) continue;
+    auto [it, inserted] = exit_cost.emplace(t.node, t.cost_m);
+    if (!inserted) it->second = std::min(it->second, t.cost_m);
+  }
+  if (exit_cost.empty()) return std::nullopt;
+  // Settled nodes come in cost order: once the cheapest total found so far is no more than the
+  // cost of the node being settled, no later node can beat it (target costs are >= 0).
+  double best_total = std::numeric_limits<double>::infinity();
+  int best_node = -1;
+  const Search s = RunDijkstra(graph, sources, std::numeric_limits<double>::infinity(), [&](int u, double d) {
+    if (d >= best_total) return true;
+    if (auto it = exit_cost.find(u); it != exit_cost.end() && d + it->second < best_total) {
+      best_total = d + it->second;
+      best_node = u;
+    }
+    return false;
+  });
+  if (best_node < 0) return std::nullopt;
+  MultiPath path;
+  path.cost_m = best_total;
+  for (int v = best_node; v != -1; v = s.parent[static_cast<std::size_t>(v)]) path.nodes.push_back(v);
+  std::reverse(path.nodes.begin(), path.nodes.end());
   return path;
+}
+
+bool PathWithin(const Graph& graph, int a, int b, double max_cost_m) {
+  bool found = false;
+  RunDijkstra(graph, {{a, 0.0}}, max_cost_m, [&](int u, double) {
+    found = u == b;
+    return found;
+  });
+  return found;
 }
 
 }  // namespace fpas::planner

@@ -1,7 +1,10 @@
 #include "fpas/planner/planner.h"
 
 #include "fpas/common/error.h"
+#include "fpas/planner/far_planner.h"
 #include "fpas/planner/fpas_planner.h"
+#include "fpas/planner/grid_planner.h"
+#include "fpas/planner/oracle_planner.h"
 
 namespace fpas::planner {
 
@@ -15,14 +18,31 @@ const char* ToString(PlanStatus status) {
   return "?";
 }
 
-std::vector<std::string> PlannerNames() { return {"fpas", "fpas-fixed"}; }
+std::vector<std::string> PlannerNames() { return {"fpas", "fpas-fixed", "dsvp-rrt", "far", "grid", "oracle"}; }
 
-std::unique_ptr<Planner> MakePlanner(std::string_view name, const FpasOptions& options) {
+bool NeedsGroundTruth(std::string_view name) { return name == "oracle"; }
+
+std::unique_ptr<Planner> MakePlanner(std::string_view name, const FpasOptions& options, const PlannerPrior& prior) {
   if (name == "fpas") return std::make_unique<FpasPlanner>(options, "fpas");
   if (name == "fpas-fixed") {
     FpasOptions fixed = options;
     fixed.adaptive_sampling = false;
     return std::make_unique<FpasPlanner>(fixed, "fpas-fixed");
+  }
+  if (name == "dsvp-rrt") {
+    FpasOptions dsvp = options;
+    dsvp.adaptive_sampling = false;
+    dsvp.graph_rule = FpasOptions::GraphRule::kDsvp;
+    return std::make_unique<FpasPlanner>(dsvp, "dsvp-rrt");
+  }
+  const SharedPlannerOptions shared = SharedPlannerOptions::From(options);
+  if (name == "far") return std::make_unique<FarPlanner>(shared);
+  if (name == "grid") return std::make_unique<GridPlanner>(shared);
+  if (name == "oracle") {
+    if (prior.ground_truth_obstacles == nullptr) {
+      throw InputError("planner 'oracle' needs the world's ground truth (PlannerPrior::ground_truth_obstacles)");
+    }
+    return std::make_unique<OraclePlanner>(shared, *prior.ground_truth_obstacles);
   }
   std::string known;
   for (const auto& n : PlannerNames()) known += (known.empty() ? "" : ", ") + n;

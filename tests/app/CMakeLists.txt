@@ -6,3 +6,5 @@ fpas_add_test(closed_loop_worlds_test SOURCES closed_loop_worlds_test.cpp DEPS f
 fpas_add_test(sweep_test SOURCES sweep_test.cpp DEPS fpas::app LABEL unit)
 fpas_add_test(sweep_runner_test SOURCES sweep_runner_test.cpp DEPS fpas::app LABEL unit)
 fpas_add_test(report_test SOURCES report_test.cpp DEPS fpas::app LABEL unit)
+# Every baseline planner in the small test worlds (each case well under a minute).
+fpas_add_test(baselines_loop_test SOURCES baselines_loop_test.cpp DEPS fpas::app LABEL loop TIMEOUT 900)

@@ -16,14 +16,7 @@
 namespace fpas::app {
 namespace {
 
-/// Flat ground with a 10 m wall across the straight line to the goal.
-worlds::WorldSpec WallWorld() {
-  worlds::WorldSpec world = worlds::MakeFlatWorld();
-  world.name = "wall";
-  testing::AddBox(world, Vec3(10, -5, 0), Vec3(10.4, 5, 2.5), "wall");
-  world.goals = {Vec2(20, 0)};
-  return world;
-}
+using testing::WallWorld;
 
 EpisodeOptions ShortEpisode() {
   EpisodeOptions o;

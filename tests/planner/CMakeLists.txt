@@ -3,5 +3,8 @@ fpas_add_test(planner_map_test SOURCES map_test.cpp DEPS fpas::planner_testing L
 fpas_add_test(planner_core_test SOURCES equations_test.cpp frontier_test.cpp gain_test.cpp graph_test.cpp rrt_test.cpp
               DEPS fpas::planner_testing LABEL unit)
 fpas_add_test(planner_fpas_test SOURCES fpas_planner_test.cpp DEPS fpas::planner_testing LABEL unit)
+# The baselines (far, grid, dsvp-rrt, oracle); the oracle's test compares with worlds/' ground truth.
+fpas_add_test(planner_baselines_test SOURCES grid_planner_test.cpp baselines_test.cpp
+              DEPS fpas::planner_testing fpas::worlds LABEL unit)
 # The planner in a kinematic loop on synthetic scans (a few seconds).
 fpas_add_test(planner_synthetic_loop_test SOURCES synthetic_loop_test.cpp DEPS fpas::planner_testing LABEL loop)

@@ -20,6 +20,16 @@ inline void AddCylinder(worlds::WorldSpec& world, const Vec2& center_m, double r
   world.cylinders.push_back({Vec3(center_m.x(), center_m.y(), 0.5 * height_m), radius_m, height_m, name});
 }
 
+/// Flat ground with a 10 m wall across the straight line from the start (the origin) to the goal
+/// at (20, 0): the omniscient optimum is ~22 m.
+inline worlds::WorldSpec WallWorld() {
+  worlds::WorldSpec world = worlds::MakeFlatWorld();
+  world.name = "wall";
+  AddBox(world, Vec3(10, -5, 0), Vec3(10.4, 5, 2.5), "wall");
+  world.goals = {Vec2(20, 0)};
+  return world;
+}
+
 }  // namespace fpas::testing
 
 namespace fpas::testing {

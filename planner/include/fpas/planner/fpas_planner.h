@@ -8,6 +8,7 @@
 #include <string_view>
 
 #include "fpas/common/rng.h"
+#include "fpas/planner/dsvp_graph.h"
 #include "fpas/planner/dynamic_rrt.h"
 #include "fpas/planner/frontiers.h"
 #include "fpas/planner/gain.h"
@@ -40,6 +41,11 @@ struct FpasOptions {
   double n_max = 50.0;
   /// false: openness is ignored (spacing fixed at delta_min / delta_max): the fpas-fixed ablation.
   bool adaptive_sampling = true;
+  /// How the global graph grows: FPAS's Eq. 8, or DSVP's rules (the dsvp-rrt baseline: same
+  /// tree, objective and stages, DSVP's fixed-spacing graph; docs/baselines.md).
+  enum class GraphRule { kFpas, kDsvp } graph_rule = GraphRule::kFpas;
+  /// DSVP's graph rules (graph_rule = kDsvp only).
+  DsvpGraphOptions dsvp_graph;
   /// A replanning subgoal is served by the graph node nearest it within this radius.
   double subgoal_connect_radius_m = 8.0;
   /// Global frontiers tried per cycle (nearest the goal first) before giving up this cycle.
@@ -94,6 +100,7 @@ class FpasPlanner final : public Planner {
   DynamicRrt tree_;
   GainEvaluator gain_;
   Graph graph_;
+  DsvpGraphBuilder dsvp_graph_;
   Rng rng_;
   PlannerDiagnostics diagnostics_;
   Path2 previous_path_;

@@ -55,4 +55,23 @@ class Graph {
 /// Shortest path from start to goal (node indices, both included), or nullopt when disconnected.
 std::optional<std::vector<int>> DijkstraPath(const Graph& graph, int start, int goal);
 
+/// A node with an extra cost: the length of a connection from a point off the graph (the
+/// vehicle, a goal) to that node.
+struct NodeCost {
+  int node = -1;
+  double cost_m = 0.0;
+};
+struct MultiPath {
+  std::vector<int> nodes;  ///< from the chosen source node to the chosen target node
+  double cost_m = 0.0;     ///< source cost + graph path + target cost
+};
+/// The cheapest path from any source to any target, counting their extra costs: one search
+/// serves "from the vehicle, via any node it sees, to any node that sees the goal".
+std::optional<MultiPath> DijkstraPath(const Graph& graph, const std::vector<NodeCost>& sources,
+                                      const std::vector<NodeCost>& targets);
+
+/// True when a path from a to b no longer than max_cost_m exists. The search stops at that
+/// cost, so it touches only the nodes near a (DSVP's "is the existing path short enough" test).
+bool PathWithin(const Graph& graph, int a, int b, double max_cost_m);
+
 }  // namespace fpas::planner

@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "fpas/common/geometry.h"
+#include "fpas/common/occupancy_grid2.h"
 #include "fpas/common/path.h"
 #include "fpas/common/scan.h"
 #include "fpas/planner/fpas_equations.h"
@@ -78,9 +79,23 @@ class Planner {
   virtual std::string_view Name() const = 0;
 };
 
+/// What some planners need beyond their options: the oracle plans on the world's ground truth.
+/// Borrowed for the MakePlanner call only (the oracle keeps its own inflated copy).
+struct PlannerPrior {
+  /// Raw (not inflated) obstacle cells of the vehicle's height band over the world's bounds.
+  const OccupancyGrid2* ground_truth_obstacles = nullptr;
+};
+
 struct FpasOptions;
-/// "fpas" (adaptive sampling) or "fpas-fixed" (openness ignored). Throws InputError otherwise.
-std::unique_ptr<Planner> MakePlanner(std::string_view name, const FpasOptions& options);
+/// A planner by name (PlannerNames, docs/baselines.md): "fpas" (adaptive sampling), "fpas-fixed"
+/// (openness ignored), "dsvp-rrt" (FPAS with DSVP's global graph), "far" (visibility graph),
+/// "grid" (D* Lite, free-space assumption), "oracle" (needs prior.ground_truth_obstacles). The
+/// baselines take the map, goal tolerance, spacing and unreachable rule from `options`, their own
+/// settings at their documented defaults. Throws InputError for an unknown name (listing the
+/// known ones) or an oracle without ground truth.
+std::unique_ptr<Planner> MakePlanner(std::string_view name, const FpasOptions& options, const PlannerPrior& prior = {});
 std::vector<std::string> PlannerNames();
+/// True for the planners MakePlanner needs prior.ground_truth_obstacles for ("oracle").
+bool NeedsGroundTruth(std::string_view name);
 
 }  // namespace fpas::planner

@@ -87,6 +87,8 @@ class TraversabilityGrid {
   std::size_t CountState(CellState state) const;
   /// Inside the usable region (see TraversabilityOptions::region_min_m).
   bool InRegion(const CellIndex& index) const;
+  /// The cells (relative offsets) an obstacle cell inflates: its inflation disc.
+  const std::vector<CellIndex>& InflationOffsets() const { return inflation_offsets_; }
 
  private:
   double resolution_m_;

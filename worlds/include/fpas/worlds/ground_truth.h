@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "fpas/common/occupancy_grid2.h"
 #include "fpas/common/path.h"
 #include "fpas/worlds/world_spec.h"
 
@@ -29,47 +30,19 @@ struct GroundTruthOptions {
   double inflation_radius_m = kDefaultVehicleRadius_m;
 };
 
-/// A 2D grid over a world's bounds; cell (col, row) covers origin + [col, col+1) x [row, row+1) cells.
-struct OccupancyGrid2 {
-  Vec2 origin_m = Vec2::Zero();
-  double cell_size_m = 0.2;
-  int cols = 0;
-  int rows = 0;
-  std::vector<std::uint8_t> occupied;  ///< 1 = blocked; row-major, row 0 at min y
-
-  bool Occupied(int col, int row) const { return occupied[Index(col, row)] != 0; }
-  bool InGrid(int col, int row) const { return col >= 0 && row >= 0 && col < cols && row < rows; }
-  std::size_t Index(int col, int row) const { return static_cast<std::size_t>(row) * cols + col; }
-  Vec2 CellCenter(int col, int row) const {
-    return origin_m + cell_size_m * Vec2(col + 0.5, row + 0.5);
-  }
-  /// The cell containing a point, or nullopt outside the grid.
-  std::optional<std::pair<int, int>> CellOf(const Vec2& p_world) const;
-  /// True outside the grid or on a blocked cell.
-  bool BlockedAt(const Vec2& p_world) const;
-  std::size_t OccupiedCount() const;
-};
+/// The grid and its searches live in common/ (the oracle planner shares them); these names keep
+/// the ground truth's vocabulary.
+using ::fpas::Inflate;
+using ::fpas::LineOfSight;
+using ::fpas::OccupancyGrid2;
+using ::fpas::ReachableCells;
+using ::fpas::ShortestPath;
+using ::fpas::ShortestPathResult;
 
 /// Cells blocked by geometry in the height band, or by steep terrain, over the world's bounds
 /// (or over `window` when given, for cheap local checks).
 OccupancyGrid2 RasterizeObstacles(const WorldSpec& world, const GroundTruthOptions& options,
                                   const std::optional<Bounds2>& window = std::nullopt);
-
-/// Every cell within `radius_m` (centre to centre) of a blocked cell becomes blocked.
-OccupancyGrid2 Inflate(const OccupancyGrid2& grid, double radius_m);
-
-struct ShortestPathResult {
-  bool reachable = false;
-  Path2 path;  ///< from `from` to `to`, exact end points, straight segments between cell centres
-  double length_m = 0.0;
-};
-
-/// Any-angle shortest path (Lazy Theta*, straight line-of-sight segments) on a grid whose blocked
-/// cells are already inflated. The exact end points are used; their cells must be free.
-ShortestPathResult ShortestPath(const OccupancyGrid2& inflated, const Vec2& from, const Vec2& to);
-
-/// 1 for every free cell 4-connected to the cell of `from` (nothing when that cell is blocked).
-std::vector<std::uint8_t> ReachableCells(const OccupancyGrid2& grid, const Vec2& from);
 
 /// One leg of the goal sequence: start -> goal 1, goal 1 -> goal 2, ...
 struct GoalLeg {

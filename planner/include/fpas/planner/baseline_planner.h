@@ -1,0 +1,91 @@
+#pragma once
+// What the baselines (far, grid, oracle) share, so they are measured exactly like FPAS: the same
+// OccupancyMap and 2.5D view fed the same scans (map_update_ms comparable), the same goal
+// tolerance, waypoint spacing and "unreachable" rule, and one planning-cycle skeleton. Each
+// baseline supplies only its search (PlanPath) and says whether an old path may still be driven.
+
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "fpas/planner/obstacle_layer.h"
+#include "fpas/planner/occupancy_map.h"
+#include "fpas/planner/planner.h"
+
+namespace fpas::planner {
+
+/// The settings every planner of the bench shares with FPAS (MakePlanner copies them from
+/// FpasOptions, so a baseline sees the map, tolerance and spacing FPAS sees).
+struct SharedPlannerOptions {
+  MapOptions map;
+  /// The vehicle is at the goal within this distance (FpasOptions::goal_tolerance_m).
+  double goal_tolerance_m = 1.0;
+  /// Consecutive cycles with no path (and nothing left of the previous one) before the goal is
+  /// declared unreachable (FpasOptions::unreachable_after_cycles: 3 s at 10 Hz).
+  int unreachable_after_cycles = 30;
+  /// Returned paths carry waypoints at most this far apart (FpasOptions::path_spacing_m).
+  double path_spacing_m = 1.0;
+  /// The previous cycle's path is kept while it stays usable, ends where the new one ends and is
+  /// at most this much longer (FpasOptions::path_commitment_m): the map changes a little every
+  /// cycle, and near-equal routes around an obstacle must not make the vehicle swerve between them.
+  double path_commitment_m = 2.0;
+
+  static SharedPlannerOptions From(const FpasOptions& fpas);
+};
+
+class BaselinePlanner : public Planner {
+ public:
+  /// free_space_view: keep an ObstacleLayer over the map (the grid and far planners), brought up
+  /// to date with every scan's window at the start of each Plan (its cost counts as planning).
+  /// caution_radius_m: the layer's caution zone (obstacle_layer.h), 0 for none.
+  BaselinePlanner(const SharedPlannerOptions& shared, std::string name, bool free_space_view,
+                  double caution_radius_m = 0.0);
+
+  void UpdateMap(const PointScan& scan, const Pose2& pose_estimate) override;
+  /// The cycle skeleton: goal reached? -> PlanPath -> keep the previous path if it is committed
+  /// to (path_commitment_m) -> resample; when PlanPath finds nothing, the previous path is driven
+  /// on while PathStillUsable accepts it, and after unreachable_after_cycles such cycles with
+  /// nothing left the goal is unreachable.
+  PlanResult Plan(const Pose2& pose_estimate, const Vec2& goal_m) final;
+  const PlannerDiagnostics& Diagnostics() const override { return diagnostics_; }
+  const OccupancyMap& Map() const override { return map_; }
+  void SaveMap(const std::string& path) override { map_.WriteBinary(path); }
+  std::string_view Name() const override { return name_; }
+
+  /// For tests and prior maps: write the voxels or the 2.5D view directly. The obstacle layer
+  /// reads cells within its trust range of the scans; after direct writes, call ObserveAt.
+  OccupancyMap& MutableMap() { return map_; }
+  /// Lets the obstacle layer read the map around p as if a scan had been taken there.
+  void ObserveAt(const Vec2& p_m) { scans_since_plan_.push_back(p_m); }
+  const SharedPlannerOptions& shared_options() const { return shared_; }
+  /// The free-space view (free_space_view planners only).
+  const ObstacleLayer& Layer() const { return *layer_; }
+
+ protected:
+  /// One search from the vehicle toward the goal (a new goal has reset the per-goal state);
+  /// nullopt when nothing was found this cycle. Fills its own diagnostics (stage, graph, timings).
+  virtual std::optional<Path2> PlanPath(const Vec2& vehicle_m, const Vec2& goal_m, bool new_goal) = 0;
+  /// May the vehicle drive on along this (the previous) path after a failed search?
+  virtual bool PathStillUsable(const Path2& path) const = 0;
+  /// False for planners that do not plan on the map (the oracle): they plan before any scan.
+  virtual bool NeedsMap() const { return true; }
+  /// Every segment passable in the obstacle layer (the first may start inside an inflation): the
+  /// free-space planners' PathStillUsable.
+  bool PathPassable(const Path2& path) const;
+
+  OccupancyMap map_;
+  PlannerDiagnostics diagnostics_;
+
+ private:
+  std::unique_ptr<ObstacleLayer> layer_;
+  std::vector<Vec2> scans_since_plan_;  // sensor positions the layer has not read yet
+  SharedPlannerOptions shared_;
+  std::string name_;
+  Path2 previous_path_;
+  Vec2 previous_goal_m_;
+  bool have_goal_ = false;
+  int cycles_without_path_ = 0;
+};
+
+}  // namespace fpas::planner

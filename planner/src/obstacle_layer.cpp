@@ -70,8 +70,10 @@ bool ObstacleLayer::IsConfirmedObstacle(const CellIndex& index) const {
 }
 
 std::optional<double> ObstacleLayer::KnownGroundZ(const CellIndex& index) const {
+  // Only where the ground itself was hit: a free cell classified by its band alone carries the
+  // reference height of the scan that classified it (as TraversabilityGrid's edge checks).
   const GridCell& cell = grid_.Cell(index);
-  if (cell.state != CellState::kFree) return std::nullopt;
+  if (cell.state != CellState::kFree || !cell.ground_observed) return std::nullopt;
   return cell.ground_z_m;
 }
 

@@ -40,7 +40,7 @@ class ObstacleLayer {
   bool IsConfirmedObstacle(const CellIndex& index) const;
   /// Within caution_radius_m (+ half a cell) of a confirmed obstacle.
   bool InCaution(const CellIndex& index) const;
-  /// Ground height where the map knows it (free cells), else nothing.
+  /// Ground height where the map observed it (free cells whose ground was hit), else nothing.
   std::optional<double> KnownGroundZ(const CellIndex& index) const;
 
   /// Edge check: every cell under the segment passable, known ground heights of consecutive known

@@ -1,12 +1,18 @@
 // Planner kernels on synthetic data: scan insertion, frontier update, gain, RRT expansion,
-// Dijkstra. Medians: --benchmark_repetitions=5 --benchmark_report_aggregates_only=true.
+// global-graph update, Dijkstra, and the baselines' kernels (FAR's graph update, D* Lite's
+// replanning, whole cycles). Each reports a throughput (items/s; what an item is, in the comment).
+// Medians: --benchmark_repetitions=5 --benchmark_report_aggregates_only=true.
 
 #include <benchmark/benchmark.h>
 
 #include "fpas/common/rng.h"
 #include <map>
 
+#include "fpas/planner/d_star_lite.h"
+#include "fpas/planner/dsvp_graph.h"
+#include "fpas/planner/far_planner.h"
 #include "fpas/planner/fpas_planner.h"
+#include "fpas/planner/grid_planner.h"
 #include "fpas/planner/occupancy_map.h"
 #include "fpas/planner/testing/synthetic_scan.h"
 
@@ -42,20 +48,23 @@ const std::vector<PointScan>& Drive(int azimuth_samples) {
   return scans;
 }
 
-// A planner that has driven 60 scans (12 m) into the forest, for the planning kernels.
-FpasPlanner& DrivenPlanner() {
-  static FpasPlanner* planner = [] {
-    auto* p = new FpasPlanner();
+// A planner (by MakePlanner name) that has driven 60 scans (12 m) into the forest, for the
+// planning kernels.
+Planner& Driven(const std::string& name) {
+  static std::map<std::string, std::unique_ptr<Planner>> planners;
+  auto& planner = planners[name];
+  if (!planner) {
+    planner = MakePlanner(name, FpasOptions{});
     const auto& scans = Drive(360);
     for (int i = 0; i < 60; ++i) {
       const Pose2 pose{Vec2(0.2 * i, 0.5), 0.0};
-      p->UpdateMap(scans[static_cast<std::size_t>(i)], pose);
-      p->Plan(pose, Vec2(100.0, 0.0));
+      planner->UpdateMap(scans[static_cast<std::size_t>(i)], pose);
+      planner->Plan(pose, Vec2(100.0, 0.0));
     }
-    return p;
-  }();
+  }
   return *planner;
 }
+FpasPlanner& DrivenPlanner() { return dynamic_cast<FpasPlanner&>(Driven("fpas")); }
 const Pose2 kDrivenPose{Vec2(0.2 * 59, 0.5), 0.0};
 
 // Steady-state insertion while driving into new territory: the map holds the previous scans of
@@ -79,6 +88,7 @@ void BM_InsertScan(benchmark::State& state) {
   double free_keys = 0.0;
   double changed_columns = 0.0;
   double inserted = 0.0;
+  std::int64_t rays = 0;
   for (auto _ : state) {
     if (next == scans.size()) {
       state.PauseTiming();
@@ -89,8 +99,10 @@ void BM_InsertScan(benchmark::State& state) {
     const InsertStats stats = map->InsertScan(scans[next++]);
     free_keys += static_cast<double>(stats.free_keys);
     changed_columns += static_cast<double>(stats.changed_columns);
+    rays += static_cast<std::int64_t>(stats.rays);
     inserted += 1.0;
   }
+  state.SetItemsProcessed(rays);  // LiDAR rays inserted
   state.counters["free_keys"] = free_keys / inserted;
   state.counters["changed_cols"] = changed_columns / inserted;
 }
@@ -115,6 +127,7 @@ void BM_InsertScanNoBand(benchmark::State& state) {
   options.ground_window_m = 15.0;
   auto map = std::make_unique<OccupancyMap>(options);
   std::size_t next = 0;
+  std::int64_t rays = 0;
   for (auto _ : state) {
     if (next == scans.size()) {
       state.PauseTiming();
@@ -122,8 +135,9 @@ void BM_InsertScanNoBand(benchmark::State& state) {
       next = 0;
       state.ResumeTiming();
     }
-    map->InsertScan(scans[next++]);
+    rays += static_cast<std::int64_t>(map->InsertScan(scans[next++]).rays);
   }
+  state.SetItemsProcessed(rays);  // LiDAR rays inserted
 }
 BENCHMARK(BM_InsertScanNoBand)->ArgNames({"azimuth"})->Arg(360)->Unit(benchmark::kMillisecond);
 
@@ -136,6 +150,9 @@ void BM_FrontierUpdate(benchmark::State& state) {
     benchmark::DoNotOptimize(detector.Local().data());
   }
   state.counters["local"] = static_cast<double>(detector.Local().size());
+  // Grid cells of the local disc examined per update.
+  const double r_cells = detector.options().local_radius_m / planner.Map().Grid().resolution_m();
+  state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(kPi * r_cells * r_cells));
 }
 BENCHMARK(BM_FrontierUpdate)->Unit(benchmark::kMicrosecond);
 
@@ -148,6 +165,7 @@ void BM_Gain(benchmark::State& state) {
   for (int i = 0; i < 64; ++i) points.push_back(kDrivenPose.position_m + Vec2(rng.Uniform(-12, 12), rng.Uniform(-12, 12)));
   std::size_t k = 0;
   for (auto _ : state) benchmark::DoNotOptimize(gain.Gain(planner.Map().Grid(), points[k++ % points.size()]));
+  state.SetItemsProcessed(state.iterations());  // nodes evaluated
 }
 BENCHMARK(BM_Gain)->Unit(benchmark::kMicrosecond);
 
@@ -159,12 +177,14 @@ void BM_RrtCycle(benchmark::State& state) {
   Rng rng(1);
   base.Reroot(grid, kDrivenPose.position_m);
   for (int i = 0; i < 5; ++i) base.Expand(grid, kDrivenPose.position_m + Vec2(14.0, 0.0), rng);
+  std::int64_t added = 0;
   for (auto _ : state) {
     DynamicRrt tree = base;
     tree.Reroot(grid, kDrivenPose.position_m + Vec2(0.2, 0.0));
-    benchmark::DoNotOptimize(tree.Expand(grid, kDrivenPose.position_m + Vec2(14.0, 0.0), rng));
+    added += tree.Expand(grid, kDrivenPose.position_m + Vec2(14.0, 0.0), rng);
   }
   state.counters["nodes"] = static_cast<double>(base.Nodes().size());
+  state.SetItemsProcessed(added);  // tree nodes added
 }
 BENCHMARK(BM_RrtCycle)->Unit(benchmark::kMicrosecond);
 
@@ -189,17 +209,145 @@ void BM_Dijkstra(benchmark::State& state) {
   }
   for (auto _ : state) benchmark::DoNotOptimize(DijkstraPath(graph, 0, w * h - 1));
   state.counters["nodes"] = static_cast<double>(graph.NodeCount());
+  state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(graph.NodeCount()));  // graph nodes searched
 }
 BENCHMARK(BM_Dijkstra)->Unit(benchmark::kMicrosecond);
 
-// A whole FPAS planning cycle (frontiers, stage, tree, gains, graph, path) on the driven map.
-void BM_PlanCycle(benchmark::State& state) {
-  FpasPlanner& planner = DrivenPlanner();
+// A whole planning cycle on the driven map: FPAS (frontiers, stage, tree, gains, graph, path),
+// its dsvp-rrt and fpas-fixed variants, and the far and grid baselines. Items: cycles.
+void BM_PlanCycle(benchmark::State& state, const std::string& name) {
+  Planner& planner = Driven(name);
   for (auto _ : state) benchmark::DoNotOptimize(planner.Plan(kDrivenPose, Vec2(100.0, 0.0)));
   state.counters["graph_nodes"] = static_cast<double>(planner.Diagnostics().graph_node_count);
   state.counters["tree_nodes"] = static_cast<double>(planner.Diagnostics().tree_node_count);
+  state.SetItemsProcessed(state.iterations());
 }
-BENCHMARK(BM_PlanCycle)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_PlanCycle, fpas, std::string("fpas"))->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_PlanCycle, fpas_fixed, std::string("fpas-fixed"))->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_PlanCycle, dsvp_rrt, std::string("dsvp-rrt"))->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_PlanCycle, far, std::string("far"))->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_PlanCycle, grid, std::string("grid"))->Unit(benchmark::kMillisecond);
+
+// The global-graph stage of a cycle (graph update + the stages' Dijkstra: diagnostics graph_ms),
+// FPAS's Eq. 8 against DSVP's rules, timed by the planner itself. Items: cycles.
+void BM_GlobalGraphUpdate(benchmark::State& state, const std::string& name) {
+  Planner& planner = Driven(name);
+  for (auto _ : state) {
+    planner.Plan(kDrivenPose, Vec2(100.0, 0.0));
+    state.SetIterationTime(planner.Diagnostics().graph_ms * 1e-3);
+  }
+  state.counters["graph_nodes"] = static_cast<double>(planner.Diagnostics().graph_node_count);
+  state.SetItemsProcessed(state.iterations());
+}
+BENCHMARK_CAPTURE(BM_GlobalGraphUpdate, fpas, std::string("fpas"))->UseManualTime()->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_GlobalGraphUpdate, dsvp_rrt, std::string("dsvp-rrt"))->UseManualTime()->Unit(benchmark::kMicrosecond);
+
+// DSVP's vertex rule alone: candidates along the driven line (1 m spacing, 3 m connections,
+// 1.4 path ratio, each edge checked on the map) into a growing graph. Items: candidates.
+void BM_DsvpVertexInsert(benchmark::State& state) {
+  const TraversabilityGrid& grid = DrivenPlanner().Map().Grid();
+  Rng rng(5);
+  std::vector<Vec3> candidates;
+  for (int i = 0; i < 4000; ++i) candidates.emplace_back(rng.Uniform(0.0, 14.0), rng.Uniform(-6.0, 6.0), 0.0);
+  DsvpGraphBuilder builder;
+  Graph graph;
+  std::size_t k = 0;
+  for (auto _ : state) {
+    if (k == candidates.size()) {
+      state.PauseTiming();
+      graph = Graph();
+      k = 0;
+      state.ResumeTiming();
+    }
+    benchmark::DoNotOptimize(builder.AddPathVertex(graph, grid, candidates[k++]));
+  }
+  state.counters["graph_nodes"] = static_cast<double>(graph.NodeCount());
+  state.SetItemsProcessed(state.iterations());
+}
+BENCHMARK(BM_DsvpVertexInsert)->Unit(benchmark::kMicrosecond);
+
+// FAR's graph update while driving into the forest (one scan and one cycle per iteration, the
+// graph update timed by the planner: diagnostics graph_ms): contours (OpenCV) -> corner nodes
+// matched to the graph -> visibility edges re-checked where obstacles changed. Items: graph nodes.
+void BM_FarGraphUpdate(benchmark::State& state) {
+  const auto& scans = Drive(360);
+  constexpr std::size_t kWarmup = 20;
+  auto fresh = [&] {
+    auto far = std::make_unique<FarPlanner>();
+    for (std::size_t i = 0; i < kWarmup; ++i) {
+      far->UpdateMap(scans[i], {Vec2(0.2 * static_cast<double>(i), 0.5), 0.0});
+      far->Plan({Vec2(0.2 * static_cast<double>(i), 0.5), 0.0}, Vec2(100.0, 0.0));
+    }
+    return far;
+  };
+  auto far = fresh();
+  std::size_t next = kWarmup;
+  std::int64_t nodes = 0;
+  for (auto _ : state) {
+    if (next == scans.size()) {
+      far = fresh();
+      next = kWarmup;
+    }
+    const Pose2 pose{Vec2(0.2 * static_cast<double>(next), 0.5), 0.0};
+    far->UpdateMap(scans[next++], pose);
+    far->Plan(pose, Vec2(100.0, 0.0));
+    state.SetIterationTime(far->Diagnostics().graph_ms * 1e-3);
+    nodes += static_cast<std::int64_t>(far->NodeCount());
+  }
+  state.counters["graph_nodes"] = static_cast<double>(far->NodeCount());
+  state.counters["graph_edges"] = static_cast<double>(far->VisibilityGraph().EdgeCount());
+  state.SetItemsProcessed(nodes);
+}
+BENCHMARK(BM_FarGraphUpdate)->UseManualTime()->Unit(benchmark::kMillisecond);
+
+// D* Lite's repair after a new obstacle appears on the path ahead (a 0.9 m blob 5-15 m out, seen
+// from close by), on a 60 x 60 m window, against the same search from scratch. Items: expansions.
+void BM_DStarLiteReplan(benchmark::State& state) {
+  const bool from_scratch = state.range(0) != 0;
+  auto grid = std::make_unique<TraversabilityGrid>(0.3);
+  auto layer = std::make_unique<ObstacleLayer>(*grid, 3.0);  // each blob is "seen" from 3 m
+  const CellIndex lo{-100, -100}, start{-80, 0}, goal{80, 0};
+  DStarLite search;
+  search.Reset(*layer, lo, 200, 200, goal);
+  search.Plan(start);
+  Rng rng(9);
+  std::int64_t expansions = 0;
+  for (auto _ : state) {
+    state.PauseTiming();
+    const std::vector<CellIndex> path = search.Path(start);
+    if (path.size() < 60) {  // walled in: start over on an empty map
+      layer.reset();
+      grid = std::make_unique<TraversabilityGrid>(0.3);
+      layer = std::make_unique<ObstacleLayer>(*grid, 3.0);
+      search.Reset(*layer, lo, 200, 200, goal);
+      search.Plan(start);
+      state.ResumeTiming();
+      continue;
+    }
+    const CellIndex c = path[static_cast<std::size_t>(rng.Uniform(17, 50))];
+    for (int dy = -1; dy <= 1; ++dy) {
+      for (int dx = -1; dx <= 1; ++dx) grid->SetCell({c.x + dx, c.y + dy}, CellState::kObstacle, 0.0, true);
+    }
+    layer->Update(grid->CenterOf(c));
+    state.ResumeTiming();
+    if (from_scratch) {
+      DStarLite scratch;
+      scratch.Reset(*layer, lo, 200, 200, goal);
+      benchmark::DoNotOptimize(scratch.Plan(start));
+      expansions += static_cast<std::int64_t>(scratch.last_expansions());
+      state.PauseTiming();
+      search.Sync(*layer, {c.x - 5, c.y - 5}, {c.x + 5, c.y + 5});  // keep the incremental one in step
+      search.Plan(start);
+      state.ResumeTiming();
+    } else {
+      search.Sync(*layer, {c.x - 5, c.y - 5}, {c.x + 5, c.y + 5});
+      benchmark::DoNotOptimize(search.Plan(start));
+      expansions += static_cast<std::int64_t>(search.last_expansions());
+    }
+  }
+  state.SetItemsProcessed(expansions);
+}
+BENCHMARK(BM_DStarLiteReplan)->ArgNames({"from_scratch"})->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 }  // namespace fpas::planner

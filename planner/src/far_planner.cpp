@@ -37,23 +37,34 @@ void FarPlanner::Kill(int node) {
   for (const Graph::Edge& e : edges) graph_.RemoveEdge(node, e.to);
 }
 
-void FarPlanner::RefreshEdges(int node, bool all_pairs) {
-  const Vec2 p = graph_.Node(node).head<2>();
-  if (all_pairs) {
-    for (int other : graph_.NodesWithin(p, options_.max_edge_m)) {
-      if (other == node || !live_[static_cast<std::size_t>(other)]) continue;
-      const Vec2 q = graph_.Node(other).head<2>();
-      if (Visible(p, q)) {
-        graph_.AddEdge(node, other, (q - p).norm());
-      } else {
-        graph_.RemoveEdge(node, other);
-      }
-    }
-    return;
+std::int64_t FarPlanner::ChangeTileKey(const Vec2& p) const {
+  const auto tx = static_cast<std::int64_t>(std::floor(p.x() / kChangeTileM));
+  const auto ty = static_cast<std::int64_t>(std::floor(p.y() / kChangeTileM));
+  return (tx << 32) ^ (ty & 0xFFFFFFFF);
+}
+
+bool FarPlanner::CrossesChange(const Vec2& a, const Vec2& b) const {
+  // Samples a quarter tile apart cannot skip a tile the segment crosses for more than a quarter
+  // tile; the changed tiles are dilated by one, so a brush past a corner is caught too.
+  const int steps = std::max(1, static_cast<int>(std::ceil((b - a).norm() / (0.25 * kChangeTileM))));
+  for (int i = 0; i <= steps; ++i) {
+    if (changed_tiles_.count(ChangeTileKey(a + (b - a) * (static_cast<double>(i) / steps))) != 0) return true;
   }
-  const std::vector<Graph::Edge> edges = graph_.Neighbours(node);
-  for (const Graph::Edge& e : edges) {
-    if (!Visible(p, graph_.Node(e.to).head<2>())) graph_.RemoveEdge(node, e.to);
+  return false;
+}
+
+void FarPlanner::RefreshEdges(int node, bool only_changed) {
+  if (only_changed && changed_tiles_.empty()) return;
+  const Vec2 p = graph_.Node(node).head<2>();
+  for (int other : graph_.NodesWithin(p, options_.max_edge_m)) {
+    if (other == node || !live_[static_cast<std::size_t>(other)]) continue;
+    const Vec2 q = graph_.Node(other).head<2>();
+    if (only_changed && !CrossesChange(p, q)) continue;
+    if (Visible(p, q)) {
+      graph_.AddEdge(node, other, (q - p).norm());
+    } else {
+      graph_.RemoveEdge(node, other);
+    }
   }
 }
 
@@ -139,14 +150,12 @@ void FarPlanner::UpdateGraph(const Vec2& vehicle_m) {
     }
     in_view_nodes.push_back(n);
   }
-  // Edges of the nodes in view follow the map; new nodes and a rotating tenth of the others also
-  // try every pair (a line blocked earlier may open when a voxel is cleared).
+  // New nodes try every pair; the other nodes in view re-check the pairs (edges or not) whose line
+  // crosses a tile whose obstacles changed this cycle: nothing else can have changed FAR's
+  // visibility (ground heights aside: a path's edges are checked again when it is used).
+  for (int n : confirmed) RefreshEdges(n, false);
   for (int n : in_view_nodes) {
-    const bool is_new = std::find(confirmed.begin(), confirmed.end(), n) != confirmed.end();
-    RefreshEdges(n, is_new || (static_cast<std::size_t>(n) + cycle_) % static_cast<std::size_t>(options_.recheck_blocked_every_cycles) == 0);
-  }
-  for (int n : confirmed) {
-    if (!in_view(graph_.Node(n).head<2>())) RefreshEdges(n, true);
+    if (std::find(confirmed.begin(), confirmed.end(), n) == confirmed.end()) RefreshEdges(n, true);
   }
 }
 
@@ -182,7 +191,7 @@ std::optional<Path2> FarPlanner::PlanPath(const Vec2& vehicle_m, const Vec2& goa
       if (!result && cycle_ >= last_full_refresh_ + static_cast<std::size_t>(options_.recheck_blocked_every_cycles)) {
         last_full_refresh_ = cycle_;
         for (int n : graph_.NodesWithin(vehicle_m, options_.max_edge_m)) {
-          if (live_[static_cast<std::size_t>(n)]) RefreshEdges(n, true);
+          if (live_[static_cast<std::size_t>(n)]) RefreshEdges(n, false);
         }
         for (int n = 0; n < static_cast<int>(graph_.NodeCount()); ++n) {
           if (live_[static_cast<std::size_t>(n)]) goal_visible_[static_cast<std::size_t>(n)] = Visible(graph_.Node(n).head<2>(), goal_m_);
@@ -296,6 +305,7 @@ bool FarPlanner::PathSafe(const Path2& path) const {
 void FarPlanner::UpdateSolid(const ContourExtraction& extraction) {
   const ObstacleLayer& layer = Layer();
   const std::vector<CellIndex>& disc = map_.Grid().InflationOffsets();
+  changed_tiles_.clear();
   for (int r = 0; r < extraction.height; ++r) {
     for (int c = 0; c < extraction.width; ++c) {
       const CellIndex index{extraction.lo.x + c, extraction.lo.y + r};
@@ -303,6 +313,10 @@ void FarPlanner::UpdateSolid(const ContourExtraction& extraction) {
       const SolidCell* cell = solid_.Find(index);
       if ((cell != nullptr && cell->solid) == solid) continue;
       solid_.Mutable(index).solid = solid;
+      const Vec2 c_m = map_.Grid().CenterOf(index);
+      for (int dy = -1; dy <= 1; ++dy) {  // dilated by a tile (>= the inflation radius)
+        for (int dx = -1; dx <= 1; ++dx) changed_tiles_.insert(ChangeTileKey(c_m + kChangeTileM * Vec2(dx, dy)));
+      }
       for (const CellIndex& o : disc) {
         SolidCell& near = solid_.Mutable({index.x + o.x, index.y + o.y});
         near.solid_near = static_cast<std::uint16_t>(near.solid_near + (solid ? 1 : -1));

@@ -14,7 +14,9 @@
 // caution cost that keeps it off obstacles), every obstacle counted; beyond, a leg may still pass
 // a pillar, and the vehicle finds its way around it when it gets there.
 
+#include <cstdint>
 #include <optional>
+#include <unordered_set>
 #include <vector>
 
 #include "fpas/planner/baseline_planner.h"
@@ -42,8 +44,8 @@ struct FarOptions {
   int forget_after_misses = 10;
   /// Visibility edges are at most this long (FAR's sensor range, 30 m).
   double max_edge_m = 30.0;
-  /// Node pairs in view whose line was blocked are re-checked every this many cycles (an edge that
-  /// exists is re-checked every cycle while an end is in view).
+  /// When no path is found, every pair within reach of the vehicle is re-checked, at most once
+  /// per this many cycles (pairs out of view are otherwise not re-checked).
   int recheck_blocked_every_cycles = 10;
   /// The path's first this-many metres count every obstacle, pillars too (above the follower's
   /// 2 m lookahead at 2 m/s, so it never steers at a leg that crosses a trunk).
@@ -96,9 +98,9 @@ class FarPlanner final : public BaselinePlanner {
     std::uint16_t solid_near = 0;    ///< solid cells within the inflation radius (incl. itself)
   };
   void Kill(int node);
-  /// Re-checks the edges of a node in view: every existing edge, and with all_pairs also the
-  /// pairs without one.
-  void RefreshEdges(int node, bool all_pairs);
+  /// Re-checks the visibility of a node to every live node within max_edge_m (adding and removing
+  /// edges); with only_changed, just the pairs whose line crosses a changed tile.
+  void RefreshEdges(int node, bool only_changed);
   void UpdateSolid(const ContourExtraction& extraction);
   /// Dijkstra from the nodes the vehicle can drive to, to the nodes that see goal_m_; with
   /// attempt, also to every other node beyond the safe horizon, at attempt_cost_factor times its
@@ -117,6 +119,11 @@ class FarPlanner final : public BaselinePlanner {
   std::size_t live_nodes_ = 0;
   std::vector<Pending> pending_;
   TiledGrid<SolidCell> solid_;
+  // Where solid cells changed this cycle: 2 m tiles, dilated by one tile.
+  static constexpr double kChangeTileM = 2.0;
+  std::int64_t ChangeTileKey(const Vec2& p) const;
+  bool CrossesChange(const Vec2& a, const Vec2& b) const;
+  std::unordered_set<std::int64_t> changed_tiles_;
   std::size_t cycle_ = 0;
   std::size_t last_full_refresh_ = 0;
   DStarLite local_;

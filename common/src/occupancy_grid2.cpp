@@ -65,8 +65,9 @@ OccupancyGrid2 Inflate(const OccupancyGrid2& grid, double radius_m) {
     for (int col = 0; col < grid.cols; ++col) {
       if (!grid.Occupied(col, row)) continue;
       // Only cells on the obstacle boundary can grow it.
-      const bool boundary = (col > 0 && !grid.Occupied(col - 1, row)) || (col + 1 < grid.cols && !grid.Occupied(col + 1, row)) ||
-                            (row > 0 && !grid.Occupied(col, row - 1)) || (row + 1 < grid.rows && !grid.Occupied(col, row + 1));
+      const bool boundary =
+          (col > 0 && !grid.Occupied(col - 1, row)) || (col + 1 < grid.cols && !grid.Occupied(col + 1, row)) ||
+          (row > 0 && !grid.Occupied(col, row - 1)) || (row + 1 < grid.rows && !grid.Occupied(col, row + 1));
       if (!boundary) continue;
       for (const auto& [dc, dr] : disc) {
         if (out.InGrid(col + dc, row + dr)) out.occupied[out.Index(col + dc, row + dr)] = 1;
@@ -79,7 +80,8 @@ OccupancyGrid2 Inflate(const OccupancyGrid2& grid, double radius_m) {
 ShortestPathResult ShortestPath(const OccupancyGrid2& grid, const Vec2& from, const Vec2& to) {
   ShortestPathResult result;
   const auto s_cell = grid.CellOf(from), t_cell = grid.CellOf(to);
-  if (!s_cell || !t_cell || grid.Occupied(s_cell->first, s_cell->second) || grid.Occupied(t_cell->first, t_cell->second)) {
+  if (!s_cell || !t_cell || grid.Occupied(s_cell->first, s_cell->second) ||
+      grid.Occupied(t_cell->first, t_cell->second)) {
     return result;
   }
   const auto s = static_cast<std::int64_t>(grid.Index(s_cell->first, s_cell->second));
@@ -183,8 +185,10 @@ std::optional<Vec2> NearestFreeCell(const OccupancyGrid2& grid, const Vec2& p_wo
   const int reach = static_cast<int>(std::ceil(radius_m / grid.cell_size_m)) + 1;
   std::optional<Vec2> best;
   double best_d = radius_m + 1e-12;
-  for (int row = static_cast<int>(std::floor(g.y())) - reach; row <= static_cast<int>(std::floor(g.y())) + reach; ++row) {
-    for (int col = static_cast<int>(std::floor(g.x())) - reach; col <= static_cast<int>(std::floor(g.x())) + reach; ++col) {
+  for (int row = static_cast<int>(std::floor(g.y())) - reach; row <= static_cast<int>(std::floor(g.y())) + reach;
+       ++row) {
+    for (int col = static_cast<int>(std::floor(g.x())) - reach; col <= static_cast<int>(std::floor(g.x())) + reach;
+         ++col) {
       if (!grid.InGrid(col, row) || grid.Occupied(col, row)) continue;
       const double d = (grid.CellCenter(col, row) - p_world).norm();
       if (d < best_d) best_d = d, best = grid.CellCenter(col, row);

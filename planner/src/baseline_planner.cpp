@@ -1,8 +1,9 @@
 #include "fpas/planner/baseline_planner.h"
 
-#include "fpas/common/error.h"
 #include <cstdio>
 #include <cstdlib>
+
+#include "fpas/common/error.h"
 #include "fpas/common/stopwatch.h"
 #include "fpas/planner/fpas_planner.h"
 #include "fpas/planner/path_tools.h"
@@ -65,7 +66,9 @@ PlanResult BaselinePlanner::Plan(const Pose2& pose_estimate, const Vec2& goal_m)
   std::optional<Path2> path_dbg = PlanPath(vehicle, goal_m, new_goal);
   if (std::getenv("FPAS_DEBUG")) {
     std::fprintf(stderr, "DBG %s v=(%.2f,%.2f) found=%d", name_.c_str(), vehicle.x(), vehicle.y(), path_dbg ? 1 : 0);
-    if (path_dbg) for (std::size_t i = 0; i < std::min<std::size_t>(path_dbg->size(), 8); ++i) std::fprintf(stderr, " (%.2f,%.2f)", (*path_dbg)[i].x(), (*path_dbg)[i].y());
+    if (path_dbg)
+      for (std::size_t i = 0; i < std::min<std::size_t>(path_dbg->size(), 8); ++i)
+        std::fprintf(stderr, " (%.2f,%.2f)", (*path_dbg)[i].x(), (*path_dbg)[i].y());
     std::fprintf(stderr, "\n");
     static int cycles_dbg = 0;
     ++cycles_dbg;
@@ -74,14 +77,17 @@ PlanResult BaselinePlanner::Plan(const Pose2& pose_estimate, const Vec2& goal_m)
       FILE* f = std::fopen("/tmp/dbg_dump.txt", "w");
       const int n = std::getenv("FPAS_DEBUG_N") ? std::atoi(std::getenv("FPAS_DEBUG_N")) : 150;
       const int cx = std::getenv("FPAS_DEBUG_CX") ? std::atoi(std::getenv("FPAS_DEBUG_CX")) : 0;
-      std::fprintf(f, "W %d %f %f %f %f %f %d\n", n, g.resolution_m(), vehicle.x(), vehicle.y(), goal_m.x(), goal_m.y(), cx);
+      std::fprintf(f, "W %d %f %f %f %f %f %d\n", n, g.resolution_m(), vehicle.x(), vehicle.y(), goal_m.x(), goal_m.y(),
+                   cx);
       for (int r = 0; r < n; ++r) {
         for (int c = 0; c < n; ++c) {
           const CellIndex ci{c - n / 2 + cx, r - n / 2};
           const GridCell& cell = g.Cell(ci);
           char v = cell.state == CellState::kObstacle ? 'o' : (cell.state == CellState::kFree ? '.' : ' ');
-          if (layer_ && layer_->IsConfirmedObstacle(ci)) v = '#';
-          else if (layer_ && layer_->IsBlocked(ci)) v = '+';
+          if (layer_ && layer_->IsConfirmedObstacle(ci))
+            v = '#';
+          else if (layer_ && layer_->IsBlocked(ci))
+            v = '+';
           if (!g.InRegion(ci)) v = 'X';
           std::fputc(v, f);
         }
@@ -89,7 +95,8 @@ PlanResult BaselinePlanner::Plan(const Pose2& pose_estimate, const Vec2& goal_m)
       }
       for (const Vec3& nd : diagnostics_.graph_nodes) std::fprintf(f, "N %f %f\n", nd.x(), nd.y());
       for (const auto& [a, b] : diagnostics_.graph_edges) std::fprintf(f, "E %d %d\n", a, b);
-      if (path_dbg) for (const Vec2& q : *path_dbg) std::fprintf(f, "P %f %f\n", q.x(), q.y());
+      if (path_dbg)
+        for (const Vec2& q : *path_dbg) std::fprintf(f, "P %f %f\n", q.x(), q.y());
       std::fclose(f);
     }
   }
@@ -100,7 +107,8 @@ PlanResult BaselinePlanner::Plan(const Pose2& pose_estimate, const Vec2& goal_m)
     result.path = ResamplePath(*path, shared_.path_spacing_m);
     if (previous_path_.size() >= 2 && (previous_path_.back() - result.path.back()).norm() < 1e-9) {
       const Path2 rest = RemainingPath(previous_path_, vehicle);
-      if (rest.size() >= 2 && PathLength(rest) <= PathLength(result.path) + shared_.path_commitment_m && PathStillUsable(rest)) {
+      if (rest.size() >= 2 && PathLength(rest) <= PathLength(result.path) + shared_.path_commitment_m &&
+          PathStillUsable(rest)) {
         diagnostics_.reused_previous_path = true;
         result.path = rest;
       }
@@ -121,7 +129,8 @@ PlanResult BaselinePlanner::Plan(const Pose2& pose_estimate, const Vec2& goal_m)
       return finish(result);
     }
   }
-  result.status = cycles_without_path_ >= shared_.unreachable_after_cycles ? PlanStatus::kUnreachable : PlanStatus::kNoPath;
+  result.status =
+      cycles_without_path_ >= shared_.unreachable_after_cycles ? PlanStatus::kUnreachable : PlanStatus::kNoPath;
   return finish(result);
 }
 

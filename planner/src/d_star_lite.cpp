@@ -49,7 +49,9 @@ bool DStarLite::Contains(const CellIndex& c) const {
   return c.x >= lo_.x && c.y >= lo_.y && c.x < lo_.x + width_ && c.y < lo_.y + height_;
 }
 
-bool DStarLite::Passable(const CellIndex& c) const { return Contains(c) && passable_[static_cast<std::size_t>(IndexOf(c))] != 0; }
+bool DStarLite::Passable(const CellIndex& c) const {
+  return Contains(c) && passable_[static_cast<std::size_t>(IndexOf(c))] != 0;
+}
 
 void DStarLite::Read(const ObstacleLayer& layer, std::int32_t i) {
   const CellIndex c = CellAt(i);
@@ -68,7 +70,8 @@ double DStarLite::Cost(std::int32_t a, int k) const {
   const std::int32_t b = IndexOf(cb);
   const auto ua = static_cast<std::size_t>(a), ub = static_cast<std::size_t>(b);
   if (!passable_[ua] || !passable_[ub]) return kInfinity;
-  if (height_known_[ua] && height_known_[ub] && std::abs(ground_z_m_[ua] - ground_z_m_[ub]) > max_step_m_) return kInfinity;
+  if (height_known_[ua] && height_known_[ub] && std::abs(ground_z_m_[ua] - ground_z_m_[ub]) > max_step_m_)
+    return kInfinity;
   const double factor = 1.0 + 0.5 * caution_cost_factor_ * (caution_[ua] + caution_[ub]);
   if (k >= 4) {  // no corner cutting
     if (!Passable({ca.x + kDx[k], ca.y}) || !Passable({ca.x, ca.y + kDy[k]})) return kInfinity;
@@ -147,7 +150,8 @@ std::size_t DStarLite::Sync(const ObstacleLayer& layer, const CellIndex& lo, con
       const float was_z = ground_z_m_[k];
       const std::uint8_t was_caution = caution_[k];
       Read(layer, i);
-      if (passable_[k] != was_passable || height_known_[k] != was_known || ground_z_m_[k] != was_z || caution_[k] != was_caution) {
+      if (passable_[k] != was_passable || height_known_[k] != was_known || ground_z_m_[k] != was_z ||
+          caution_[k] != was_caution) {
         changed.push_back(i);
       }
     }
@@ -239,7 +243,8 @@ double DStarLite::Plan(const CellIndex& start_cell) {
     }
   }
   // Compact the heap when stale entries dominate (they cost log n each on every push).
-  if (heap_.size() > 4096 && heap_.size() > 8 * static_cast<std::size_t>(std::count(in_open_.begin(), in_open_.end(), 1))) {
+  if (heap_.size() > 4096 &&
+      heap_.size() > 8 * static_cast<std::size_t>(std::count(in_open_.begin(), in_open_.end(), 1))) {
     std::vector<HeapEntry> live;
     for (const HeapEntry& e : heap_) {
       const auto k = static_cast<std::size_t>(e.cell);
@@ -279,6 +284,5 @@ std::vector<CellIndex> DStarLite::Path(const CellIndex& start_cell) const {
   if (u != goal) return {};
   return path;
 }
-
 
 }  // namespace fpas::planner

@@ -9,7 +9,8 @@ namespace fpas::planner {
 DsvpGraphBuilder::DsvpGraphBuilder(DsvpGraphOptions options) : options_(options) {
   if (!(options.min_vertex_spacing_m > 0.0) || !(options.keypose_spacing_m > 0.0) ||
       !(options.max_edge_m > options.min_vertex_spacing_m) || !(options.existing_path_ratio >= 1.0)) {
-    throw InputError("DsvpGraphOptions: need spacings > 0, max_edge_m > min_vertex_spacing_m and existing_path_ratio >= 1");
+    throw InputError(
+        "DsvpGraphOptions: need spacings > 0, max_edge_m > min_vertex_spacing_m and existing_path_ratio >= 1");
   }
 }
 
@@ -40,8 +41,8 @@ int DsvpGraphBuilder::Add(Graph& graph, const TraversabilityGrid& grid, const Ve
   if (d < spacing_m || d > options_.max_edge_m || std::abs(q.z() - p.z()) > options_.max_edge_rise_m) return -1;
   // Checked from the candidate, which may be the vehicle standing inside an inflation.
   const bool nearest_edge = grid.SegmentTraversable(xy, q.head<2>(), true);
-  const bool keypose_edge = keypose_parent >= 0 &&
-                            (graph.Node(keypose_parent).head<2>() - xy).norm() <= options_.max_edge_m;
+  const bool keypose_edge =
+      keypose_parent >= 0 && (graph.Node(keypose_parent).head<2>() - xy).norm() <= options_.max_edge_m;
   if (!nearest_edge && !keypose_edge) return -1;
   const int id = graph.AddNode(p);
   if (nearest_edge) graph.AddEdge(id, nearest, d);

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-
 #include <opencv2/core.hpp>
 #include <opencv2/imgproc.hpp>
 
@@ -32,7 +31,8 @@ bool Contains(const std::vector<Vec2>& poly, const Vec2& p) {  // even-odd rule
 
 }  // namespace
 
-ContourExtraction ExtractObstaclePolygons(const ObstacleLayer& layer, const Vec2& center_m, const ContourOptions& options) {
+ContourExtraction ExtractObstaclePolygons(const ObstacleLayer& layer, const Vec2& center_m,
+                                          const ContourOptions& options) {
   const TraversabilityGrid& grid = layer.grid();
   const double res = grid.resolution_m();
   ContourExtraction out;
@@ -84,7 +84,8 @@ ContourExtraction ExtractObstaclePolygons(const ObstacleLayer& layer, const Vec2
   out.pillar.assign(static_cast<std::size_t>(width) * static_cast<std::size_t>(height), 0);
   for (int r = 0; r < height; ++r) {
     const int* row = labels.ptr<int>(r);
-    for (int c = 0; c < width; ++c) out.pillar[static_cast<std::size_t>(r) * width + c] = pillar_blob[static_cast<std::size_t>(row[c])];
+    for (int c = 0; c < width; ++c)
+      out.pillar[static_cast<std::size_t>(r) * width + c] = pillar_blob[static_cast<std::size_t>(row[c])];
   }
   return out;
 }
@@ -95,7 +96,8 @@ std::vector<Vec2> NodeCandidates(const std::vector<ObstaclePolygon>& polygons, d
   const double min_turn_rad = DegToRad(options.min_corner_turn_deg);
   for (const ObstaclePolygon& poly : polygons) {
     if (poly.is_pillar) {
-      if (std::find(poly.on_window_edge.begin(), poly.on_window_edge.end(), true) != poly.on_window_edge.end()) continue;
+      if (std::find(poly.on_window_edge.begin(), poly.on_window_edge.end(), true) != poly.on_window_edge.end())
+        continue;
       double radius = 0.0;
       for (const Vec2& v : poly.vertices_m) radius = std::max(radius, (v - poly.centroid_m).norm());
       const int k = std::max(3, options.pillar_nodes);

@@ -120,7 +120,8 @@ void FarPlanner::UpdateGraph(const Vec2& vehicle_m) {
     if (p.votes >= options_.confirm_votes) {
       const Vec2 m = p.Mean();
       bool near_live = false;
-      for (int n : graph_.NodesWithin(m, options_.match_radius_m)) near_live = near_live || live_[static_cast<std::size_t>(n)];
+      for (int n : graph_.NodesWithin(m, options_.match_radius_m))
+        near_live = near_live || live_[static_cast<std::size_t>(n)];
       if (!near_live && layer.IsPassable(grid.IndexOf(m))) {
         const double z = grid.CellAt(m).state == CellState::kUnknown ? map_.ReferenceGroundZ() : grid.GroundZ(m);
         confirmed.push_back(graph_.AddNode(Vec3(m.x(), m.y(), z)));
@@ -180,7 +181,8 @@ std::optional<Path2> FarPlanner::PlanPath(const Vec2& vehicle_m, const Vec2& goa
       const auto i = static_cast<std::size_t>(n);
       if (!live_[i]) continue;
       const Vec2 p = graph_.Node(n).head<2>();
-      if (retarget || DistanceToSegment(vehicle_m, p, goal_m_) < changed_within_m) goal_visible_[i] = Visible(p, goal_m_);
+      if (retarget || DistanceToSegment(vehicle_m, p, goal_m_) < changed_within_m)
+        goal_visible_[i] = Visible(p, goal_m_);
     }
     if (layer.SegmentPassable(vehicle_m, goal_m_, true)) {
       result = Path2{vehicle_m, goal_m_};
@@ -194,7 +196,8 @@ std::optional<Path2> FarPlanner::PlanPath(const Vec2& vehicle_m, const Vec2& goa
           if (live_[static_cast<std::size_t>(n)]) RefreshEdges(n, false);
         }
         for (int n = 0; n < static_cast<int>(graph_.NodeCount()); ++n) {
-          if (live_[static_cast<std::size_t>(n)]) goal_visible_[static_cast<std::size_t>(n)] = Visible(graph_.Node(n).head<2>(), goal_m_);
+          if (live_[static_cast<std::size_t>(n)])
+            goal_visible_[static_cast<std::size_t>(n)] = Visible(graph_.Node(n).head<2>(), goal_m_);
         }
         result = SearchGraph(vehicle_m, false);
       }
@@ -275,7 +278,8 @@ std::optional<Path2> FarPlanner::SearchGraph(const Vec2& vehicle_m, bool attempt
     if (goal_visible_[static_cast<std::size_t>(found->nodes.back())]) path.push_back(goal_m_);
     if (!PathSafe(path)) {
       const int first = found->nodes.front();
-      sources.erase(std::remove_if(sources.begin(), sources.end(), [&](const NodeCost& c) { return c.node == first; }), sources.end());
+      sources.erase(std::remove_if(sources.begin(), sources.end(), [&](const NodeCost& c) { return c.node == first; }),
+                    sources.end());
       continue;
     }
     result = std::move(path);
@@ -309,7 +313,8 @@ void FarPlanner::UpdateSolid(const ContourExtraction& extraction) {
   for (int r = 0; r < extraction.height; ++r) {
     for (int c = 0; c < extraction.width; ++c) {
       const CellIndex index{extraction.lo.x + c, extraction.lo.y + r};
-      const bool solid = layer.IsConfirmedObstacle(index) && extraction.pillar[static_cast<std::size_t>(r) * extraction.width + c] == 0;
+      const bool solid = layer.IsConfirmedObstacle(index) &&
+                         extraction.pillar[static_cast<std::size_t>(r) * extraction.width + c] == 0;
       const SolidCell* cell = solid_.Find(index);
       if ((cell != nullptr && cell->solid) == solid) continue;
       solid_.Mutable(index).solid = solid;

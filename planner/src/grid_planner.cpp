@@ -32,8 +32,8 @@ std::optional<Path2> GridPlanner::PlanPath(const Vec2& vehicle_m, const Vec2& go
     const TraversabilityOptions& t = grid.options();
     const Vec2 region_size = t.region_max_m - t.region_min_m;
     CellIndex lo, hi;
-    if (region_size.allFinite() &&
-        (region_size.x() / grid.resolution_m()) * (region_size.y() / grid.resolution_m()) <= static_cast<double>(options_.max_window_cells)) {
+    if (region_size.allFinite() && (region_size.x() / grid.resolution_m()) * (region_size.y() / grid.resolution_m()) <=
+                                       static_cast<double>(options_.max_window_cells)) {
       lo = grid.IndexOf(t.region_min_m);
       hi = grid.IndexOf(t.region_max_m);
     } else {
@@ -47,7 +47,8 @@ std::optional<Path2> GridPlanner::PlanPath(const Vec2& vehicle_m, const Vec2& go
     // vehicle moves at most a few cells between cycles.
     const double reach_m = layer.trust_range_m() + grid.options().inflation_radius_m + 2.0;
     search_.MoveStart(start_cell);
-    search_.Sync(layer, grid.IndexOf(vehicle_m - Vec2::Constant(reach_m)), grid.IndexOf(vehicle_m + Vec2::Constant(reach_m)));
+    search_.Sync(layer, grid.IndexOf(vehicle_m - Vec2::Constant(reach_m)),
+                 grid.IndexOf(vehicle_m + Vec2::Constant(reach_m)));
   }
   const double cost_m = search_.Plan(start_cell);
   diagnostics_.graph_ms = watch.ElapsedMilliseconds();

@@ -77,9 +77,11 @@ std::optional<double> ObstacleLayer::KnownGroundZ(const CellIndex& index) const 
   return cell.ground_z_m;
 }
 
-bool ObstacleLayer::SegmentPassable(const Vec2& a_m, const Vec2& b_m, bool escape_from_start, bool avoid_caution) const {
+bool ObstacleLayer::SegmentPassable(const Vec2& a_m, const Vec2& b_m, bool escape_from_start,
+                                    bool avoid_caution) const {
   return SegmentWalk(
-      a_m, b_m, escape_from_start, [&](const CellIndex& c) { return IsPassable(c) && !(avoid_caution && InCaution(c)); },
+      a_m, b_m, escape_from_start,
+      [&](const CellIndex& c) { return IsPassable(c) && !(avoid_caution && InCaution(c)); },
       [&](const CellIndex& c) { return !IsConfirmedObstacle(c) && grid_.InRegion(c); });
 }
 

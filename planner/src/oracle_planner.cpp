@@ -10,13 +10,15 @@ OraclePlanner::OraclePlanner(const SharedPlannerOptions& shared, const Occupancy
                              const OracleOptions& options)
     : BaselinePlanner(shared, "oracle", /*free_space_view=*/false), options_(options) {
   if (ground_truth_obstacles.cols <= 0 || ground_truth_obstacles.rows <= 0 ||
-      ground_truth_obstacles.occupied.size() != static_cast<std::size_t>(ground_truth_obstacles.cols) * ground_truth_obstacles.rows) {
+      ground_truth_obstacles.occupied.size() !=
+          static_cast<std::size_t>(ground_truth_obstacles.cols) * ground_truth_obstacles.rows) {
     throw InputError("oracle: the ground-truth grid is empty or its size does not match cols x rows");
   }
   if (!(options.min_inflation_radius_m >= 0.0) || !(options.inflation_radius_m >= options.min_inflation_radius_m) ||
       !(options.replan_deviation_m > 0.0) || !(options.prefer_roomy_ratio > 0.0 && options.prefer_roomy_ratio <= 1.0)) {
-    throw InputError("OracleOptions: need inflation_radius_m >= min_inflation_radius_m >= 0, replan_deviation_m > 0 and "
-                     "prefer_roomy_ratio in (0, 1]");
+    throw InputError(
+        "OracleOptions: need inflation_radius_m >= min_inflation_radius_m >= 0, replan_deviation_m > 0 and "
+        "prefer_roomy_ratio in (0, 1]");
   }
   inflated_ = Inflate(ground_truth_obstacles, options.inflation_radius_m);
   min_inflated_ = Inflate(ground_truth_obstacles, options.min_inflation_radius_m);

@@ -10,10 +10,14 @@ namespace fpas::planner {
 
 const char* ToString(PlanStatus status) {
   switch (status) {
-    case PlanStatus::kPathFound: return "path_found";
-    case PlanStatus::kGoalReached: return "goal_reached";
-    case PlanStatus::kNoPath: return "no_path";
-    case PlanStatus::kUnreachable: return "unreachable";
+    case PlanStatus::kPathFound:
+      return "path_found";
+    case PlanStatus::kGoalReached:
+      return "goal_reached";
+    case PlanStatus::kNoPath:
+      return "no_path";
+    case PlanStatus::kUnreachable:
+      return "unreachable";
   }
   return "?";
 }

@@ -17,12 +17,12 @@ namespace {
 class BaselineLoop : public ::testing::TestWithParam<std::string> {};
 
 void Print(const EpisodeResult& r) {
-  std::printf("%s in %s: %s, travel %.2f m (optimal %.2f m), %d collisions, sim %.1f s, wall %.1f s\n", r.planner.c_str(),
-              r.world.c_str(), r.end_reason.c_str(), r.travel_distance_m, r.optimal_distance_m, r.collisions, r.sim_time_s,
-              r.wall_time_s);
+  std::printf("%s in %s: %s, travel %.2f m (optimal %.2f m), %d collisions, sim %.1f s, wall %.1f s\n",
+              r.planner.c_str(), r.world.c_str(), r.end_reason.c_str(), r.travel_distance_m, r.optimal_distance_m,
+              r.collisions, r.sim_time_s, r.wall_time_s);
   for (const GoalMetrics& g : r.goals) {
-    std::printf("  goal %d: %s, %.2f m (optimal %.2f m), plan median %.2f ms, graph %zu nodes\n", g.index, g.status.c_str(),
-                g.travel_distance_m, g.optimal_distance_m, g.planner_time_ms_median, g.graph_nodes);
+    std::printf("  goal %d: %s, %.2f m (optimal %.2f m), plan median %.2f ms, graph %zu nodes\n", g.index,
+                g.status.c_str(), g.travel_distance_m, g.optimal_distance_m, g.planner_time_ms_median, g.graph_nodes);
   }
 }
 

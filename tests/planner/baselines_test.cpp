@@ -59,17 +59,19 @@ TEST(FarContours, ASquareObstacleGivesItsFourCornersAndFourNodesPushedOut) {
 
 TEST(FarContours, ATrunkIsAPillarWithNodesAroundItAndAThinWallIsNot) {
   TraversabilityGrid grid(kRes);
-  FillRect(grid, Vec2(3.0, 3.0), Vec2(3.6, 3.6), CellState::kObstacle);     // 2 x 2 cells: a trunk
+  FillRect(grid, Vec2(3.0, 3.0), Vec2(3.6, 3.6), CellState::kObstacle);      // 2 x 2 cells: a trunk
   FillRect(grid, Vec2(-6.0, -4.5), Vec2(-5.7, -1.5), CellState::kObstacle);  // 1 x 10 cells: a wall
   ObstacleLayer layer(grid, 15.0);
   layer.Update(Vec2::Zero());
   const ContourExtraction extraction = ExtractObstaclePolygons(layer, Vec2::Zero(), ContourOptions{});
   ASSERT_EQ(extraction.polygons.size(), 2U);
-  const auto trunk = std::find_if(extraction.polygons.begin(), extraction.polygons.end(), [](const ObstaclePolygon& p) { return p.is_pillar; });
+  const auto trunk = std::find_if(extraction.polygons.begin(), extraction.polygons.end(),
+                                  [](const ObstaclePolygon& p) { return p.is_pillar; });
   ASSERT_NE(trunk, extraction.polygons.end());
   EXPECT_NEAR(trunk->centroid_m.x(), 3.3, 1e-9);
   EXPECT_NEAR(trunk->centroid_m.y(), 3.3, 1e-9);
-  const auto wall = std::find_if(extraction.polygons.begin(), extraction.polygons.end(), [](const ObstaclePolygon& p) { return !p.is_pillar; });
+  const auto wall = std::find_if(extraction.polygons.begin(), extraction.polygons.end(),
+                                 [](const ObstaclePolygon& p) { return !p.is_pillar; });
   ASSERT_NE(wall, extraction.polygons.end());
   EXPECT_GT(wall->perimeter_m, 3.2);  // both sides of a 2.7 m run
 
@@ -101,7 +103,7 @@ TEST(FarContours, ObstaclesSeenOnlyFromFarAwayAreNotInTheLayer) {
   layer.Update(Vec2::Zero());
   EXPECT_FALSE(layer.IsConfirmedObstacle(grid.IndexOf(Vec2(20.5, 0.0))));
   EXPECT_TRUE(layer.IsPassable(grid.IndexOf(Vec2(20.5, 0.0))));  // a hill's edge or a wall: unknown yet
-  layer.Update(Vec2(10.0, 0.0));                                   // seen again from 10 m
+  layer.Update(Vec2(10.0, 0.0));                                 // seen again from 10 m
   EXPECT_TRUE(layer.IsConfirmedObstacle(grid.IndexOf(Vec2(20.5, 0.0))));
   EXPECT_FALSE(layer.SegmentPassable(Vec2(15, 0), Vec2(25, 0)));
   grid.SetCell(grid.IndexOf(Vec2(20.5, 0.0)), CellState::kFree, 0.0, true);  // the map changes its mind
@@ -150,8 +152,8 @@ class DsvpGraphRules : public ::testing::Test {
 
 TEST_F(DsvpGraphRules, SpacingAndLongestEdge) {
   EXPECT_EQ(Add(0, 0), 0);
-  EXPECT_EQ(Add(0.8, 0), -1);   // closer than 1 m to the graph: a duplicate
-  EXPECT_EQ(Add(7.0, 0), -1);   // farther than 6 m: too long an edge
+  EXPECT_EQ(Add(0.8, 0), -1);  // closer than 1 m to the graph: a duplicate
+  EXPECT_EQ(Add(7.0, 0), -1);  // farther than 6 m: too long an edge
   EXPECT_EQ(Add(1.5, 0), 1);
   EXPECT_TRUE(graph_.HasEdge(0, 1));  // the edge to the nearest vertex
 }
@@ -230,7 +232,8 @@ TEST(Oracle, FollowsItsPlanAndReplansOnlyWhenFarOff) {
   ASSERT_EQ(first.status, PlanStatus::kPathFound);
   const PlanResult later = oracle.Plan({first.path[5], 0.0}, world.goals[0]);  // 5 m along
   EXPECT_EQ(oracle.Plans(), 1);
-  EXPECT_NEAR(PathLength(later.path), PathLength(first.path) - PathLength(Path2(first.path.begin(), first.path.begin() + 6)), 1e-6);
+  EXPECT_NEAR(PathLength(later.path),
+              PathLength(first.path) - PathLength(Path2(first.path.begin(), first.path.begin() + 6)), 1e-6);
   oracle.Plan({first.path[5] + Vec2(0, -3.0), 0.0}, world.goals[0]);  // pushed 3 m off
   EXPECT_EQ(oracle.Plans(), 2);
   EXPECT_EQ(oracle.Plan({world.goals[0] + Vec2(0.5, 0), 0.0}, world.goals[0]).status, PlanStatus::kGoalReached);

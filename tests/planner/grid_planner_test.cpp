@@ -1,12 +1,13 @@
 // The grid baseline's D* Lite on hand-made 2.5D maps: a known shortest path, replanning after a
 // newly seen wall (the incremental result equals a search from scratch), and the planner on top.
+#include "fpas/planner/grid_planner.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
 
 #include "fpas/common/rng.h"
 #include "fpas/planner/d_star_lite.h"
-#include "fpas/planner/grid_planner.h"
 #include "fpas/planner/grid_search.h"
 #include "fpas/planner/testing/synthetic_scan.h"
 
@@ -47,7 +48,8 @@ double CellPathCost(const DStarLite& search, const std::vector<CellIndex>& path)
   return cost;
 }
 
-double FromScratch(const TraversabilityGrid& grid, const CellIndex& lo, int w, int h, const CellIndex& start, const CellIndex& goal) {
+double FromScratch(const TraversabilityGrid& grid, const CellIndex& lo, int w, int h, const CellIndex& start,
+                   const CellIndex& goal) {
   Seen seen(grid);
   DStarLite scratch;
   scratch.Reset(seen.layer, lo, w, h, goal);
@@ -65,14 +67,14 @@ TEST(DStarLite, FindsTheKnownShortestPath) {
 
   // A wall with one gap at the top: around it, no corner cutting. Row 0 of the art is y = 6.
   FillGridFromAscii(grid, {
-      "..........",
-      "....#.....",
-      "....#.....",
-      "....#.....",
-      "....#.....",
-      "....#.....",
-      "....#.....",
-  });
+                              "..........",
+                              "....#.....",
+                              "....#.....",
+                              "....#.....",
+                              "....#.....",
+                              "....#.....",
+                              "....#.....",
+                          });
   DStarLite search;
   search.Reset(seen.Refresh(), {0, 0}, 10, 7, {8, 0});
   const double cost = search.Plan({0, 0});
@@ -162,7 +164,8 @@ void RandomChangesAndMoves(std::uint64_t seed) {
     search.Sync(seen.Refresh(), lo, {w - 1, h - 1});
     const double incremental = search.Plan(start);
     const double scratch = FromScratch(grid, lo, w, h, start, goal);
-    const std::optional<Path2> astar = ShortestKnownPath(grid, grid.CenterOf(start), grid.CenterOf(goal), {100.0, 1000000});
+    const std::optional<Path2> astar =
+        ShortestKnownPath(grid, grid.CenterOf(start), grid.CenterOf(goal), {100.0, 1000000});
     if (!astar) {
       EXPECT_TRUE(std::isinf(scratch) && std::isinf(incremental)) << "seed " << seed << " step " << step;
       return;
@@ -196,7 +199,8 @@ TEST(GridPlanner, PlansThroughUnknownSpaceAndAroundANewWall) {
   ASSERT_EQ(r.status, PlanStatus::kPathFound);
   EXPECT_EQ(planner.SearchResets(), 1);  // repaired, not restarted
   EXPECT_GT(PathLength(r.path), 2.0 * std::hypot(10.0, 4.4));
-  for (std::size_t i = 1; i < r.path.size(); ++i) EXPECT_TRUE(planner.Layer().SegmentPassable(r.path[i - 1], r.path[i], i == 1));
+  for (std::size_t i = 1; i < r.path.size(); ++i)
+    EXPECT_TRUE(planner.Layer().SegmentPassable(r.path[i - 1], r.path[i], i == 1));
   for (std::size_t i = 1; i < r.path.size(); ++i) EXPECT_LE((r.path[i] - r.path[i - 1]).norm(), 1.0 + 1e-9);
 }
 

@@ -25,9 +25,7 @@ struct OccupancyGrid2 {
   bool Occupied(int col, int row) const { return occupied[Index(col, row)] != 0; }
   bool InGrid(int col, int row) const { return col >= 0 && row >= 0 && col < cols && row < rows; }
   std::size_t Index(int col, int row) const { return static_cast<std::size_t>(row) * cols + col; }
-  Vec2 CellCenter(int col, int row) const {
-    return origin_m + cell_size_m * Vec2(col + 0.5, row + 0.5);
-  }
+  Vec2 CellCenter(int col, int row) const { return origin_m + cell_size_m * Vec2(col + 0.5, row + 0.5); }
   /// The cell containing a point, or nullopt outside the grid.
   std::optional<std::pair<int, int>> CellOf(const Vec2& p_world) const;
   /// True outside the grid or on a blocked cell.

@@ -45,7 +45,8 @@ class DsvpGraphBuilder {
   const DsvpGraphOptions& options() const { return options_; }
 
  private:
-  int Add(Graph& graph, const TraversabilityGrid& grid, const Vec3& p_world, double spacing_m, int keypose_parent) const;
+  int Add(Graph& graph, const TraversabilityGrid& grid, const Vec3& p_world, double spacing_m,
+          int keypose_parent) const;
   /// DSVP's zCollisionCheck: too steep or too high a rise between two vertices.
   bool TooSteep(const Vec3& a, const Vec3& b) const;
 

@@ -52,7 +52,8 @@ struct ContourExtraction {
 /// Polygons of the confirmed obstacle cells in the window around center_m. Holes are kept only
 /// when they contain center_m (FAR's rule: the free region the robot is in); others are
 /// unreachable.
-ContourExtraction ExtractObstaclePolygons(const ObstacleLayer& layer, const Vec2& center_m, const ContourOptions& options);
+ContourExtraction ExtractObstaclePolygons(const ObstacleLayer& layer, const Vec2& center_m,
+                                          const ContourOptions& options);
 
 /// Candidate node positions: every convex obstacle corner (a corner protruding into free space)
 /// moved clearance_m away from both adjacent edges, and pillar_nodes around each pillar at

@@ -94,8 +94,8 @@ class FarPlanner final : public BaselinePlanner {
     Vec2 Mean() const { return sum_m / votes; }
   };
   struct SolidCell {
-    bool solid = false;              ///< a confirmed obstacle that is not part of a pillar
-    std::uint16_t solid_near = 0;    ///< solid cells within the inflation radius (incl. itself)
+    bool solid = false;            ///< a confirmed obstacle that is not part of a pillar
+    std::uint16_t solid_near = 0;  ///< solid cells within the inflation radius (incl. itself)
   };
   void Kill(int node);
   /// Re-checks the visibility of a node to every live node within max_edge_m (adding and removing
@@ -112,9 +112,9 @@ class FarPlanner final : public BaselinePlanner {
 
   FarOptions options_;
   double clearance_m_ = 0.0;
-  Graph graph_;               // confirmed nodes; forgotten ones stay in it, isolated
-  std::vector<bool> live_;    // per graph node
-  std::vector<int> misses_;   // per graph node: consecutive cycles in view without its corner
+  Graph graph_;                     // confirmed nodes; forgotten ones stay in it, isolated
+  std::vector<bool> live_;          // per graph node
+  std::vector<int> misses_;         // per graph node: consecutive cycles in view without its corner
   std::vector<bool> goal_visible_;  // per graph node: Visible to goal_m_
   std::size_t live_nodes_ = 0;
   std::vector<Pending> pending_;

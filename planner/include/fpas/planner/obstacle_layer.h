@@ -49,13 +49,15 @@ class ObstacleLayer {
   /// pass until the first passable one (a vehicle next to a wall must be able to leave). With
   /// avoid_caution, caution cells past that prefix fail too (path shortcuts that must not bring a
   /// path back against the obstacles its search kept away from).
-  bool SegmentPassable(const Vec2& a_m, const Vec2& b_m, bool escape_from_start = false, bool avoid_caution = false) const;
+  bool SegmentPassable(const Vec2& a_m, const Vec2& b_m, bool escape_from_start = false,
+                       bool avoid_caution = false) const;
 
   /// The walk behind SegmentPassable, for other notions of passable: passes(cell) for every cell
   /// under the segment, with the same escape rule (leading cells for which escapable(cell) holds
   /// may fail passes) and the same height checks.
   template <class Passes, class Escapable>
-  bool SegmentWalk(const Vec2& a_m, const Vec2& b_m, bool escape_from_start, Passes&& passes, Escapable&& escapable) const;
+  bool SegmentWalk(const Vec2& a_m, const Vec2& b_m, bool escape_from_start, Passes&& passes,
+                   Escapable&& escapable) const;
 
   const TraversabilityGrid& grid() const { return grid_; }
   double trust_range_m() const { return trust_range_m_; }

@@ -47,7 +47,8 @@ inline Path2 RemainingPath(const Path2& path, const Vec2& vehicle_m) {
 /// radius_m (ties: lowest y, then x), or nullopt. A goal next to a wall is served by the nearest
 /// cell the vehicle may stand on within the goal tolerance.
 template <class CellOk>
-std::optional<Vec2> NearestAcceptedPoint(const TraversabilityGrid& grid, const Vec2& p, double radius_m, CellOk&& cell_ok) {
+std::optional<Vec2> NearestAcceptedPoint(const TraversabilityGrid& grid, const Vec2& p, double radius_m,
+                                         CellOk&& cell_ok) {
   if (cell_ok(grid.IndexOf(p))) return p;
   std::optional<Vec2> best;
   const CellIndex lo = grid.IndexOf(p - Vec2::Constant(radius_m));

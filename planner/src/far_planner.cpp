@@ -176,6 +176,10 @@ std::optional<Path2> FarPlanner::PlanPath(const Vec2& vehicle_m, const Vec2& goa
     // where the map may have changed (within the sensor's reach of the vehicle).
     const bool retarget = new_goal || !(*target - goal_m_).isZero(1e-9);
     goal_m_ = *target;
+    if (new_goal) {
+      attempt_node_ = -1;
+      attempted_.clear();
+    }
     const double changed_within_m = shared_options().map.hit_range_m + 1.0;
     for (int n = 0; n < static_cast<int>(graph_.NodeCount()); ++n) {
       const auto i = static_cast<std::size_t>(n);
@@ -202,8 +206,25 @@ std::optional<Path2> FarPlanner::PlanPath(const Vec2& vehicle_m, const Vec2& goa
         result = SearchGraph(vehicle_m, false);
       }
       // Still nothing: attempt the node nearest the goal (FAR's attemptable navigation; FAR itself
-      // gives up here, its issue #10). Unreachable only when no node is left to attempt.
-      if (!result) result = SearchGraph(vehicle_m, true);
+      // gives up here, its issue #10). One node at a time, kept until reached (else the vehicle
+      // swings between two near-equal attempts); a reached one is not attempted again for this
+      // goal. Unreachable only when no node is left to attempt.
+      if (result) {
+        attempt_node_ = -1;
+      } else {
+        if (attempt_node_ >= 0 &&
+            (!live_[static_cast<std::size_t>(attempt_node_)] ||
+             (graph_.Node(attempt_node_).head<2>() - vehicle_m).norm() < options_.safe_horizon_m)) {
+          attempted_.insert(attempt_node_);
+          attempt_node_ = -1;
+        }
+        if (attempt_node_ >= 0) result = SearchGraph(vehicle_m, true);
+        if (!result && attempt_node_ >= 0) {  // the kept attempt is cut off: choose another
+          attempted_.insert(attempt_node_);
+          attempt_node_ = -1;
+        }
+        if (!result) result = SearchGraph(vehicle_m, true);
+      }
     }
   }
   if (result) result = LocalRefine(*result);
@@ -255,7 +276,10 @@ std::optional<Path2> FarPlanner::SearchGraph(const Vec2& vehicle_m, bool attempt
     const double d = (graph_.Node(n).head<2>() - goal_m_).norm();
     if (goal_visible_[static_cast<std::size_t>(n)]) {
       targets.push_back({n, d});
-    } else if (attempt && (graph_.Node(n).head<2>() - vehicle_m).norm() > options_.safe_horizon_m) {
+    } else if (attempt &&
+               (attempt_node_ < 0 ? attempted_.count(n) == 0 &&
+                                        (graph_.Node(n).head<2>() - vehicle_m).norm() > options_.safe_horizon_m
+                                  : n == attempt_node_)) {
       targets.push_back({n, options_.attempt_cost_factor * d});
     }
   }
@@ -275,7 +299,11 @@ std::optional<Path2> FarPlanner::SearchGraph(const Vec2& vehicle_m, bool attempt
     if (blocked) continue;
     Path2 path{vehicle_m};
     for (int n : found->nodes) path.push_back(graph_.Node(n).head<2>());
-    if (goal_visible_[static_cast<std::size_t>(found->nodes.back())]) path.push_back(goal_m_);
+    if (goal_visible_[static_cast<std::size_t>(found->nodes.back())]) {
+      path.push_back(goal_m_);
+    } else {
+      attempt_node_ = found->nodes.back();
+    }
     if (!PathSafe(path)) {
       const int first = found->nodes.front();
       sources.erase(std::remove_if(sources.begin(), sources.end(), [&](const NodeCost& c) { return c.node == first; }),

@@ -103,8 +103,8 @@ class FarPlanner final : public BaselinePlanner {
   void RefreshEdges(int node, bool only_changed);
   void UpdateSolid(const ContourExtraction& extraction);
   /// Dijkstra from the nodes the vehicle can drive to, to the nodes that see goal_m_; with
-  /// attempt, also to every other node beyond the safe horizon, at attempt_cost_factor times its
-  /// straight distance to the goal.
+  /// attempt, also to the node being attempted (or, with none, every node not yet attempted beyond
+  /// the safe horizon), at attempt_cost_factor times its straight distance to the goal.
   std::optional<Path2> SearchGraph(const Vec2& vehicle_m, bool attempt);
   /// The local planner: the path's start re-planned on the grid (see local_horizon_m).
   Path2 LocalRefine(const Path2& path);
@@ -124,6 +124,8 @@ class FarPlanner final : public BaselinePlanner {
   std::int64_t ChangeTileKey(const Vec2& p) const;
   bool CrossesChange(const Vec2& a, const Vec2& b) const;
   std::unordered_set<std::int64_t> changed_tiles_;
+  int attempt_node_ = -1;              // the node being attempted (no node sees the goal)
+  std::unordered_set<int> attempted_;  // nodes reached in an attempt for this goal
   std::size_t cycle_ = 0;
   std::size_t last_full_refresh_ = 0;
   DStarLite local_;

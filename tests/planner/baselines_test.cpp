@@ -96,7 +96,7 @@ TEST(FarContours, ATrunkIsAPillarWithNodesAroundItAndAThinWallIsNot) {
   }
 }
 
-TEST(FarContours, ObstaclesSeenOnlyFromFarAwayAreNotInTheLayer) {
+TEST(ObstacleLayer, ObstaclesSeenOnlyFromFarAwayAreNotTrustedUntilSeenFromClose) {
   TraversabilityGrid grid(kRes);
   FillRect(grid, Vec2(20.0, -1.0), Vec2(21.0, 1.0), CellState::kObstacle);  // 20 m away
   ObstacleLayer layer(grid, 15.0);

@@ -2,14 +2,17 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <csignal>
 #include <cstdio>
 #include <fstream>
 #include <memory>
+#include <sstream>
 #include <nlohmann/json.hpp>
 #include <thread>
 
 #include "bench_progress.h"
+#include "run_command.h"
 #include "fpas/app/bench/sweep.h"
 #include "fpas/app/bench/sweep_runner.h"
 #include "fpas/app/io.h"
@@ -33,8 +36,35 @@ struct BenchArguments {
   std::string shard;
   double timeout_s = 0.0;
   double max_sim_time_s = 0.0;
+  std::string run_args;
   std::string out_dir;
 };
+
+/// --run-args split on whitespace, each checked by `fpas run`'s own parser now, so a typo fails
+/// the sweep before any episode starts instead of failing every episode.
+std::vector<std::string> ParseRunArgs(const std::string& text) {
+  std::vector<std::string> tokens;
+  std::istringstream in(text);
+  for (std::string token; in >> token;) tokens.push_back(token);
+  for (const std::string& t : tokens) {
+    for (const char* reserved : {"--world", "--world-seed", "--seed", "--planner", "--out", "--max-sim-time"}) {
+      if (t == reserved || t.rfind(std::string(reserved) + "=", 0) == 0) {
+        throw InputError("--run-args '" + text + "': " + reserved + " is set by fpas bench itself");
+      }
+    }
+  }
+  CLI::App parser;
+  AddRunCommand(parser);
+  std::vector<std::string> argv = {"run"};
+  argv.insert(argv.end(), tokens.begin(), tokens.end());
+  std::reverse(argv.begin(), argv.end());  // CLI11 parses a reversed vector
+  try {
+    parser.parse(argv);
+  } catch (const CLI::ParseError& e) {
+    throw InputError("--run-args '" + text + "': " + e.what());
+  }
+  return tokens;
+}
 
 /// The "model name" of the first CPU in /proc/cpuinfo ("unknown" where there is none).
 std::string CpuModel() {
@@ -57,6 +87,7 @@ std::string CommandLine(const BenchArguments& a, const std::vector<std::string>&
   if (!a.shard.empty()) command += " --shard " + a.shard;
   if (a.timeout_s > 0.0) command += " --timeout " + bench::NumberArgument(a.timeout_s);
   if (a.max_sim_time_s > 0.0) command += " --max-sim-time " + bench::NumberArgument(a.max_sim_time_s);
+  if (!a.run_args.empty()) command += " --run-args '" + a.run_args + "'";
   return command + " --out " + a.out_dir;
 }
 
@@ -88,6 +119,8 @@ Command AddBenchCommand(CLI::App& app) {
   cmd->add_option("--max-sim-time", args->max_sim_time_s,
                   "Sim-time budget per episode, passed to run (0: run's default)")
       ->capture_default_str();
+  cmd->add_option("--run-args", args->run_args,
+                  "Extra fpas run options for every episode, e.g. '--stage-margin favour-reactive' (an A/B of a parameter)");
   cmd->add_option("--out", args->out_dir, "Sweep folder: <world>/<planner>/seed-<S>/ per episode, bench.json")
       ->required();
 
@@ -108,6 +141,7 @@ Command AddBenchCommand(CLI::App& app) {
         options.jobs = args->jobs;
         options.timeout_s = args->timeout_s;
         options.max_sim_time_s = args->max_sim_time_s;
+        options.extra_run_args = ParseRunArgs(args->run_args);
         bench::PlanSweep(episodes, options);  // every input error before anything is written
         PrepareOutputDirectory(options.sweep_dir);
 
@@ -123,6 +157,7 @@ Command AddBenchCommand(CLI::App& app) {
               {"shard", args->shard.empty() ? nlohmann::ordered_json(nullptr) : nlohmann::ordered_json(args->shard)},
               {"timeout_s", args->timeout_s},
               {"max_sim_time_s", args->max_sim_time_s},
+              {"run_args", options.extra_run_args},
               {"out", args->out_dir}}},
             {"episodes", episodes.size()},
             {"episodes_in_sweep", all.size()},

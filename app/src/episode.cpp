@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstdio>
 #include <optional>
+#include <sstream>
 #include <nlohmann/json.hpp>
 
 #include "fpas/app/sim_rig.h"
@@ -187,6 +188,27 @@ EpisodeResult RunEpisode(const worlds::WorldSpec& world, const EpisodeOptions& o
       last_plan_ms = plan_ms.back();
       if (observer != nullptr) last_scan = std::move(scan);
       if (plan.stage == planner::Stage::kReplanning) ++result.goals[goal_index].replanning_cycles;
+      if (options.record_plan_trace) {
+        const planner::PlannerDiagnostics& d = planner->Diagnostics();
+        PlanCycleRecord& r = result.plan_trace.emplace_back();
+        r.time_s = rig.time_s();
+        r.goal_index = static_cast<int>(goal_index) + 1;
+        r.pose_estimate = pose;
+        r.status = plan.status;
+        r.stage = plan.stage;
+        r.reused_previous_path = d.reused_previous_path;
+        r.local_frontiers = static_cast<int>(d.local_frontiers.size());
+        r.global_frontiers = static_cast<int>(d.global_frontiers.size());
+        r.subgoal_m = d.subgoal;
+        r.path_length_m = PathLength(plan.path);
+        if (!plan.path.empty()) r.path_end_m = plan.path.back();
+        r.openness = d.openness;
+        r.plan_ms = plan_ms.back();
+        r.map_update_ms = map_ms.back();
+        r.graph_nodes = static_cast<int>(d.graph_node_count);
+        r.tree_nodes = static_cast<int>(d.tree_node_count);
+        r.recoveries = follower.status().recoveries;
+      }
 
       if (plan.status == planner::PlanStatus::kPathFound && !plan.path.empty()) {
         follower.SetPath(plan.path);
@@ -256,6 +278,26 @@ EpisodeResult RunEpisode(const worlds::WorldSpec& world, const EpisodeOptions& o
   result.final_graph_nodes = planner->Diagnostics().graph_nodes;
   result.final_graph_edges = planner->Diagnostics().graph_edges;
   return result;
+}
+
+std::string PlanTraceCsv(const std::vector<PlanCycleRecord>& trace) {
+  std::ostringstream out;
+  out.precision(7);
+  out << "t,goal,x,y,yaw,status,stage,reused_previous_path,local_frontiers,global_frontiers,subgoal_x,subgoal_y,"
+         "path_length_m,path_end_x,path_end_y,openness,plan_ms,map_update_ms,graph_nodes,tree_nodes,recoveries\n";
+  for (const PlanCycleRecord& r : trace) {
+    out << r.time_s << ',' << r.goal_index << ',' << r.pose_estimate.position_m.x() << ',' << r.pose_estimate.position_m.y() << ','
+        << r.pose_estimate.yaw_rad << ',' << planner::ToString(r.status) << ',' << planner::ToString(r.stage) << ','
+        << (r.reused_previous_path ? 1 : 0) << ',' << r.local_frontiers << ',' << r.global_frontiers << ',';
+    if (r.subgoal_m) out << r.subgoal_m->x() << ',' << r.subgoal_m->y();  // empty cells: no subgoal this cycle
+    else out << ',';
+    out << ',' << r.path_length_m << ',';
+    if (r.path_end_m) out << r.path_end_m->x() << ',' << r.path_end_m->y();
+    else out << ',';
+    out << ',' << r.openness << ',' << r.plan_ms << ',' << r.map_update_ms << ',' << r.graph_nodes << ',' << r.tree_nodes << ','
+        << r.recoveries << '\n';
+  }
+  return out.str();
 }
 
 std::string MetricsJson(const EpisodeResult& r) {

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cstdio>
 #include <iostream>
+#include <map>
 #include <memory>
 #include <sstream>
 
@@ -106,6 +107,24 @@ Command AddRunCommand(CLI::App& app) {
       ->capture_default_str();
   cmd->add_option("--map-threads", args->options.planner_options.map.key_threads, "Threads computing OctoMap ray keys")
       ->capture_default_str();
+  cmd->add_option("--stage-margin", args->options.planner_options.stage_margin,
+                  "How FPAS reads Alg. 1's beta2 test: literal (as printed) or favour-reactive (the text's intent)")
+      ->transform(CLI::CheckedTransformer(std::map<std::string, planner::StageMargin>{
+          {"literal", planner::StageMargin::kLiteral}, {"favour-reactive", planner::StageMargin::kFavourReactive}}))
+      ->option_text("literal|favour-reactive")
+      ->default_str(planner::ToString(args->options.planner_options.stage_margin));
+  cmd->add_option("--subgoal-switch-margin", args->options.planner_options.subgoal_switch_margin_m,
+                  "FPAS keeps its replanning subgoal unless another frontier is this much closer to the goal (m; 0: re-pick every cycle)")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
+  cmd->add_option("--stage-dwell", args->options.planner_options.stage_dwell_m,
+                  "FPAS holds a new stage until the vehicle has moved this far (m; 0: Alg. 1's choice every cycle)")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
+  cmd->add_flag("--local-frontiers-until-out-of-range", args->options.planner_options.frontiers.local_until_out_of_range,
+               "A thinned local frontier stays local until it leaves the sensor range (the paper's wording)");
+  cmd->add_flag("--far-obstacles-need-span", args->options.planner_options.map.far_obstacles_need_span,
+                "Beyond the free range, only hits spanning obstacle_run_m vertically make an obstacle (ramps stay unknown)");
   cmd->add_option("--lidar-noise", args->options.lidar.range_noise_stddev_m, "LiDAR range noise std dev (m)")->capture_default_str();
   cmd->add_option("--odometry-scale-error", args->options.drift.scale_error, "Injected odometry scale error (fraction)")
       ->capture_default_str();
@@ -203,7 +222,9 @@ Command AddRunCommand(CLI::App& app) {
               WriteFileAtomically(dir / "metrics.json", MetricsJson(result));
               WriteFileAtomically(dir / "trajectory.csv", TrajectoryCsv(result.trajectory));
               WriteFileAtomically(dir / "graph.json", GraphJson(result));
-              std::printf("wrote %s and %s\n", (dir / "metrics.json").c_str(), (dir / "trajectory.csv").c_str());
+              WriteFileAtomically(dir / "planner_trace.csv", PlanTraceCsv(result.plan_trace));
+              std::printf("wrote %s, %s and %s\n", (dir / "metrics.json").c_str(), (dir / "trajectory.csv").c_str(),
+                          (dir / "planner_trace.csv").c_str());
             }
             return result.success ? 0 : 1;
           }};

@@ -1,6 +1,9 @@
 #include "fpas/planner/fpas_equations.h"
 
 #include <algorithm>
+#include <limits>
+
+#include <algorithm>
 #include <cmath>
 
 namespace fpas::planner {
@@ -11,6 +14,14 @@ const char* ToString(Stage stage) {
     case Stage::kReactive: return "reactive";
     case Stage::kReplanning: return "replanning";
     case Stage::kDirectToGoal: return "direct";
+  }
+  return "?";
+}
+
+const char* ToString(StageMargin margin) {
+  switch (margin) {
+    case StageMargin::kLiteral: return "literal";
+    case StageMargin::kFavourReactive: return "favour-reactive";
   }
   return "?";
 }
@@ -50,8 +61,38 @@ std::optional<std::size_t> ClosestToGoal(const std::vector<Frontier>& frontiers,
   return best;
 }
 
+Stage StageAfterDwell(Stage wanted, Stage held, double moved_since_switch_m, int cycles_since_switch,
+                      bool have_local_frontier, double dwell_m, int dwell_max_cycles) {
+  const bool dwelling = dwell_m > 0.0 && (held == Stage::kReactive || held == Stage::kReplanning) &&
+                        moved_since_switch_m < dwell_m && cycles_since_switch < dwell_max_cycles;
+  if (!dwelling || (held == Stage::kReactive && !have_local_frontier)) return wanted;
+  return held;
+}
+
+std::optional<Frontier> CommittedSubgoal(const std::optional<Vec2>& previous_subgoal_m, const std::vector<Frontier>& global,
+                                         const std::vector<Frontier>& local, const Vec2& goal_m, double match_radius_m,
+                                         double switch_margin_m) {
+  if (!previous_subgoal_m || switch_margin_m <= 0.0) return std::nullopt;
+  std::optional<Frontier> match;
+  double match_distance_m = match_radius_m;
+  for (const std::vector<Frontier>* set : {&global, &local}) {
+    for (const Frontier& f : *set) {
+      const double d = (f.position_m - *previous_subgoal_m).norm();
+      if (d <= match_distance_m) {
+        match = f;
+        match_distance_m = d;
+      }
+    }
+  }
+  if (!match) return std::nullopt;
+  double best_global_to_goal_m = std::numeric_limits<double>::infinity();
+  for (const Frontier& f : global) best_global_to_goal_m = std::min(best_global_to_goal_m, (f.position_m - goal_m).norm());
+  if ((match->position_m - goal_m).norm() > best_global_to_goal_m + switch_margin_m) return std::nullopt;
+  return match;
+}
+
 StageDecision SelectStage(const Vec2& robot_m, const Vec2& goal_m, const std::vector<Frontier>& local,
-                          const std::vector<Frontier>& global, double beta1_m, double beta2_m) {
+                          const std::vector<Frontier>& global, double beta1_m, double beta2_m, StageMargin margin) {
   StageDecision decision;
   if (local.empty()) {  // Alg. 1 lines 2-4
     decision.stage = Stage::kReplanning;
@@ -63,7 +104,10 @@ StageDecision SelectStage(const Vec2& robot_m, const Vec2& goal_m, const std::ve
   const double hat_to_goal = (f_hat - goal_m).norm();
   for (std::size_t i = 0; i < global.size(); ++i) {  // lines 7-14
     const Vec2& f = global[i].position_m;
-    if (hat_to_robot + beta1_m < (f - robot_m).norm() && hat_to_goal + beta2_m > (f - goal_m).norm()) {
+    const double f_to_goal = (f - goal_m).norm();
+    const bool closer_to_goal =
+        margin == StageMargin::kLiteral ? hat_to_goal + beta2_m > f_to_goal : f_to_goal + beta2_m < hat_to_goal;
+    if (hat_to_robot + beta1_m < (f - robot_m).norm() && closer_to_goal) {
       decision.stage = Stage::kReplanning;
       decision.trigger_global = i;
       return decision;

@@ -55,6 +55,8 @@ PlanResult FpasPlanner::Plan(const Pose2& pose_estimate, const Vec2& goal_m) {
     previous_goal_m_ = goal_m;
     previous_path_.clear();
     previous_target_m_.reset();
+    previous_subgoal_m_.reset();
+    dwell_stage_ = Stage::kNone;
     cycles_without_path_ = 0;
   }
   diagnostics_.subgoal.reset();
@@ -83,9 +85,11 @@ PlanResult FpasPlanner::Plan(const Pose2& pose_estimate, const Vec2& goal_m) {
 
   // Alg. 1 decides the stage; F_hat also steers the tree's sampling.
   const StageDecision decision =
-      SelectStage(vehicle, goal_m, local, frontiers_.Global(), options_.beta1_m, options_.beta2_m);
+      SelectStage(vehicle, goal_m, local, frontiers_.Global(), options_.beta1_m, options_.beta2_m, options_.stage_margin);
   std::optional<Vec2> bias;
   if (decision.best_local) bias = local[*decision.best_local].position_m;
+  const Stage wanted = StageAfterDwell(decision.stage, dwell_stage_, (vehicle - dwell_anchor_m_).norm(), dwell_cycles_,
+                                       !local.empty(), options_.stage_dwell_m, options_.stage_dwell_max_cycles);
 
   // The dynamic RRT is maintained every cycle: both stages read its paths (Alg. 2 and 3).
   watch.Restart();
@@ -107,7 +111,7 @@ PlanResult FpasPlanner::Plan(const Pose2& pose_estimate, const Vec2& goal_m) {
 
   std::optional<Path2> path = DirectPath(vehicle, goal_m);
   result.stage = Stage::kDirectToGoal;
-  if (!path && decision.stage == Stage::kReactive) {
+  if (!path && wanted == Stage::kReactive) {
     result.stage = Stage::kReactive;
     path = ReactiveStage(vehicle, goal_m);
     if (!path) {  // no informative path (Eq. 5 is empty): fall back to backtracking
@@ -123,6 +127,15 @@ PlanResult FpasPlanner::Plan(const Pose2& pose_estimate, const Vec2& goal_m) {
     }
   }
   diagnostics_.graph_ms = watch.ElapsedMilliseconds();
+  if (path && result.stage != Stage::kDirectToGoal) {
+    if (result.stage != dwell_stage_) {
+      dwell_stage_ = result.stage;
+      dwell_anchor_m_ = vehicle;
+      dwell_cycles_ = 0;
+    } else {
+      ++dwell_cycles_;
+    }
+  }
 
   if (path) {
     cycles_without_path_ = 0;
@@ -232,7 +245,13 @@ std::optional<Path2> FpasPlanner::ReactiveStage(const Vec2& vehicle_m, const Vec
 // one of the graph nodes nearest it joins it through known free space. Frontiers no nearby graph
 // node can join are dropped (they are "unreachable") and the next one is tried.
 std::optional<Path2> FpasPlanner::ReplanningStage(const Vec2& vehicle_m, const Vec2& goal_m) {
-  const TraversabilityGrid& grid = map_.Grid();
+  // The committed subgoal goes first; if it no longer leads anywhere it is forgotten.
+  if (const std::optional<Frontier> committed =
+          CommittedSubgoal(previous_subgoal_m_, frontiers_.Global(), frontiers_.Local(), goal_m,
+                           options_.subgoal_match_radius_m, options_.subgoal_switch_margin_m)) {
+    if (std::optional<Path2> path = PathToSubgoal(vehicle_m, *committed)) return path;
+  }
+  previous_subgoal_m_.reset();
   std::vector<bool> tried(frontiers_.Global().size(), false);
   std::vector<std::size_t> unreachable;
   std::optional<Path2> path;
@@ -240,35 +259,42 @@ std::optional<Path2> FpasPlanner::ReplanningStage(const Vec2& vehicle_m, const V
     const auto index = ClosestToGoal(frontiers_.Global(), goal_m, tried);
     if (!index) break;
     tried[*index] = true;
-    const Frontier& subgoal = frontiers_.Global()[*index];
-    const std::optional<Vec2> target = NearestTraversableWithin(grid, subgoal.position_m, options_.goal_tolerance_m);
-    std::vector<int> candidates = graph_.NodesWithin(subgoal.position_m, options_.subgoal_connect_radius_m);
-    if (candidates.empty() && graph_.NodeCount() > 0) candidates.push_back(graph_.NearestNode(subgoal.position_m));
-    if (candidates.size() > 3) candidates.resize(3);  // nearest first
-    for (int node : candidates) {
-      if (!target) break;
-      const Vec2 node_m = graph_.Node(node).head<2>();
-      std::optional<Path2> tail;
-      if (grid.SegmentTraversable(node_m, *target)) {
-        tail = Path2{node_m, *target};
-      } else {
-        GridSearchOptions window;
-        window.window_margin_m = 4.0;  // a detour around the corner the frontier was seen past
-        tail = ShortestKnownPath(grid, node_m, *target, window);
-      }
-      if (!tail) continue;
-      path = GraphPath(vehicle_m, node_m, 0.0);
-      if (!path) continue;
-      path->insert(path->end(), tail->begin() + 1, tail->end());
-      diagnostics_.subgoal = Lift(subgoal.position_m, subgoal.ground_z_m);
-      break;
-    }
+    path = PathToSubgoal(vehicle_m, frontiers_.Global()[*index]);
     // Unreachable: no nearby graph node joins it, or Dijkstra cannot reach those that do.
     if (!path && graph_.NodeCount() > 0) unreachable.push_back(*index);
   }
   std::sort(unreachable.rbegin(), unreachable.rend());
   for (std::size_t i : unreachable) frontiers_.DropGlobal(i);
   return path;
+}
+
+// Graph from the vehicle to a node near the subgoal, then known space from that node to it.
+std::optional<Path2> FpasPlanner::PathToSubgoal(const Vec2& vehicle_m, const Frontier& subgoal) {
+  const TraversabilityGrid& grid = map_.Grid();
+  const std::optional<Vec2> target = NearestTraversableWithin(grid, subgoal.position_m, options_.goal_tolerance_m);
+  if (!target) return std::nullopt;
+  std::vector<int> candidates = graph_.NodesWithin(subgoal.position_m, options_.subgoal_connect_radius_m);
+  if (candidates.empty() && graph_.NodeCount() > 0) candidates.push_back(graph_.NearestNode(subgoal.position_m));
+  if (candidates.size() > 3) candidates.resize(3);  // nearest first
+  for (int node : candidates) {
+    const Vec2 node_m = graph_.Node(node).head<2>();
+    std::optional<Path2> tail;
+    if (grid.SegmentTraversable(node_m, *target)) {
+      tail = Path2{node_m, *target};
+    } else {
+      GridSearchOptions window;
+      window.window_margin_m = 4.0;  // a detour around the corner the frontier was seen past
+      tail = ShortestKnownPath(grid, node_m, *target, window);
+    }
+    if (!tail) continue;
+    std::optional<Path2> path = GraphPath(vehicle_m, node_m, 0.0);
+    if (!path) continue;
+    path->insert(path->end(), tail->begin() + 1, tail->end());
+    diagnostics_.subgoal = Lift(subgoal.position_m, subgoal.ground_z_m);
+    previous_subgoal_m_ = subgoal.position_m;
+    return path;
+  }
+  return std::nullopt;
 }
 
 // Dijkstra between the graph node nearest the vehicle (with a traversable way onto it) and the

@@ -59,10 +59,15 @@ void FrontierDetector::Update(const TraversabilityGrid& grid, const Vec2& vehicl
     return false;
   };
   // A previous local frontier the local detector no longer reports, but whose cells are still
-  // frontier cells, becomes global: it left the sensor range, or its cluster thinned below
-  // min_cells_per_cluster at the range's edge (a gap seen from afar). Merged when redundant.
+  // frontier cells, becomes global (FrontierOptions::local_until_out_of_range: only once it has
+  // left the sensor range). Merged when redundant.
   for (const Frontier& f : local_) {
-    if (!covered(f, detected) && !covered(f, global_) && StillFrontier(grid, f)) global_.push_back(f);
+    if (covered(f, detected) || !StillFrontier(grid, f)) continue;
+    if (options_.local_until_out_of_range && (f.position_m - vehicle_m).norm() <= options_.local_radius_m) {
+      detected.push_back(f);
+    } else if (!covered(f, global_)) {
+      global_.push_back(f);
+    }
   }
   // Global frontiers the local detector reports again are its business again; stale ones go.
   std::vector<Frontier> kept;

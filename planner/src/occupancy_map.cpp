@@ -429,9 +429,23 @@ void OccupancyMap::ReclassifyColumn(std::uint32_t column, const Band& band, cons
     any_occupied = any_occupied || states[i] == VoxelState::kOccupied;
     any_free = any_free || states[i] == VoxelState::kFree;
   }
-  const CellState state = any_occupied ? CellState::kObstacle
-                          : any_free   ? CellState::kFree
-                                       : CellState::kUnknown;
+  CellState state = any_occupied ? CellState::kObstacle
+                    : any_free   ? CellState::kFree
+                                 : CellState::kUnknown;
+  // Beyond the free range (MapOptions::far_obstacles_need_span): only hits spanning
+  // obstacle_run_m make an obstacle; a ramp's single hits stay unknown, not a wall.
+  if (options_.far_obstacles_need_span && state == CellState::kObstacle && d_m > options_.free_range_m) {
+    int lowest = -1;
+    int highest = -1;
+    bool column_free = false;
+    for (int i = 0; i < n; ++i) {
+      column_free = column_free || states[i] == VoxelState::kFree;
+      if (states[i] != VoxelState::kOccupied) continue;
+      if (lowest < 0) lowest = i;
+      highest = i;
+    }
+    if (!column_free && (highest - lowest + 1) * res < options_.obstacle_run_m) state = CellState::kUnknown;
+  }
   grid_.SetCell(index, state, ref_z, /*ground_observed=*/false);
 }
 

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include <nlohmann/json.hpp>
 
 #include "../support/test_worlds.h"
@@ -105,6 +107,13 @@ TEST(Episode, MetricsJsonCarriesTheDocumentedFields) {
   }
   EXPECT_EQ(json["goals"][0]["reached"], true);
   EXPECT_EQ(json["world"], "flat");
+  // planner_trace.csv: one row per planning cycle, the last one the goal reached.
+  ASSERT_EQ(static_cast<int>(r.plan_trace.size()), r.goals[0].planner_cycles);
+  EXPECT_EQ(r.plan_trace.back().status, planner::PlanStatus::kGoalReached);
+  EXPECT_EQ(r.plan_trace.front().goal_index, 1);
+  const std::string csv = PlanTraceCsv(r.plan_trace);
+  EXPECT_EQ(csv.rfind("t,goal,x,y,yaw,status,stage,reused_previous_path,", 0), 0u);
+  EXPECT_EQ(static_cast<std::size_t>(std::count(csv.begin(), csv.end(), '\n')), r.plan_trace.size() + 1);
 }
 
 TEST(Episode, RejectsAWorldWithoutGoalsAndAnUnknownPlanner) {

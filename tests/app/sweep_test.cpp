@@ -102,6 +102,11 @@ TEST(EpisodeCommand, RunsTheSameBinaryIntoTheFixedLayout) {
   const std::vector<std::string> with_budget = EpisodeCommand(e, options);
   EXPECT_THAT(std::vector<std::string>(with_budget.end() - 2, with_budget.end()),
               ElementsAre("--max-sim-time", "90.5"));
+  // --run-args: appended to every episode, after the fixed part.
+  options.extra_run_args = {"--stage-margin", "favour-reactive"};
+  const std::vector<std::string> with_extras = EpisodeCommand(e, options);
+  EXPECT_THAT(std::vector<std::string>(with_extras.end() - 4, with_extras.end()),
+              ElementsAre("--max-sim-time", "90.5", "--stage-margin", "favour-reactive"));
 }
 
 }  // namespace

@@ -55,7 +55,7 @@ expect "example path"       0 "collisions +0"               -- "$fpas" drive --p
 
 # fpas run on a small goal in the flat world, then its figures.
 expect "run"                0 "result: success"             -- "$fpas" run --world flat --goals "6,2" --out "$tmp/episode"
-for f in metrics.json trajectory.csv graph.json; do
+for f in metrics.json trajectory.csv graph.json planner_trace.csv; do
   if [ -s "$tmp/episode/$f" ]; then echo "ok   run wrote $f"; passes=$((passes + 1)); else echo "FAIL run did not write $f"; failures=$((failures + 1)); fi
 done
 expect "plot"               0 "wrote .*trajectory.png"      -- "$fpas" plot "$tmp/episode" --width 400
@@ -117,6 +117,14 @@ expect "run bad goals"      2 "--goals: item 2 '7' is not 'x,y'" -- "$fpas" run 
 expect "run bad camera"     2 "unknown camera 'drone'"      -- "$fpas" run --world flat --goals "6,2" --video "$tmp/v.mp4" --camera drone
 expect "run odd resolution" 2 "--resolution '641x360'"      -- "$fpas" run --world flat --goals "6,2" --video "$tmp/v.mp4" --resolution 641x360
 expect "run unknown planner" 2 "fpas"                       -- "$fpas" run --world flat --goals "6,2" --planner magic
+expect "run bad stage margin" 2 "--stage-margin: .*sideways" -- "$fpas" run --world flat --goals "6,2" --stage-margin sideways
+expect "run negative dwell"  2 "--stage-dwell"              -- "$fpas" run --world flat --goals "6,2" --stage-dwell -1
+expect "run planner trace"   0 "planner_trace.csv"          -- "$fpas" run --world flat --goals "6,2" --out "$tmp/trace" --no-record
+if head -1 "$tmp/trace/planner_trace.csv" | grep -q '^t,goal,x,y,yaw,status,stage,' && [ "$(wc -l < "$tmp/trace/planner_trace.csv")" -gt 2 ]; then
+  echo "ok   planner_trace.csv has its header and rows"; passes=$((passes + 1))
+else
+  echo "FAIL planner_trace.csv header or rows missing"; failures=$((failures + 1))
+fi
 
 # fpas bench: bad input is refused before anything runs or is written.
 expect "bench unknown world"    2 "--worlds: unknown name 'mars'; valid: .*forest-small" -- "$fpas" bench --worlds mars --planners fpas --out "$tmp/b"
@@ -129,6 +137,8 @@ expect "bench jobs not a number" 2 "jobs"                   -- "$fpas" bench --p
 expect "bench zero seeds"       2 "--seeds 0: must be at least 1" -- "$fpas" bench --planners fpas --seeds 0 --out "$tmp/b"
 expect "bench negative timeout" 2 "--timeout -1: must be >= 0" -- "$fpas" bench --planners fpas --timeout -1 --out "$tmp/b"
 expect "bench needs --out"      2 "--out is required"       -- "$fpas" bench --planners fpas
+expect "bench bad run args"     2 "--run-args '--stage-margin sideways'" -- "$fpas" bench --planners fpas --run-args "--stage-margin sideways" --out "$tmp/b"
+expect "bench run args reserved" 2 "--seed is set by fpas bench itself" -- "$fpas" bench --planners fpas --run-args "--seed 4" --out "$tmp/b"
 if [ ! -e "$tmp/b" ]; then echo "ok   bad bench input wrote nothing"; passes=$((passes + 1)); else echo "FAIL bad bench input created $tmp/b"; failures=$((failures + 1)); fi
 
 # fpas report on the hand-made fixture: names the bad files, reports the rest (tests/app/report_test.cpp checks the cells).

@@ -87,5 +87,67 @@ TEST(ClosestToGoal, IsEquation6WithSkips) {
   EXPECT_FALSE(ClosestToGoal({}, Vec2(10, 0)).has_value());
 }
 
+TEST(SelectStage, FavourReactiveNeedsTheGlobalFrontierCloserToTheGoalByTheMargin) {
+  // F_hat at (15, 0) is 35 m from the goal (50, 0); the global frontier is 40 m from the robot.
+  const Vec2 goal(50, 0);
+  auto stage = [&](const Vec2& global, StageMargin margin) {
+    return SelectStage(Vec2::Zero(), goal, {At(15, 0)}, {At(global.x(), global.y())}, 5.0, 1.0, margin).stage;
+  };
+  // 35.5 m from the goal: 0.5 m farther than F_hat. Literal: within beta2, replanning; the
+  // intent: not closer at all, reactive.
+  const Vec2 slightly_farther(50.0 - 35.5 * std::cos(1.2), 35.5 * std::sin(1.2));
+  ASSERT_GT(slightly_farther.norm(), 20.0);
+  EXPECT_EQ(stage(slightly_farther, StageMargin::kLiteral), Stage::kReplanning);
+  EXPECT_EQ(stage(slightly_farther, StageMargin::kFavourReactive), Stage::kReactive);
+  // 34.5 m: closer, but by less than beta2 = 1 m: still reactive under the intent.
+  const Vec2 slightly_closer(50.0 - 34.5 * std::cos(1.2), 34.5 * std::sin(1.2));
+  EXPECT_EQ(stage(slightly_closer, StageMargin::kFavourReactive), Stage::kReactive);
+  // 30 m: closer by 5 m > beta2: replanning under both readings.
+  const Vec2 much_closer(50.0 - 30.0 * std::cos(1.2), 30.0 * std::sin(1.2));
+  EXPECT_EQ(stage(much_closer, StageMargin::kLiteral), Stage::kReplanning);
+  EXPECT_EQ(stage(much_closer, StageMargin::kFavourReactive), Stage::kReplanning);
+  EXPECT_STREQ(ToString(StageMargin::kFavourReactive), "favour-reactive");
+}
+
+TEST(StageAfterDwell, HoldsTheNewStageUntilTheVehicleHasMovedOrWaited) {
+  const Stage re = Stage::kReactive;
+  const Stage rp = Stage::kReplanning;
+  // Off (dwell 0): Alg. 1's choice.
+  EXPECT_EQ(StageAfterDwell(rp, re, 0.1, 0, true, 0.0, 25), rp);
+  // Moved 0.3 m since switching to reactive: held, both ways.
+  EXPECT_EQ(StageAfterDwell(rp, re, 0.3, 2, true, 3.0, 25), re);
+  EXPECT_EQ(StageAfterDwell(re, rp, 0.3, 2, true, 3.0, 25), rp);
+  // Moved far enough, or waited long enough (a jammed vehicle): Alg. 1 decides again.
+  EXPECT_EQ(StageAfterDwell(rp, re, 3.0, 2, true, 3.0, 25), rp);
+  EXPECT_EQ(StageAfterDwell(rp, re, 0.3, 25, true, 3.0, 25), rp);
+  // The reactive stage is not held with nothing local left to explore.
+  EXPECT_EQ(StageAfterDwell(rp, re, 0.3, 2, false, 3.0, 25), rp);
+  // Nothing held yet (a new goal, or only direct paths so far).
+  EXPECT_EQ(StageAfterDwell(re, Stage::kNone, 0.0, 0, true, 3.0, 25), re);
+}
+
+TEST(CommittedSubgoal, KeepsTheLastSubgoalUnlessAnotherIsCloserByTheMargin) {
+  const Vec2 goal(0, 40);
+  const std::vector<Frontier> global = {At(-20, 0), At(21, 0)};  // 44.72 and 45.18 m from the goal
+  const Vec2 east(21, 0);
+  // Committed to the east one: kept, though the west one is 0.46 m closer to the goal.
+  auto kept = CommittedSubgoal(east, global, {}, goal, 2.0, 3.0);
+  ASSERT_TRUE(kept.has_value());
+  EXPECT_EQ(kept->position_m, east);
+  // Its cluster's centroid moved 1.5 m: still the same frontier.
+  kept = CommittedSubgoal(Vec2(21, 1.5), global, {}, goal, 2.0, 3.0);
+  ASSERT_TRUE(kept.has_value());
+  EXPECT_EQ(kept->position_m, east);
+  // Local again as the vehicle nears it: still kept.
+  kept = CommittedSubgoal(east, {At(-20, 0)}, {At(21.5, 0)}, goal, 2.0, 3.0);
+  ASSERT_TRUE(kept.has_value());
+  EXPECT_EQ(kept->position_m, Vec2(21.5, 0));
+  // Beaten by more than the margin, gone from the map, or commitment off: re-pick.
+  EXPECT_FALSE(CommittedSubgoal(east, global, {}, goal, 2.0, 0.3).has_value());
+  EXPECT_FALSE(CommittedSubgoal(east, {At(-20, 0)}, {}, goal, 2.0, 3.0).has_value());
+  EXPECT_FALSE(CommittedSubgoal(east, global, {}, goal, 2.0, 0.0).has_value());
+  EXPECT_FALSE(CommittedSubgoal(std::nullopt, global, {}, goal, 2.0, 3.0).has_value());
+}
+
 }  // namespace
 }  // namespace fpas::planner

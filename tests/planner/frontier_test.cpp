@@ -93,5 +93,35 @@ TEST(FrontierDetector, LocalBecomesGlobalOutOfRangeAndIsDroppedWhenKnown) {
   detector.DropGlobal(0);
 }
 
+// The bin x 4-5 of the corridor loses its y = 0 frontier cells (a wall is seen below them), so
+// it falls under min_cells_per_cluster = 3 while two of its cells still border unknown space.
+TEST(FrontierDetector, AThinnedLocalFrontierStaysLocalInRangeWhenAskedTo) {
+  for (const bool until_out_of_range : {false, true}) {
+    SCOPED_TRACE(until_out_of_range ? "local until out of range" : "thinned becomes global");
+    TraversabilityGrid grid = Corridor();
+    FrontierOptions options = SmallOptions();
+    options.min_cells_per_cluster = 3;
+    options.local_until_out_of_range = until_out_of_range;
+    FrontierDetector detector(options);
+    detector.Update(grid, Vec2(2.5, 1.0));
+    auto in_bin = [](const std::vector<Frontier>& set) {
+      int n = 0;
+      for (const Frontier& f : set) n += f.position_m.x() >= 4.0 && f.position_m.x() < 6.0;
+      return n;
+    };
+    ASSERT_EQ(in_bin(detector.Local()), 1);
+    testing::FillRect(grid, Vec2(4.0, -1.0), Vec2(6.0, -0.4), CellState::kObstacle);
+    detector.Update(grid, Vec2(2.5, 1.0));
+    EXPECT_EQ(in_bin(detector.Local()), until_out_of_range ? 1 : 0);
+    EXPECT_EQ(in_bin(detector.Global()), until_out_of_range ? 0 : 1);
+    detector.Update(grid, Vec2(2.6, 1.0));  // and it stays put as the vehicle rocks in place
+    EXPECT_EQ(in_bin(detector.Local()), until_out_of_range ? 1 : 0);
+    // Out of range it is global either way.
+    detector.Update(grid, Vec2(14.5, 1.0));
+    EXPECT_EQ(in_bin(detector.Local()), 0);
+    EXPECT_EQ(in_bin(detector.Global()), 1);
+  }
+}
+
 }  // namespace
 }  // namespace fpas::planner

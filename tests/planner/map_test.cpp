@@ -1,6 +1,7 @@
 // The OctoMap map and its 2.5D view, built from synthetic scans (no Bullet).
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 
@@ -125,6 +126,42 @@ TEST(OccupancyMap, UpdateVoxelsDerivesColumnsDirectly) {
   // Occupied only above the clearance (a canopy at 2 m) -> still unknown, not an obstacle.
   map.UpdateVoxels({Vec3(3.05, 1.05, 2.05)}, {}, 0.0);
   EXPECT_EQ(map.Grid().CellAt(Vec2(3.05, 1.05)).state, CellState::kUnknown);
+}
+
+// A 10 deg ramp rising away from 16 m (beyond the 15 m free range) as 0.3 m steps, and a wall
+// 20 m the other way. Nothing is cleared out there, so every ramp column holds one hit.
+int CountObstacleCells(const OccupancyMap& map, double x_from_m, double x_to_m) {
+  int obstacles = 0;
+  for (double x = x_from_m; x < x_to_m; x += 0.3) {
+    for (double y = -2.85; y < 3.0; y += 0.3) obstacles += map.Grid().CellAt(Vec2(x, y)).state == CellState::kObstacle;
+  }
+  return obstacles;
+}
+
+TEST(OccupancyMap, FarRampHitsStayUnknownWhenFarObstaclesNeedASpan) {
+  SyntheticWorld world;
+  for (int i = 0; i < 40; ++i) {
+    const double x0 = 16.0 + 0.3 * i;
+    world.boxes.push_back(Box{Vec3(x0, -3.0, 0.0), Vec3(x0 + 0.3, 3.0, (x0 + 0.3 - 16.0) * std::tan(DegToRad(10.0)))});
+  }
+  world.boxes.push_back(Box{Vec3(-20.35, -3.0, 0.0), Vec3(-20.05, 3.0, 2.5)});
+  auto map_of = [&](bool need_span) {
+    MapOptions options;
+    options.far_obstacles_need_span = need_span;
+    auto map = std::make_unique<OccupancyMap>(options);
+    LidarLayout layout;
+    layout.azimuth_samples = 900;
+    for (int i = 0; i < 3; ++i) map->InsertScan(SimulateScan(world, kSensor + Vec3(0.1 * i, 0.0, 0.0), layout));
+    return map;
+  };
+  const auto hits_alone = map_of(false);
+  const auto need_span = map_of(true);
+  // Hits alone: the ramp reads as a wall across the way up.
+  EXPECT_GT(CountObstacleCells(*hits_alone, 17.0, 28.0), 10);
+  // Needing a span: the ramp stays unknown (a frontier to come back to), the wall is still a wall.
+  EXPECT_EQ(CountObstacleCells(*need_span, 17.0, 28.0), 0);
+  EXPECT_GT(CountObstacleCells(*need_span, -20.4, -19.9), 5);
+  EXPECT_EQ(CountObstacleCells(*need_span, -20.4, -19.9), CountObstacleCells(*hits_alone, -20.4, -19.9));
 }
 
 TEST(OccupancyMap, WritesABinaryOctreeOctovisCanOpen) {

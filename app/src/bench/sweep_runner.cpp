@@ -296,6 +296,7 @@ std::vector<std::string> EpisodeCommand(const SweepEpisode& e, const SweepOption
     argv.push_back("--max-sim-time");
     argv.push_back(NumberArgument(options.max_sim_time_s));
   }
+  argv.insert(argv.end(), options.extra_run_args.begin(), options.extra_run_args.end());
   return argv;
 }
 

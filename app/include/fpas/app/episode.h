@@ -4,6 +4,7 @@
 // Metrics per goal and per episode as in the paper, plus collisions, success and suboptimality.
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -44,6 +45,9 @@ struct EpisodeOptions {
   /// Keep the whole trajectory (trajectory.csv) at the control rate. (A video observer reads it
   /// for the trail, so it stays on when one is attached.)
   bool record_trajectory = true;
+  /// Keep one PlanCycleRecord per planning cycle (planner_trace.csv): why a run stalled or
+  /// backtracked, readable without re-running it.
+  bool record_plan_trace = true;
   /// When set, the planner's final OctoMap is written here (.bt).
   std::string save_map_path;
 };
@@ -68,6 +72,27 @@ struct GoalMetrics {
   double final_distance_to_goal_m = 0.0;  ///< true distance when the leg ended
 };
 
+/// One planning cycle as the planner saw it (estimated pose) and answered (planner_trace.csv).
+struct PlanCycleRecord {
+  double time_s = 0.0;
+  int goal_index = 0;  ///< 1-based
+  Pose2 pose_estimate;
+  planner::PlanStatus status = planner::PlanStatus::kNoPath;
+  planner::Stage stage = planner::Stage::kNone;
+  bool reused_previous_path = false;
+  int local_frontiers = 0;
+  int global_frontiers = 0;
+  std::optional<Vec3> subgoal_m;
+  double path_length_m = 0.0;
+  std::optional<Vec2> path_end_m;
+  double openness = 0.0;
+  double plan_ms = 0.0;
+  double map_update_ms = 0.0;
+  int graph_nodes = 0;
+  int tree_nodes = 0;
+  int recoveries = 0;  ///< the follower's stuck recoveries so far in the episode
+};
+
 struct EpisodeResult {
   std::string world;
   std::uint64_t world_seed = 0;
@@ -87,6 +112,7 @@ struct EpisodeResult {
   std::string end_reason;  ///< all goals reached | goal N unreachable | sim-time budget ran out
   std::string world_source;  ///< what --world named (a built-in or a file), so tools can reload it
   std::vector<TrajectorySample> trajectory;
+  std::vector<PlanCycleRecord> plan_trace;
   /// The planner's global graph at the end (graph.json; `fpas plot` draws it).
   std::vector<Vec3> final_graph_nodes;
   std::vector<std::pair<int, int>> final_graph_edges;
@@ -120,6 +146,9 @@ class EpisodeObserver {
 /// The observer, if any, is called at its frame rate of simulated time.
 EpisodeResult RunEpisode(const worlds::WorldSpec& world, const EpisodeOptions& options,
                          const std::vector<double>& optimal_leg_lengths_m = {}, EpisodeObserver* observer = nullptr);
+
+/// planner_trace.csv (columns: docs/metrics.md).
+std::string PlanTraceCsv(const std::vector<PlanCycleRecord>& trace);
 
 /// metrics.json (schema: docs/metrics.md).
 std::string MetricsJson(const EpisodeResult& result);

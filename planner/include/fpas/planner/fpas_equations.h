@@ -29,16 +29,40 @@ double Openness(std::size_t n_local, double n_max);
 /// delta_min (1 + open) < d < delta_max (1 + open).
 bool AdaptiveSpacingAccepts(double distance_m, double delta_min_m, double delta_max_m, double openness);
 
-/// Alg. 1, exactly as written: replanning when there is no local frontier, or when some global
-/// frontier F_i satisfies dist(F_hat, robot) + beta1 < dist(F_i, robot) and
-/// dist(F_hat, g) + beta2 > dist(F_i, g), where F_hat is the local frontier closest to the goal.
+/// How Alg. 1 applies its goal-distance margin beta2.
+///  kLiteral: the printed line, dist(F_hat, g) + beta2 > dist(F_i, g): a global frontier up to
+///            beta2 *farther* from the goal than F_hat still triggers replanning.
+///  kFavourReactive: the text's intent ("to prioritize the reactive planning stage and prevent
+///            frequent switching"): F_i must be closer to the goal than F_hat by more than beta2,
+///            dist(F_i, g) + beta2 < dist(F_hat, g).
+enum class StageMargin { kLiteral, kFavourReactive };
+const char* ToString(StageMargin margin);
+
+/// Alg. 1: replanning when there is no local frontier, or when some global frontier F_i satisfies
+/// dist(F_hat, robot) + beta1 < dist(F_i, robot) and the beta2 test of `margin`, where F_hat is
+/// the local frontier closest to the goal.
 struct StageDecision {
   Stage stage = Stage::kReplanning;
   std::optional<std::size_t> best_local;   ///< index of F_hat in the local set
   std::optional<std::size_t> trigger_global;  ///< the global frontier that triggered replanning
 };
+/// Stage dwell (FpasOptions::stage_dwell_m): the stage to run this cycle given the one Alg. 1
+/// wants and the one held since the last switch. The held stage wins while the vehicle has moved
+/// less than dwell_m since the switch and fewer than dwell_max_cycles cycles have passed, unless
+/// it is the reactive stage and there is no local frontier left to explore. dwell_m = 0: `wanted`.
+Stage StageAfterDwell(Stage wanted, Stage held, double moved_since_switch_m, int cycles_since_switch,
+                      bool have_local_frontier, double dwell_m, int dwell_max_cycles);
+
+/// Subgoal commitment (FpasOptions::subgoal_switch_margin_m): the frontier the last replanning
+/// path led to, if a frontier (global, or local again as the vehicle nears it) still lies within
+/// match_radius_m of it and no global frontier is closer to the goal by more than switch_margin_m.
+std::optional<Frontier> CommittedSubgoal(const std::optional<Vec2>& previous_subgoal_m, const std::vector<Frontier>& global,
+                                         const std::vector<Frontier>& local, const Vec2& goal_m, double match_radius_m,
+                                         double switch_margin_m);
+
 StageDecision SelectStage(const Vec2& robot_m, const Vec2& goal_m, const std::vector<Frontier>& local,
-                          const std::vector<Frontier>& global, double beta1_m, double beta2_m);
+                          const std::vector<Frontier>& global, double beta1_m, double beta2_m,
+                          StageMargin margin = StageMargin::kLiteral);
 
 /// Eq. 6: index of the frontier closest to the goal (nullopt for an empty set); `skip` marks
 /// frontiers already found unreachable this cycle.

@@ -33,6 +33,25 @@ struct FpasOptions {
   /// goal than F_hat (literal reading of Alg. 1; see docs/algorithm.md).
   double beta1_m = 5.0;
   double beta2_m = 1.0;
+  /// Which way Alg. 1's beta2 test reads (fpas_equations.h; docs/algorithm.md compares both).
+  StageMargin stage_margin = StageMargin::kLiteral;
+  /// Subgoal commitment: replanning keeps driving to the frontier it chose last time (while it is
+  /// still a frontier, global or local again, and reachable) unless another global frontier is
+  /// closer to the goal by more than this. Without it two near-tied frontiers on opposite sides
+  /// swap the heading every cycle (the tunnel: 120 s at one corner between two frontiers 0.06 m
+  /// apart in goal distance, one flickering between local and global). 0 = re-pick every cycle
+  /// (the paper, and the default until the 10-seed A/B in docs/results.md decides).
+  double subgoal_switch_margin_m = 0.0;
+  /// Stage dwell: once the stage switches (reactive <-> replanning), Alg. 1's new choice is held
+  /// until the vehicle has moved stage_dwell_m from the switch, or for stage_dwell_max_cycles
+  /// cycles if it cannot. Alg. 1's tests are knife-edge in the vehicle's position: in the tunnel
+  /// they flipped every 0.4 s as the car rocked 0.3 m, each flip reversing its heading, and it
+  /// never got anywhere. 0 = the paper's per-cycle choice (the default until the A/B decides).
+  double stage_dwell_m = 0.0;
+  int stage_dwell_max_cycles = 25;
+  /// A remembered subgoal still counts as a frontier if one lies within this distance of it
+  /// (frontier clusters' centroids shift a little as the map grows).
+  double subgoal_match_radius_m = 2.0;
   /// Eq. 8 spacing thresholds: DSVP's graph spacing (1 m) and edge radius (3 m); with
   /// openness -> 1 they double (2 m / 6 m, DSVP's longest edge).
   double delta_min_m = 1.0;
@@ -87,6 +106,7 @@ class FpasPlanner final : public Planner {
   std::optional<Path2> DirectPath(const Vec2& vehicle_m, const Vec2& goal_requested_m);
   std::optional<Path2> ReactiveStage(const Vec2& vehicle_m, const Vec2& goal_m);
   std::optional<Path2> ReplanningStage(const Vec2& vehicle_m, const Vec2& goal_m);
+  std::optional<Path2> PathToSubgoal(const Vec2& vehicle_m, const Frontier& subgoal);
   void UpdateGlobalGraph(const Vec2& vehicle_m, double openness);
   void TryAddGraphNode(const Vec3& p, double openness);
   std::optional<Path2> GraphPath(const Vec2& from_m, const Vec2& to_m, double to_radius_m);
@@ -105,6 +125,10 @@ class FpasPlanner final : public Planner {
   PlannerDiagnostics diagnostics_;
   Path2 previous_path_;
   std::optional<Vec2> previous_target_m_;  // end node of the last reactive path
+  std::optional<Vec2> previous_subgoal_m_;  // the frontier the last replanning path led to
+  Stage dwell_stage_ = Stage::kNone;        // the stage being held (stage_dwell_m)
+  Vec2 dwell_anchor_m_ = Vec2::Zero();      // where the vehicle was when it switched to it
+  int dwell_cycles_ = 0;
   Vec2 previous_goal_m_ = Vec2::Constant(std::numeric_limits<double>::quiet_NaN());
   int cycles_without_path_ = 0;
 };

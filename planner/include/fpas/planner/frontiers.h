@@ -25,6 +25,12 @@ struct FrontierOptions {
   double global_merge_radius_m = 2.0;
   /// A global frontier survives while a frontier cell remains within this radius of it.
   double validate_radius_m = 1.0;
+  /// A local frontier the detector no longer reports but whose cells are still frontier cells:
+  /// false = it becomes global at once (its cluster thinned below min_cells_per_cluster, e.g. a
+  /// gap seen from afar); true = it stays local while inside local_radius_m and becomes global
+  /// only once out of range (the paper's wording), so a bin hovering at the threshold does not
+  /// flip local/global, and with it Alg. 1's stage, every scan.
+  bool local_until_out_of_range = false;
 };
 
 struct Frontier {

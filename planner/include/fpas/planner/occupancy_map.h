@@ -55,6 +55,11 @@ struct MapOptions {
   /// A vertical run of occupied voxels at least this tall is an obstacle even when its top has
   /// free space above (a wall seen over its top). Sloped ground stacks at most ~2 voxels.
   double obstacle_run_m = 0.75;
+  /// Beyond free_range_m nothing is cleared, so hits alone cannot tell rising ground (a ramp seen
+  /// from its foot, one hit per column) from an obstacle. true: such a column is an obstacle only
+  /// if its hits span obstacle_run_m vertically, else unknown until the vehicle is near enough to
+  /// clear space above it; false: any hit in the body band makes it an obstacle.
+  bool far_obstacles_need_span = false;
   /// Near the sensor, clear free space with a thinned subset of rays (neighbouring rays cross the
   /// same voxels there anyway): ~30% fewer ray keys at 16 x 360, ~60% at 16 x 900.
   bool thin_near_rays = true;

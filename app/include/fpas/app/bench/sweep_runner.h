@@ -34,6 +34,8 @@ struct SweepOptions {
   double timeout_s = 0.0;
   /// Passed on as `run --max-sim-time` when > 0 (0: the run's own budget).
   double max_sim_time_s = 0.0;
+  /// Appended to every episode's `fpas run` command (fpas bench --run-args).
+  std::vector<std::string> extra_run_args;
 };
 
 struct SweepProgress {

@@ -108,10 +108,12 @@ Command AddRunCommand(CLI::App& app) {
   cmd->add_option("--map-threads", args->options.planner_options.map.key_threads, "Threads computing OctoMap ray keys")
       ->capture_default_str();
   cmd->add_option("--stage-margin", args->options.planner_options.stage_margin,
-                  "How FPAS reads Alg. 1's beta2 test: literal (as printed) or favour-reactive (the text's intent)")
+                  "How FPAS applies Alg. 1's beta2 test: literal (as printed), favour-reactive (the text's intent) or cost-to-go (docs/algorithm.md)")
       ->transform(CLI::CheckedTransformer(std::map<std::string, planner::StageMargin>{
-          {"literal", planner::StageMargin::kLiteral}, {"favour-reactive", planner::StageMargin::kFavourReactive}}))
-      ->option_text("literal|favour-reactive")
+          {"literal", planner::StageMargin::kLiteral},
+          {"favour-reactive", planner::StageMargin::kFavourReactive},
+          {"cost-to-go", planner::StageMargin::kCostToGo}}))
+      ->option_text("literal|favour-reactive|cost-to-go")
       ->default_str(planner::ToString(args->options.planner_options.stage_margin));
   cmd->add_option("--subgoal-switch-margin", args->options.planner_options.subgoal_switch_margin_m,
                   "FPAS keeps its replanning subgoal unless another frontier is this much closer to the goal (m; 0: re-pick every cycle)")

@@ -22,6 +22,7 @@ const char* ToString(StageMargin margin) {
   switch (margin) {
     case StageMargin::kLiteral: return "literal";
     case StageMargin::kFavourReactive: return "favour-reactive";
+    case StageMargin::kCostToGo: return "cost-to-go";
   }
   return "?";
 }
@@ -56,6 +57,21 @@ std::optional<std::size_t> ClosestToGoal(const std::vector<Frontier>& frontiers,
     if (!best || d < best_d) {
       best = i;
       best_d = d;
+    }
+  }
+  return best;
+}
+
+std::optional<std::size_t> LeastCostToGo(const std::vector<Frontier>& frontiers, const Vec2& robot_m, const Vec2& goal_m,
+                                         const std::vector<bool>& skip) {
+  std::optional<std::size_t> best;
+  double best_cost = 0.0;
+  for (std::size_t i = 0; i < frontiers.size(); ++i) {
+    if (i < skip.size() && skip[i]) continue;
+    const double cost = (frontiers[i].position_m - robot_m).norm() + (frontiers[i].position_m - goal_m).norm();
+    if (!best || cost < best_cost) {
+      best = i;
+      best_cost = cost;
     }
   }
   return best;
@@ -105,9 +121,14 @@ StageDecision SelectStage(const Vec2& robot_m, const Vec2& goal_m, const std::ve
   for (std::size_t i = 0; i < global.size(); ++i) {  // lines 7-14
     const Vec2& f = global[i].position_m;
     const double f_to_goal = (f - goal_m).norm();
-    const bool closer_to_goal =
-        margin == StageMargin::kLiteral ? hat_to_goal + beta2_m > f_to_goal : f_to_goal + beta2_m < hat_to_goal;
-    if (hat_to_robot + beta1_m < (f - robot_m).norm() && closer_to_goal) {
+    const double f_to_robot = (f - robot_m).norm();
+    bool better = false;
+    switch (margin) {
+      case StageMargin::kLiteral: better = hat_to_goal + beta2_m > f_to_goal; break;
+      case StageMargin::kFavourReactive: better = f_to_goal + beta2_m < hat_to_goal; break;
+      case StageMargin::kCostToGo: better = f_to_robot + f_to_goal + beta2_m < hat_to_robot + hat_to_goal; break;
+    }
+    if (hat_to_robot + beta1_m < f_to_robot && better) {
       decision.stage = Stage::kReplanning;
       decision.trigger_global = i;
       return decision;

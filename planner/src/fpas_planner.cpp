@@ -256,7 +256,8 @@ std::optional<Path2> FpasPlanner::ReplanningStage(const Vec2& vehicle_m, const V
   std::vector<std::size_t> unreachable;
   std::optional<Path2> path;
   for (int attempt = 0; attempt < options_.max_subgoal_attempts && !path; ++attempt) {
-    const auto index = ClosestToGoal(frontiers_.Global(), goal_m, tried);
+    const auto index = options_.stage_margin == StageMargin::kCostToGo ? LeastCostToGo(frontiers_.Global(), vehicle_m, goal_m, tried)
+                                                                        : ClosestToGoal(frontiers_.Global(), goal_m, tried);
     if (!index) break;
     tried[*index] = true;
     path = PathToSubgoal(vehicle_m, frontiers_.Global()[*index]);

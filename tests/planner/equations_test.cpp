@@ -149,5 +149,28 @@ TEST(CommittedSubgoal, KeepsTheLastSubgoalUnlessAnotherIsCloserByTheMargin) {
   EXPECT_FALSE(CommittedSubgoal(std::nullopt, global, {}, goal, 2.0, 3.0).has_value());
 }
 
+TEST(SelectStage, CostToGoIgnoresAFrontierNearerTheGoalButFarBehindTheVehicle) {
+  // The forest's third leg: F_hat 16 m ahead, 98 m from the goal; a global frontier 7 m nearer
+  // the goal but 133 m away behind the vehicle.
+  const Vec2 robot(51, 53);
+  const Vec2 goal(-62, 45);
+  const Frontier hat = At(35, 53);
+  const Frontier behind = At(-41, -44);
+  ASSERT_LT((behind.position_m - goal).norm() + 1.0, (hat.position_m - goal).norm());
+  EXPECT_EQ(SelectStage(robot, goal, {hat}, {behind}, 5.0, 1.0, StageMargin::kLiteral).stage, Stage::kReplanning);
+  EXPECT_EQ(SelectStage(robot, goal, {hat}, {behind}, 5.0, 1.0, StageMargin::kFavourReactive).stage, Stage::kReplanning);
+  EXPECT_EQ(SelectStage(robot, goal, {hat}, {behind}, 5.0, 1.0, StageMargin::kCostToGo).stage, Stage::kReactive);
+  // A global frontier that does shorten the drive still triggers replanning (F_hat leads away).
+  const Frontier away = At(60, 60);
+  const Frontier shortcut = At(20, 50);
+  EXPECT_EQ(SelectStage(Vec2(55, 40), goal, {away}, {shortcut}, 5.0, 1.0, StageMargin::kCostToGo).stage, Stage::kReplanning);
+  // And the replanning stage tries frontiers in cost-to-go order: (40, -20) is 30 m farther from
+  // the goal than `behind` but 29 m cheaper to drive through.
+  const std::vector<Frontier> global = {behind, At(40, -20)};
+  EXPECT_EQ(ClosestToGoal(global, goal), std::optional<std::size_t>(0));
+  EXPECT_EQ(LeastCostToGo(global, robot, goal), std::optional<std::size_t>(1));
+  EXPECT_EQ(LeastCostToGo(global, robot, goal, {false, true}), std::optional<std::size_t>(0));
+}
+
 }  // namespace
 }  // namespace fpas::planner

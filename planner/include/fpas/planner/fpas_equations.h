@@ -35,7 +35,12 @@ bool AdaptiveSpacingAccepts(double distance_m, double delta_min_m, double delta_
 ///  kFavourReactive: the text's intent ("to prioritize the reactive planning stage and prevent
 ///            frequent switching"): F_i must be closer to the goal than F_hat by more than beta2,
 ///            dist(F_i, g) + beta2 < dist(F_hat, g).
-enum class StageMargin { kLiteral, kFavourReactive };
+///  kCostToGo: F_i must promise a shorter drive, going there first and then straight on:
+///            dist(robot, F_i) + dist(F_i, g) + beta2 < dist(robot, F_hat) + dist(F_hat, g);
+///            and the replanning stage tries global frontiers in that order too. A frontier a
+///            few metres nearer the goal but 150 m behind the vehicle no longer wins (the forest's
+///            third leg under the paper's rule).
+enum class StageMargin { kLiteral, kFavourReactive, kCostToGo };
 const char* ToString(StageMargin margin);
 
 /// Alg. 1: replanning when there is no local frontier, or when some global frontier F_i satisfies
@@ -67,6 +72,9 @@ StageDecision SelectStage(const Vec2& robot_m, const Vec2& goal_m, const std::ve
 /// Eq. 6: index of the frontier closest to the goal (nullopt for an empty set); `skip` marks
 /// frontiers already found unreachable this cycle.
 std::optional<std::size_t> ClosestToGoal(const std::vector<Frontier>& frontiers, const Vec2& goal_m,
+                                         const std::vector<bool>& skip = {});
+/// The frontier with the least dist(robot, F) + dist(F, g) (StageMargin::kCostToGo), skipping `skip`.
+std::optional<std::size_t> LeastCostToGo(const std::vector<Frontier>& frontiers, const Vec2& robot_m, const Vec2& goal_m,
                                          const std::vector<bool>& skip = {});
 
 }  // namespace fpas::planner

@@ -252,6 +252,10 @@ std::optional<Path2> FpasPlanner::ReplanningStage(const Vec2& vehicle_m, const V
     if (std::optional<Path2> path = PathToSubgoal(vehicle_m, *committed)) return path;
   }
   previous_subgoal_m_.reset();
+  // Frontiers are judged unreachable only from a vehicle that is on the graph: off it (halfway up
+  // a garage ramp, where the map is in flux) every search fails, and dropping frontiers for that
+  // wiped out the garage's whole frontier set and declared the goal upstairs unreachable.
+  const bool vehicle_on_graph = !GraphStartNodes(vehicle_m).empty();
   std::vector<bool> tried(frontiers_.Global().size(), false);
   std::vector<std::size_t> unreachable;
   std::optional<Path2> path;
@@ -262,7 +266,7 @@ std::optional<Path2> FpasPlanner::ReplanningStage(const Vec2& vehicle_m, const V
     tried[*index] = true;
     path = PathToSubgoal(vehicle_m, frontiers_.Global()[*index]);
     // Unreachable: no nearby graph node joins it, or Dijkstra cannot reach those that do.
-    if (!path && graph_.NodeCount() > 0) unreachable.push_back(*index);
+    if (!path && vehicle_on_graph) unreachable.push_back(*index);
   }
   std::sort(unreachable.rbegin(), unreachable.rend());
   for (std::size_t i : unreachable) frontiers_.DropGlobal(i);
@@ -301,16 +305,21 @@ std::optional<Path2> FpasPlanner::PathToSubgoal(const Vec2& vehicle_m, const Fro
 // Dijkstra between the graph node nearest the vehicle (with a traversable way onto it) and the
 // node nearest `to` (within to_radius_m; 0 = exactly the node at `to`). Edges found blocked on
 // the current map are removed and the search repeated ("replan when the path ahead is blocked").
-std::optional<Path2> FpasPlanner::GraphPath(const Vec2& from_m, const Vec2& to_m, double to_radius_m) {
-  const TraversabilityGrid& grid = map_.Grid();
-  // Up to 4 nodes near the vehicle with a traversable way onto them: the nearest one may sit in a
-  // fragment the blocked-edge repairs cut off from the rest of the graph (seen in the garage: the
-  // vehicle's nearest node reached nothing, and every frontier was dropped as unreachable).
+// Up to 4 nodes near `from` with a traversable way onto them, nearest first: the nearest one may
+// sit in a fragment the blocked-edge repairs cut off from the rest of the graph (seen in the
+// garage: the vehicle's nearest node reached nothing, and every frontier was dropped).
+std::vector<int> FpasPlanner::GraphStartNodes(const Vec2& from_m) const {
   std::vector<int> starts;
   for (int n : graph_.NodesWithin(from_m, options_.delta_max_m * 2.0)) {
-    if (grid.SegmentTraversable(from_m, graph_.Node(n).head<2>(), true)) starts.push_back(n);
+    if (map_.Grid().SegmentTraversable(from_m, graph_.Node(n).head<2>(), true)) starts.push_back(n);
     if (starts.size() == 4) break;
   }
+  return starts;
+}
+
+std::optional<Path2> FpasPlanner::GraphPath(const Vec2& from_m, const Vec2& to_m, double to_radius_m) {
+  const TraversabilityGrid& grid = map_.Grid();
+  const std::vector<int> starts = GraphStartNodes(from_m);
   const auto goals = graph_.NodesWithin(to_m, std::max(to_radius_m, 1e-6));
   if (starts.empty() || goals.empty()) return std::nullopt;
   // The node nearest `to`, or the next ones when removed (blocked) edges have cut it off.

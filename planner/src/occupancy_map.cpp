@@ -434,6 +434,24 @@ void OccupancyMap::ReclassifyColumn(std::uint32_t column, const Band& band, cons
                                  : CellState::kUnknown;
   // Beyond the free range (MapOptions::far_obstacles_need_span): only hits spanning
   // obstacle_run_m make an obstacle; a ramp's single hits stay unknown, not a wall.
+  // An overhang (MapOptions::overhangs_unknown): rays passed under the occupied voxel (free voxels
+  // below it in the column) and no ground was seen, so what is here is the underside of something
+  // (the deck above a garage's lower level, seen from its ramp) over ground too low to find.
+  if (options_.overhangs_unknown && state == CellState::kObstacle) {
+    int lowest_occupied = -1;
+    for (int i = body_lo; i <= body_hi && lowest_occupied < 0; ++i) {
+      if (states[i] == VoxelState::kOccupied) lowest_occupied = i;
+    }
+    bool free_below = false;
+    for (int i = 0; i < lowest_occupied; ++i) {
+      if (states[i] == VoxelState::kOccupied) {
+        free_below = false;  // something solid lower down: a wall's lower part, not an overhang
+        break;
+      }
+      free_below = free_below || states[i] == VoxelState::kFree;
+    }
+    if (free_below) state = CellState::kUnknown;
+  }
   if (options_.far_obstacles_need_span && state == CellState::kObstacle && d_m > options_.free_range_m) {
     int lowest = -1;
     int highest = -1;

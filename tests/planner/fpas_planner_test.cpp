@@ -153,6 +153,26 @@ TEST(FpasPlanner, DeadEndTriggersReplanningBackToTheGlobalFrontier) {
   }
 }
 
+TEST(FpasPlanner, AVehicleOffTheGraphDoesNotDropFrontiersAsUnreachable) {
+  FpasOptions options;
+  FpasPlanner planner(options);
+  Corridor(planner.MutableMap().MutableGrid(), -10.0, 20.0, true);
+  const Vec2 goal(40, 0);
+  for (double x = -4.0; x <= 18.0; x += 0.5) planner.Plan(At(x, 0), goal);
+  ASSERT_FALSE(planner.Frontiers().Global().empty());
+  const std::size_t global_before = planner.Frontiers().Global().size();
+  // Now the vehicle believes it is 8 m north of the corridor, in unknown space (as on a ramp
+  // whose cells are in flux): no graph node can be joined, so no search can succeed.
+  const PlanResult lost = planner.Plan(At(10.0, 8.0), goal);
+  EXPECT_NE(lost.stage, Stage::kDirectToGoal);
+  EXPECT_EQ(planner.Frontiers().Global().size(), global_before);
+  // Back in the corridor, the west frontier is still there to be driven to.
+  const PlanResult back = planner.Plan(At(18.0, 0), goal);
+  EXPECT_EQ(back.stage, Stage::kReplanning);
+  ASSERT_TRUE(planner.Diagnostics().subgoal.has_value());
+  EXPECT_LT(planner.Diagnostics().subgoal->x(), -9.0);
+}
+
 TEST(FpasPlanner, EnclosedRoomWithNoFrontierIsUnreachable) {
   FpasOptions options;
   options.unreachable_after_cycles = 3;

@@ -60,6 +60,12 @@ struct MapOptions {
   /// if its hits span obstacle_run_m vertically, else unknown until the vehicle is near enough to
   /// clear space above it; false: any hit in the body band makes it an obstacle.
   bool far_obstacles_need_span = false;
+  /// A column with no ground found whose lowest occupied voxel in the body band has free voxels
+  /// (and nothing occupied) below it is an overhang over ground too low to see: true = unknown,
+  /// false = obstacle. From a garage ramp, the deck over the lower level is such an overhang; as
+  /// obstacles its cells wiped out every lower-level frontier and the goal upstairs was declared
+  /// unreachable before the vehicle got there.
+  bool overhangs_unknown = false;
   /// Near the sensor, clear free space with a thinned subset of rays (neighbouring rays cross the
   /// same voxels there anyway): ~30% fewer ray keys at 16 x 360, ~60% at 16 x 900.
   bool thin_near_rays = true;

@@ -164,6 +164,27 @@ TEST(OccupancyMap, FarRampHitsStayUnknownWhenFarObstaclesNeedASpan) {
   EXPECT_EQ(CountObstacleCells(*need_span, -20.4, -19.9), CountObstacleCells(*hits_alone, -20.4, -19.9));
 }
 
+// Voxel columns as the LiDAR leaves them on a ramp (reference ground z = 0): the deck over the
+// lower level is hit at 1.05 m, rays passed under it, and its floor is too low to be seen.
+TEST(OccupancyMap, AnOverhangOverUnseenGroundIsUnknownWhenAskedTo) {
+  for (const bool overhangs_unknown : {false, true}) {
+    SCOPED_TRACE(overhangs_unknown ? "overhangs unknown" : "overhangs obstacles");
+    MapOptions options;
+    options.overhangs_unknown = overhangs_unknown;
+    OccupancyMap map(options);
+    // The overhang: free at 0.45 and 0.75, occupied at 1.05.
+    map.UpdateVoxels({Vec3(2.05, 1.05, 1.05)}, {Vec3(2.05, 1.05, 0.45), Vec3(2.05, 1.05, 0.75)}, 0.0);
+    EXPECT_EQ(map.Grid().CellAt(Vec2(2.05, 1.05)).state, overhangs_unknown ? CellState::kUnknown : CellState::kObstacle);
+    // A wall: occupied from 0.45 up, nothing passed under it.
+    map.UpdateVoxels({Vec3(3.05, 1.05, 0.45), Vec3(3.05, 1.05, 0.75), Vec3(3.05, 1.05, 1.05)}, {}, 0.0);
+    EXPECT_EQ(map.Grid().CellAt(Vec2(3.05, 1.05)).state, CellState::kObstacle);
+    // A low beam over observed ground (occupied -0.15, free 0.45, occupied 1.05): the car does
+    // not fit under it, so it stays an obstacle either way.
+    map.UpdateVoxels({Vec3(4.05, 1.05, -0.15), Vec3(4.05, 1.05, 1.05)}, {Vec3(4.05, 1.05, 0.45)}, 0.0);
+    EXPECT_EQ(map.Grid().CellAt(Vec2(4.05, 1.05)).state, CellState::kObstacle);
+  }
+}
+
 TEST(OccupancyMap, WritesABinaryOctreeOctovisCanOpen) {
   SyntheticWorld world;
   world.boxes.push_back(Box{Vec3(6.05, -5.0, 0.0), Vec3(6.35, 5.0, 2.5)});

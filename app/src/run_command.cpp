@@ -127,8 +127,8 @@ Command AddRunCommand(CLI::App& app) {
                "A thinned local frontier stays local until it leaves the sensor range (the paper's wording)");
   cmd->add_flag("--far-obstacles-need-span", args->options.planner_options.map.far_obstacles_need_span,
                 "Beyond the free range, only hits spanning obstacle_run_m vertically make an obstacle (ramps stay unknown)");
-  cmd->add_flag("--overhangs-unknown", args->options.planner_options.map.overhangs_unknown,
-                "A column with free space seen under its lowest hit and no ground found is unknown, not an obstacle");
+  cmd->add_flag("--overhangs-unknown,!--no-overhangs-unknown", args->options.planner_options.map.overhangs_unknown,
+                "A column with free space seen under its lowest hit and no ground found is unknown, not an obstacle (default on)");
   cmd->add_option("--lidar-noise", args->options.lidar.range_noise_stddev_m, "LiDAR range noise std dev (m)")->capture_default_str();
   cmd->add_option("--odometry-scale-error", args->options.drift.scale_error, "Injected odometry scale error (fraction)")
       ->capture_default_str();

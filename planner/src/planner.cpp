@@ -22,12 +22,22 @@ const char* ToString(PlanStatus status) {
   return "?";
 }
 
-std::vector<std::string> PlannerNames() { return {"fpas", "fpas-fixed", "dsvp-rrt", "far", "grid", "oracle"}; }
+std::vector<std::string> PlannerNames() {
+  return {"fpas", "fpas-paper", "fpas-fixed", "dsvp-rrt", "far", "grid", "oracle"};
+}
+
+FpasOptions WithPaperStageRules(FpasOptions options) {
+  options.stage_margin = StageMargin::kLiteral;
+  options.subgoal_switch_margin_m = 0.0;
+  options.stage_dwell_m = 0.0;
+  return options;
+}
 
 bool NeedsGroundTruth(std::string_view name) { return name == "oracle"; }
 
 std::unique_ptr<Planner> MakePlanner(std::string_view name, const FpasOptions& options, const PlannerPrior& prior) {
   if (name == "fpas") return std::make_unique<FpasPlanner>(options, "fpas");
+  if (name == "fpas-paper") return std::make_unique<FpasPlanner>(WithPaperStageRules(options), "fpas-paper");
   if (name == "fpas-fixed") {
     FpasOptions fixed = options;
     fixed.adaptive_sampling = false;

@@ -247,7 +247,7 @@ TEST(MakePlanner, BuildsEveryBaselineAndNamesThemAll) {
   PlannerPrior prior;
   prior.ground_truth_obstacles = &truth;
   for (const std::string& name : PlannerNames()) EXPECT_EQ(MakePlanner(name, FpasOptions{}, prior)->Name(), name);
-  EXPECT_EQ(PlannerNames().size(), 6U);
+  EXPECT_EQ(PlannerNames().size(), 7U);
   EXPECT_TRUE(NeedsGroundTruth("oracle"));
   EXPECT_FALSE(NeedsGroundTruth("grid"));
   EXPECT_THROW(MakePlanner("oracle", FpasOptions{}), InputError);  // no ground truth given

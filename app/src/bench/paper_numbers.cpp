@@ -69,8 +69,10 @@ constexpr std::array kPaperResults = {
 }  // namespace
 
 std::optional<PaperResult> FindPaperResult(const std::string& world, const std::string& planner, int goal) {
+  // fpas-paper is our FPAS with Alg. 1 exactly as printed: the paper's FPAS rows are its reference.
+  const std::string paper_planner = planner == "fpas-paper" ? "fpas" : planner;
   for (const PaperEntry& e : kPaperResults) {
-    if (world == e.world && planner == e.planner && goal == e.goal) {
+    if (world == e.world && paper_planner == e.planner && goal == e.goal) {
       PaperResult r{e.planner_time_ms, e.travel_distance_m, std::nullopt};
       if (e.graph_nodes >= 0) r.graph_nodes = e.graph_nodes;
       return r;

@@ -33,21 +33,23 @@ struct FpasOptions {
   /// goal than F_hat (literal reading of Alg. 1; see docs/algorithm.md).
   double beta1_m = 5.0;
   double beta2_m = 1.0;
-  /// Which way Alg. 1's beta2 test reads (fpas_equations.h; docs/algorithm.md compares both).
-  StageMargin stage_margin = StageMargin::kLiteral;
+  /// Which way Alg. 1's beta2 test reads (fpas_equations.h). kCostToGo by default: 26% shorter
+  /// forest runs than the literal rule over 10 seeds (docs/results.md); `fpas-paper` keeps it literal.
+  StageMargin stage_margin = StageMargin::kCostToGo;
   /// Subgoal commitment: replanning keeps driving to the frontier it chose last time (while it is
   /// still a frontier, global or local again, and reachable) unless another global frontier is
   /// closer to the goal by more than this. Without it two near-tied frontiers on opposite sides
   /// swap the heading every cycle (the tunnel: 120 s at one corner between two frontiers 0.06 m
-  /// apart in goal distance, one flickering between local and global). 0 = re-pick every cycle
-  /// (the paper, and the default until the 10-seed A/B in docs/results.md decides).
-  double subgoal_switch_margin_m = 0.0;
+  /// apart in goal distance, one flickering between local and global). 0 = re-pick every cycle,
+  /// as the paper (`fpas-paper`).
+  double subgoal_switch_margin_m = 3.0;
   /// Stage dwell: once the stage switches (reactive <-> replanning), Alg. 1's new choice is held
   /// until the vehicle has moved stage_dwell_m from the switch, or for stage_dwell_max_cycles
   /// cycles if it cannot. Alg. 1's tests are knife-edge in the vehicle's position: in the tunnel
   /// they flipped every 0.4 s as the car rocked 0.3 m, each flip reversing its heading, and it
-  /// never got anywhere. 0 = the paper's per-cycle choice (the default until the A/B decides).
-  double stage_dwell_m = 0.0;
+  /// never got anywhere; cost-to-go's test is as sharp. 0 = the paper's per-cycle choice
+  /// (`fpas-paper`).
+  double stage_dwell_m = 3.0;
   int stage_dwell_max_cycles = 25;
   /// A remembered subgoal still counts as a frontier if one lies within this distance of it
   /// (frontier clusters' centroids shift a little as the map grows).

@@ -65,7 +65,7 @@ struct MapOptions {
   /// false = obstacle. From a garage ramp, the deck over the lower level is such an overhang; as
   /// obstacles its cells wiped out every lower-level frontier and the goal upstairs was declared
   /// unreachable before the vehicle got there.
-  bool overhangs_unknown = false;
+  bool overhangs_unknown = true;
   /// Near the sensor, clear free space with a thinned subset of rays (neighbouring rays cross the
   /// same voxels there anyway): ~30% fewer ray keys at 16 x 360, ~60% at 16 x 900.
   bool thin_near_rays = true;

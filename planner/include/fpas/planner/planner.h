@@ -87,7 +87,8 @@ struct PlannerPrior {
 };
 
 struct FpasOptions;
-/// A planner by name (PlannerNames, docs/baselines.md): "fpas" (adaptive sampling), "fpas-fixed"
+/// A planner by name (PlannerNames, docs/baselines.md): "fpas" (adaptive sampling), "fpas-paper"
+/// (fpas with Alg. 1 as printed), "fpas-fixed"
 /// (openness ignored), "dsvp-rrt" (FPAS with DSVP's global graph), "far" (visibility graph),
 /// "grid" (D* Lite, free-space assumption), "oracle" (needs prior.ground_truth_obstacles). The
 /// baselines take the map, goal tolerance, spacing and unreachable rule from `options`, their own
@@ -95,6 +96,9 @@ struct FpasOptions;
 /// known ones) or an oracle without ground truth.
 std::unique_ptr<Planner> MakePlanner(std::string_view name, const FpasOptions& options, const PlannerPrior& prior = {});
 std::vector<std::string> PlannerNames();
+/// `options` with Alg. 1 and Alg. 3's subgoal choice exactly as the paper prints them (literal
+/// beta2, no subgoal commitment, no stage dwell): what the `fpas-paper` planner runs.
+FpasOptions WithPaperStageRules(FpasOptions options);
 /// True for the planners MakePlanner needs prior.ground_truth_obstacles for ("oracle").
 bool NeedsGroundTruth(std::string_view name);
 

@@ -28,7 +28,7 @@ std::string JoinNames(const std::vector<std::string>& names, const std::string& 
 
 std::vector<std::string> DefaultSweepWorlds() { return {"forest", "tunnel", "garage"}; }
 
-std::vector<std::string> DefaultSweepPlanners() { return {"fpas", "dsvp-rrt", "far", "grid", "fpas-fixed"}; }
+std::vector<std::string> DefaultSweepPlanners() { return {"fpas", "fpas-paper", "dsvp-rrt", "far", "grid", "fpas-fixed"}; }
 
 std::vector<std::string> ParseNameList(const std::string& option, const std::string& text,
                                        const std::vector<std::string>& valid) {

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <map>
 
 #include "fpas/common/error.h"
@@ -32,6 +33,8 @@ constexpr Color kGoalDone{0.2f, 0.6f, 1.0f, 0.9f};
 /// show, at a cost per frame that does not grow with the map.
 constexpr double kVoxelTileM = 8.0;
 constexpr double kVoxelRadiusM = 30.0;
+/// Top and overview cameras leave out what hangs at least this high over the ground (ceilings).
+constexpr double kCeilingCutawayHeightM = 2.0;
 
 /// Occupied voxels coloured by height: blue low, through green, to red high (a jet ramp).
 Color HeightColor(double z, double z_low, double z_high) {
@@ -41,8 +44,9 @@ Color HeightColor(double z, double z_low, double z_high) {
 }
 
 /// One batched mesh of coloured cubes (one draw call for a tile's voxels, not one per voxel).
+/// max_height_m: voxels at least this high above the terrain are left out (the ceiling cutaway).
 std::shared_ptr<const render::Mesh> VoxelMesh(const std::vector<std::uint64_t>& keys, double resolution_m,
-                                              const worlds::HeightGrid& terrain) {
+                                              const worlds::HeightGrid& terrain, double max_height_m) {
   auto mesh = std::make_shared<render::Mesh>();
   const render::Mesh& cube = *render::UnitCube();
   const float half = static_cast<float>(0.5 * resolution_m);
@@ -51,7 +55,9 @@ std::shared_ptr<const render::Mesh> VoxelMesh(const std::vector<std::uint64_t>& 
   mesh->colors.reserve(keys.size() * cube.positions.size());
   for (std::uint64_t key : keys) {
     const Vec3 c = VoxelCenter(key, resolution_m);
-    const Color color = HeightColor(c.z() - terrain.HeightAt(c.head<2>()), 0.3, 3.0);
+    const double height_m = c.z() - terrain.HeightAt(c.head<2>());
+    if (height_m >= max_height_m) continue;
+    const Color color = HeightColor(height_m, 0.3, 3.0);
     const Eigen::Vector3f cf = c.cast<float>();
     for (std::size_t k = 0; k < cube.positions.size(); ++k) {
       mesh->positions.push_back(cf + half * cube.positions[k]);
@@ -114,7 +120,16 @@ FrameRenderer::FrameRenderer(const worlds::WorldSpec& world, const VehicleShape&
   const worlds::TriangleMesh terrain = worlds::TriangulateTerrain(world.terrain);
   static_scene_.meshes.push_back(
       {render::MeshFromTriangles(terrain.vertices_m, terrain.triangles), Eigen::Isometry3d::Identity(), Vec3::Ones(), kTerrain});
+  // Cutaway for the cameras above: anything whose underside is this far above the ground under it
+  // (a tunnel's or a garage's ceiling, a roof) hides the vehicle from up there, so it is not drawn.
+  const bool cut_away_ceilings = settings_.camera != CameraMode::kChase;
+  auto overhead = [&](const Vec3& lowest_point_m, const Vec3& centre_m) {
+    return cut_away_ceilings && lowest_point_m.z() - world.terrain.HeightAt(centre_m.head<2>()) >= kCeilingCutawayHeightM;
+  };
   for (const worlds::BoxObstacle& box : world.boxes) {
+    const Vec3 centre = box.T_world_box.translation();
+    const double half_height_m = (box.T_world_box.linear().cwiseAbs() * box.half_extents_m).z();
+    if (overhead(centre - Vec3(0, 0, half_height_m), centre)) continue;
     static_scene_.meshes.push_back({render::UnitCube(), box.T_world_box, box.half_extents_m, kObstacle});
   }
   for (const worlds::CylinderObstacle& c : world.cylinders) {
@@ -124,6 +139,16 @@ FrameRenderer::FrameRenderer(const worlds::WorldSpec& world, const VehicleShape&
   }
   std::map<const worlds::TriangleMesh*, std::shared_ptr<const render::Mesh>> converted;
   for (const worlds::MeshInstance& m : world.meshes) {
+    if (cut_away_ceilings && !m.mesh->vertices_m.empty()) {
+      Vec3 lowest = Vec3::Constant(std::numeric_limits<double>::infinity());
+      Vec3 sum = Vec3::Zero();
+      for (const auto& v : m.mesh->vertices_m) {
+        const Vec3 p = m.T_world_mesh * (m.scale.cwiseProduct(v.cast<double>()));
+        if (p.z() < lowest.z()) lowest = p;
+        sum += p;
+      }
+      if (overhead(lowest, sum / static_cast<double>(m.mesh->vertices_m.size()))) continue;
+    }
     auto& mesh = converted[m.mesh.get()];
     if (!mesh) mesh = render::MeshFromTriangles(m.mesh->vertices_m, m.mesh->triangles);
     static_scene_.meshes.push_back({mesh, m.T_world_mesh, m.scale, kObstacle});
@@ -144,7 +169,8 @@ void FrameRenderer::UpdateVoxelTiles(const std::shared_ptr<const VoxelSet>& set)
   for (auto& [tile, keys] : keys_by_tile) {
     VoxelTile& cached = voxel_tiles_[tile];
     if (cached.mesh != nullptr && cached.keys == keys) continue;
-    cached.mesh = VoxelMesh(keys, voxels.resolution_m, world_.terrain);
+    cached.mesh = VoxelMesh(keys, voxels.resolution_m, world_.terrain,
+                            settings_.camera == CameraMode::kChase ? std::numeric_limits<double>::infinity() : kCeilingCutawayHeightM);
     cached.keys = std::move(keys);
   }
 }

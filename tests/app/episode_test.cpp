@@ -321,6 +321,34 @@ TEST(EpisodeLog, AFrameDrawnFromTheLogIsTheFrameDrawnLive) {
   EXPECT_GT(distinct, 3);
 }
 
+TEST(FrameRenderer, CamerasAboveCutAwayCeilingsSoTheVehicleShows) {
+  worlds::WorldSpec world = ObstacleWorld();
+  testing::AddBox(world, Vec3(-20, -20, 2.8), Vec3(20, 20, 3.1), "ceiling");  // a roof over everything
+  EpisodeOptions o;
+  o.max_sim_time_s = 2.0;
+  FrameKeeper live(5.0);
+  FrameCapture capture({&live});
+  RunEpisode(world, o, {}, &capture);
+  ASSERT_FALSE(live.frames.empty());
+  // The top camera looks straight down at the vehicle, in the image centre: with the roof drawn
+  // the centre would be the roof's underside grey; cut away, it is the vehicle's orange body.
+  FrameRenderer top(world, VehicleShape::Of(o.vehicle), FrameRenderSettings{CameraMode::kTop, 640, 480, 5.0});
+  const render::Image& image = top.Render(live.frames.back());
+  int orange = 0;
+  for (int y = 220; y < 260; ++y) {
+    for (int x = 300; x < 340; ++x) {
+      const auto p = image.RgbAt(x, y);
+      orange += p[0] > 150 && p[2] < 80 && p[1] > 50 && p[1] < 160;
+    }
+  }
+  EXPECT_GT(orange, 3) << "no orange chassis pixel around the image centre";
+  // The chase camera stays under the roof and draws it.
+  FrameRenderer chase(world, VehicleShape::Of(o.vehicle), FrameRenderSettings{CameraMode::kChase, 160, 96, 5.0});
+  const render::Image& under = chase.Render(live.frames.back());
+  const auto sky = under.RgbAt(80, 2);
+  EXPECT_LT(sky[2], 200) << "the chase view should see the roof, not the sky";
+}
+
 TEST(EpisodeLog, FilmingALogGivesTheVideoTheLiveRunWouldHave) {
   const worlds::WorldSpec world = ObstacleWorld();
   EpisodeOptions o;

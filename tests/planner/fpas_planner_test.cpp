@@ -132,13 +132,17 @@ TEST(FpasPlanner, AdaptiveSamplingSpacesGraphNodesByOpenness) {
   EXPECT_GT(f.graph_node_count, a.graph_node_count);
 }
 
-TEST(FpasPlanner, DeadEndTriggersReplanningBackToTheGlobalFrontier) {
-  FpasOptions options;
-  FpasPlanner planner(options);
-  // West end open at x = -10, east end closed at x = 20; the goal lies beyond the east wall.
+// West end open at x = -10, east end closed at x = 20; the goal (40, 0) lies beyond the east
+// wall. The vehicle has driven from x = -4 into the dead end at x = 18.
+void DriveIntoTheDeadEnd(FpasPlanner& planner, const Vec2& goal) {
   Corridor(planner.MutableMap().MutableGrid(), -10.0, 20.0, true);
-  const Vec2 goal(40, 0);
   for (double x = -4.0; x <= 18.0; x += 0.5) planner.Plan(At(x, 0), goal);
+}
+
+TEST(FpasPlanner, DeadEndTriggersReplanningBackToTheGlobalFrontier) {
+  FpasPlanner planner{FpasOptions{}};
+  const Vec2 goal(40, 0);
+  DriveIntoTheDeadEnd(planner, goal);
   const PlanResult r = planner.Plan(At(18.0, 0), goal);
   EXPECT_TRUE(planner.Diagnostics().local_frontiers.empty());
   ASSERT_FALSE(planner.Diagnostics().global_frontiers.empty());
@@ -154,11 +158,9 @@ TEST(FpasPlanner, DeadEndTriggersReplanningBackToTheGlobalFrontier) {
 }
 
 TEST(FpasPlanner, AVehicleOffTheGraphDoesNotDropFrontiersAsUnreachable) {
-  FpasOptions options;
-  FpasPlanner planner(options);
-  Corridor(planner.MutableMap().MutableGrid(), -10.0, 20.0, true);
+  FpasPlanner planner{FpasOptions{}};
   const Vec2 goal(40, 0);
-  for (double x = -4.0; x <= 18.0; x += 0.5) planner.Plan(At(x, 0), goal);
+  DriveIntoTheDeadEnd(planner, goal);
   ASSERT_FALSE(planner.Frontiers().Global().empty());
   const std::size_t global_before = planner.Frontiers().Global().size();
   // Now the vehicle believes it is 8 m north of the corridor, in unknown space (as on a ramp

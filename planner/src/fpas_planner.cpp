@@ -302,9 +302,6 @@ std::optional<Path2> FpasPlanner::PathToSubgoal(const Vec2& vehicle_m, const Fro
   return std::nullopt;
 }
 
-// Dijkstra between the graph node nearest the vehicle (with a traversable way onto it) and the
-// node nearest `to` (within to_radius_m; 0 = exactly the node at `to`). Edges found blocked on
-// the current map are removed and the search repeated ("replan when the path ahead is blocked").
 // Up to 4 nodes near `from` with a traversable way onto them, nearest first: the nearest one may
 // sit in a fragment the blocked-edge repairs cut off from the rest of the graph (seen in the
 // garage: the vehicle's nearest node reached nothing, and every frontier was dropped).
@@ -317,6 +314,9 @@ std::vector<int> FpasPlanner::GraphStartNodes(const Vec2& from_m) const {
   return starts;
 }
 
+// Dijkstra between the graph node nearest the vehicle (with a traversable way onto it) and the
+// node nearest `to` (within to_radius_m; 0 = exactly the node at `to`). Edges found blocked on
+// the current map are removed and the search repeated ("replan when the path ahead is blocked").
 std::optional<Path2> FpasPlanner::GraphPath(const Vec2& from_m, const Vec2& to_m, double to_radius_m) {
   const TraversabilityGrid& grid = map_.Grid();
   const std::vector<int> starts = GraphStartNodes(from_m);

@@ -199,7 +199,7 @@ std::optional<Path2> FpasPlanner::DirectPath(const Vec2& vehicle_m, const Vec2& 
   // Through the global graph: only to a node with a traversable edge to the goal.
   for (int n : graph_.NodesWithin(goal_m, options_.delta_max_m * 2.0)) {
     if (!grid.SegmentTraversable(graph_.Node(n).head<2>(), goal_m)) continue;
-    auto path = GraphPath(vehicle_m, graph_.Node(n).head<2>(), 0.0);
+    auto path = GraphPath(GraphStartNodes(vehicle_m), vehicle_m, graph_.Node(n).head<2>(), 0.0);
     if (path) {
       path->push_back(goal_m);
       return path;
@@ -245,17 +245,19 @@ std::optional<Path2> FpasPlanner::ReactiveStage(const Vec2& vehicle_m, const Vec
 // one of the graph nodes nearest it joins it through known free space. Frontiers no nearby graph
 // node can join are dropped (they are "unreachable") and the next one is tried.
 std::optional<Path2> FpasPlanner::ReplanningStage(const Vec2& vehicle_m, const Vec2& goal_m) {
+  // The graph nodes the vehicle can join, found once for every search below.
+  const std::vector<int> starts = GraphStartNodes(vehicle_m);
   // The committed subgoal goes first; if it no longer leads anywhere it is forgotten.
   if (const std::optional<Frontier> committed =
           CommittedSubgoal(previous_subgoal_m_, frontiers_.Global(), frontiers_.Local(), goal_m,
                            options_.subgoal_match_radius_m, options_.subgoal_switch_margin_m)) {
-    if (std::optional<Path2> path = PathToSubgoal(vehicle_m, *committed)) return path;
+    if (std::optional<Path2> path = PathToSubgoal(starts, vehicle_m, *committed)) return path;
   }
   previous_subgoal_m_.reset();
   // Frontiers are judged unreachable only from a vehicle that is on the graph: off it (halfway up
   // a garage ramp, where the map is in flux) every search fails, and dropping frontiers for that
   // wiped out the garage's whole frontier set and declared the goal upstairs unreachable.
-  const bool vehicle_on_graph = !GraphStartNodes(vehicle_m).empty();
+  if (starts.empty()) return std::nullopt;
   std::vector<bool> tried(frontiers_.Global().size(), false);
   std::vector<std::size_t> unreachable;
   std::optional<Path2> path;
@@ -264,9 +266,9 @@ std::optional<Path2> FpasPlanner::ReplanningStage(const Vec2& vehicle_m, const V
                                                                         : ClosestToGoal(frontiers_.Global(), goal_m, tried);
     if (!index) break;
     tried[*index] = true;
-    path = PathToSubgoal(vehicle_m, frontiers_.Global()[*index]);
+    path = PathToSubgoal(starts, vehicle_m, frontiers_.Global()[*index]);
     // Unreachable: no nearby graph node joins it, or Dijkstra cannot reach those that do.
-    if (!path && vehicle_on_graph) unreachable.push_back(*index);
+    if (!path) unreachable.push_back(*index);
   }
   std::sort(unreachable.rbegin(), unreachable.rend());
   for (std::size_t i : unreachable) frontiers_.DropGlobal(i);
@@ -274,7 +276,8 @@ std::optional<Path2> FpasPlanner::ReplanningStage(const Vec2& vehicle_m, const V
 }
 
 // Graph from the vehicle to a node near the subgoal, then known space from that node to it.
-std::optional<Path2> FpasPlanner::PathToSubgoal(const Vec2& vehicle_m, const Frontier& subgoal) {
+std::optional<Path2> FpasPlanner::PathToSubgoal(const std::vector<int>& starts, const Vec2& vehicle_m,
+                                               const Frontier& subgoal) {
   const TraversabilityGrid& grid = map_.Grid();
   const std::optional<Vec2> target = NearestTraversableWithin(grid, subgoal.position_m, options_.goal_tolerance_m);
   if (!target) return std::nullopt;
@@ -292,7 +295,7 @@ std::optional<Path2> FpasPlanner::PathToSubgoal(const Vec2& vehicle_m, const Fro
       tail = ShortestKnownPath(grid, node_m, *target, window);
     }
     if (!tail) continue;
-    std::optional<Path2> path = GraphPath(vehicle_m, node_m, 0.0);
+    std::optional<Path2> path = GraphPath(starts, vehicle_m, node_m, 0.0);
     if (!path) continue;
     path->insert(path->end(), tail->begin() + 1, tail->end());
     diagnostics_.subgoal = Lift(subgoal.position_m, subgoal.ground_z_m);
@@ -317,9 +320,9 @@ std::vector<int> FpasPlanner::GraphStartNodes(const Vec2& from_m) const {
 // Dijkstra between the graph node nearest the vehicle (with a traversable way onto it) and the
 // node nearest `to` (within to_radius_m; 0 = exactly the node at `to`). Edges found blocked on
 // the current map are removed and the search repeated ("replan when the path ahead is blocked").
-std::optional<Path2> FpasPlanner::GraphPath(const Vec2& from_m, const Vec2& to_m, double to_radius_m) {
+std::optional<Path2> FpasPlanner::GraphPath(const std::vector<int>& starts, const Vec2& from_m, const Vec2& to_m,
+                                           double to_radius_m) {
   const TraversabilityGrid& grid = map_.Grid();
-  const std::vector<int> starts = GraphStartNodes(from_m);
   const auto goals = graph_.NodesWithin(to_m, std::max(to_radius_m, 1e-6));
   if (starts.empty() || goals.empty()) return std::nullopt;
   // The node nearest `to`, or the next ones when removed (blocked) edges have cut it off.

@@ -108,11 +108,12 @@ class FpasPlanner final : public Planner {
   std::optional<Path2> DirectPath(const Vec2& vehicle_m, const Vec2& goal_requested_m);
   std::optional<Path2> ReactiveStage(const Vec2& vehicle_m, const Vec2& goal_m);
   std::optional<Path2> ReplanningStage(const Vec2& vehicle_m, const Vec2& goal_m);
-  std::optional<Path2> PathToSubgoal(const Vec2& vehicle_m, const Frontier& subgoal);
+  std::optional<Path2> PathToSubgoal(const std::vector<int>& starts, const Vec2& vehicle_m, const Frontier& subgoal);
   void UpdateGlobalGraph(const Vec2& vehicle_m, double openness);
   void TryAddGraphNode(const Vec3& p, double openness);
   std::vector<int> GraphStartNodes(const Vec2& from_m) const;
-  std::optional<Path2> GraphPath(const Vec2& from_m, const Vec2& to_m, double to_radius_m);
+  /// starts: GraphStartNodes(from_m), computed once by the caller for all its searches.
+  std::optional<Path2> GraphPath(const std::vector<int>& starts, const Vec2& from_m, const Vec2& to_m, double to_radius_m);
   Path2 Finish(Path2 path) const;
   void FillDiagnostics();
 

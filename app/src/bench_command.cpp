@@ -54,7 +54,8 @@ std::vector<std::string> ParseRunArgs(const std::string& text) {
     }
   }
   CLI::App parser;
-  AddRunCommand(parser);
+  // Kept alive through parse(): CLI11 writes the values into the arguments this Command owns.
+  const Command run = AddRunCommand(parser);
   std::vector<std::string> argv = {"run"};
   argv.insert(argv.end(), tokens.begin(), tokens.end());
   std::reverse(argv.begin(), argv.end());  // CLI11 parses a reversed vector

@@ -13,6 +13,7 @@
 #include "fpas/app/frame_state.h"
 #include "fpas/app/io.h"
 #include "fpas/common/error.h"
+#include "fpas/planner/occupancy_map.h"
 #include "fpas/planner/planner.h"
 #include "fpas/worlds/ground_truth.h"
 #include "fpas/worlds/registry.h"
@@ -106,6 +107,7 @@ Command AddRunCommand(CLI::App& app) {
   cmd->add_option("--lidar-rate", args->options.lidar.rate_hz, "LiDAR scan rate (Hz); the planner runs once per scan")
       ->capture_default_str();
   cmd->add_option("--map-threads", args->options.planner_options.map.key_threads, "Threads computing OctoMap ray keys")
+      ->check(CLI::Range(1, planner::kMaxKeyThreads))
       ->capture_default_str();
   cmd->add_option("--stage-margin", args->options.planner_options.stage_margin,
                   "How FPAS applies Alg. 1's beta2 test: literal (as printed), favour-reactive (the text's intent) or cost-to-go (docs/algorithm.md)")

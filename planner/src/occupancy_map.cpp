@@ -153,7 +153,10 @@ OccupancyMap::OccupancyMap(const MapOptions& options)
   if (options.free_range_m <= 0.0 || options.hit_range_m <= 0.0) {
     throw InputError("MapOptions: free_range_m and hit_range_m must be > 0");
   }
-  if (options.key_threads < 1) throw InputError("MapOptions: key_threads must be >= 1");
+  if (options.key_threads < 1 || options.key_threads > kMaxKeyThreads) {
+    throw InputError("MapOptions: key_threads " + std::to_string(options.key_threads) + " must be from 1 to " +
+                     std::to_string(kMaxKeyThreads));
+  }
   if (options.free_space_decimation < 1) throw InputError("MapOptions: free_space_decimation must be >= 1");
   tree_->setProbHit(options.prob_hit);
   tree_->setProbMiss(options.prob_miss);
@@ -232,14 +235,15 @@ InsertStats OccupancyMap::InsertScan(const PointScan& scan) {
   if (threads == 1) {
     compute_keys(0, scan.size(), results[0]);
   } else {
-    std::vector<std::thread> workers;
+    // jthreads join on unwinding, so a failed thread start throws instead of terminating.
+    std::vector<std::jthread> workers;
     const std::size_t chunk = (scan.size() + threads - 1) / threads;
     for (int t = 0; t < threads; ++t) {
       const std::size_t begin = std::min(scan.size(), chunk * t);
       const std::size_t end = std::min(scan.size(), begin + chunk);
       workers.emplace_back(compute_keys, begin, end, std::ref(results[static_cast<std::size_t>(t)]));
     }
-    for (std::thread& w : workers) w.join();
+    for (std::jthread& w : workers) w.join();
     for (int t = 1; t < threads; ++t) {
       auto& r = results[static_cast<std::size_t>(t)];
       results[0].free_keys.insert(results[0].free_keys.end(), r.free_keys.begin(), r.free_keys.end());

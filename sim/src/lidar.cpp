@@ -118,14 +118,14 @@ PointScan RayCastLidar::Scan(const Eigen::Isometry3d& T_world_sensor, double sta
   // Interleaved blocks of rays balance the load (low rings hit the ground early, high rings fly to
   // max range) while each thread writes whole cache lines of its own.
   const int thread_count = static_cast<int>(worlds_.size());
-  std::vector<std::thread> helpers;
+  std::vector<std::jthread> helpers;  // joined on unwinding too, if a thread fails to start
   helpers.reserve(static_cast<std::size_t>(thread_count - 1));
   for (int t = 1; t < thread_count; ++t) {
     helpers.emplace_back(
         [&, t] { CastRange(*worlds_[static_cast<std::size_t>(t)], T_world_sensor, t, thread_count, scan); });
   }
   CastRange(*worlds_.front(), T_world_sensor, 0, thread_count, scan);
-  for (std::thread& helper : helpers) helper.join();
+  for (std::jthread& helper : helpers) helper.join();
 
   // Noise is drawn sequentially in ray order after casting, so it does not depend on threading.
   if (options_.range_noise_stddev_m > 0.0) {

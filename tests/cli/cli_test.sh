@@ -139,6 +139,10 @@ expect "bench negative timeout" 2 "--timeout -1: must be >= 0" -- "$fpas" bench 
 expect "bench needs --out"      2 "--out is required"       -- "$fpas" bench --planners fpas
 expect "bench bad run args"     2 "--run-args '--stage-margin sideways'" -- "$fpas" bench --planners fpas --run-args "--stage-margin sideways" --out "$tmp/b"
 expect "bench run args reserved" 2 "--seed is set by fpas bench itself" -- "$fpas" bench --planners fpas --run-args "--seed 4" --out "$tmp/b"
+# Hardening: a thread count far beyond the hardware is refused (it aborted in std::thread), and
+# run options given through --run-args parse into storage that lives (it was a use-after-free).
+expect "map threads too many"   2 "--map-threads.*100000.*not in range" -- "$fpas" run --map-threads 100000 --out "$tmp/t"
+expect "bench good run args"    0 "fpas bench: 1 episodes" -- "$fpas" bench --worlds flat --planners grid --seeds 1 --max-sim-time 1 --run-args "--goals 5,0 --stage-margin cost-to-go --map-threads 2" --out "$tmp/bra"
 if [ ! -e "$tmp/b" ]; then echo "ok   bad bench input wrote nothing"; passes=$((passes + 1)); else echo "FAIL bad bench input created $tmp/b"; failures=$((failures + 1)); fi
 
 # fpas report on the hand-made fixture: names the bad files, reports the rest (tests/app/report_test.cpp checks the cells).

@@ -92,6 +92,21 @@ TEST(BadInput, StartOrGoalInsideAnObstacleOrOutside) {
               "goal 3 (12, 3) lies outside the bounds");
 }
 
+TEST(BadInput, ObstaclesOutOfScaleWithTheBounds) {
+  // 1e30 aborted inside Bullet's broadphase; 1e9 covered start and goals unnoticed.
+  const std::string start = "start: {position: [1, 1]}\ngoals: [[8, 8]]\n";
+  ExpectError(WriteWorld("huge_box.yaml", kBounds + "boxes:\n  - {pose: [5, 5, 1], size: [1e30, 2, 2]}\n" + start),
+              "box 0 ('boxes[0]'): size 1e+30 m at (5, 5, 1) is out of scale with the bounds");
+  ExpectError(WriteWorld("big_box.yaml", kBounds + "boxes:\n  - {pose: [5, 5, 1], size: [1e9, 1e9, 2]}\n" + start),
+              "size 1e+09 m");
+  ExpectError(WriteWorld("huge_cylinder.yaml", kBounds + "cylinders:\n  - {center: [5, 5, 1], radius: 1e30, height: 2}\n" + start),
+              "cylinder 0");
+  ExpectError(WriteWorld("far_box.yaml", kBounds + "boxes:\n  - {pose: [1e7, 5, 1], size: [1, 1, 1]}\n" + start),
+              "at (1e+07, 5, 1) is out of scale");
+  ExpectError(WriteWorld("huge_mesh.yaml", kBounds + "meshes:\n  - {file: cube.obj, pose: [5, 5, 0.5], scale: 2e8}\n" + start),
+              "mesh instance 0");
+}
+
 TEST(BadInput, UnreachableGoalIsNamed) {
   // Loads (the goal is free), but ground truth says which goal cannot be reached.
   const std::string wall = "boxes:\n  - {pose: [5, 5, 1], size: [0.2, 10, 2]}\n";

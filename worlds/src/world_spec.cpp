@@ -2,7 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <sstream>
+#include <unordered_map>
+#include <utility>
 
 #include "fpas/common/error.h"
 
@@ -91,6 +94,45 @@ namespace {
 
 bool Finite(const Eigen::Ref<const Eigen::MatrixXd>& m) { return m.allFinite(); }
 
+/// An obstacle larger than this, or centred farther than this outside the bounds, is refused: far
+/// beyond anything a world can use, and Bullet's broadphase corrupts its heap on sizes near 1e30.
+/// Axis-aligned box of each mesh in its own frame, computed once per mesh.
+class MeshBoxCache {
+ public:
+  std::pair<Vec3, Vec3> Of(const TriangleMesh& mesh) {
+    auto [it, added] = boxes_.try_emplace(&mesh);
+    if (added) {
+      Eigen::Vector3f lo = Eigen::Vector3f::Constant(std::numeric_limits<float>::max());
+      Eigen::Vector3f hi = -lo;
+      for (const Eigen::Vector3f& v : mesh.vertices_m) {
+        lo = lo.cwiseMin(v);
+        hi = hi.cwiseMax(v);
+      }
+      if (mesh.vertices_m.empty()) lo = hi = Eigen::Vector3f::Zero();
+      it->second = {lo.cast<double>(), hi.cast<double>()};
+    }
+    return it->second;
+  }
+
+ private:
+  std::unordered_map<const TriangleMesh*, std::pair<Vec3, Vec3>> boxes_;
+};
+
+double ObstacleLimitM(const WorldSpec& world) { return kObstacleLimitBoundsFactor * world.bounds.Size().norm(); }
+
+void CheckObstacleExtent(const WorldSpec& world, const std::string& what, const Vec3& center_m, double size_m) {
+  const double limit_m = ObstacleLimitM(world);
+  const Vec2 c(center_m.x(), center_m.y());
+  const Vec2 nearest = c.cwiseMax(world.bounds.min_m).cwiseMin(world.bounds.max_m);
+  if (size_m > limit_m || (c - nearest).norm() > limit_m || std::abs(center_m.z()) > limit_m) {
+    std::ostringstream os;
+    os << what << ": size " << size_m << " m at (" << center_m.x() << ", " << center_m.y() << ", " << center_m.z()
+       << ") is out of scale with the bounds (an obstacle may be at most " << kObstacleLimitBoundsFactor
+       << " x the bounds' diagonal, " << limit_m << " m, in size and distance from them)";
+    Fail(world, os.str());
+  }
+}
+
 }  // namespace
 
 void ValidateWorldSpec(const WorldSpec& world) {
@@ -120,13 +162,18 @@ void ValidateWorldSpec(const WorldSpec& world) {
     if (!Finite(b.T_world_box.matrix()) || !Finite(b.half_extents_m) || (b.half_extents_m.array() <= 0.0).any()) {
       Fail(world, "box " + std::to_string(i) + " ('" + b.name + "') needs a finite pose and positive half extents");
     }
+    CheckObstacleExtent(world, "box " + std::to_string(i) + " ('" + b.name + "')", b.T_world_box.translation(),
+                        2.0 * b.half_extents_m.maxCoeff());
   }
   for (std::size_t i = 0; i < world.cylinders.size(); ++i) {
     const CylinderObstacle& c = world.cylinders[i];
     if (!Finite(c.center_m) || !(c.radius_m > 0.0) || !(c.height_m > 0.0)) {
       Fail(world, "cylinder " + std::to_string(i) + " ('" + c.name + "') needs a finite centre and positive radius and height");
     }
+    CheckObstacleExtent(world, "cylinder " + std::to_string(i) + " ('" + c.name + "')", c.center_m,
+                        std::max(2.0 * c.radius_m, c.height_m));
   }
+  MeshBoxCache mesh_boxes;  // many instances share one mesh (234 trees): one pass over its vertices
   for (std::size_t i = 0; i < world.meshes.size(); ++i) {
     const MeshInstance& m = world.meshes[i];
     if (!m.mesh || m.mesh->triangles.empty()) {
@@ -136,6 +183,11 @@ void ValidateWorldSpec(const WorldSpec& world) {
     if (!Finite(m.T_world_mesh.matrix()) || !Finite(m.scale) || (m.scale.array() == 0.0).any()) {
       Fail(world, "mesh instance " + std::to_string(i) + " ('" + m.name + "') needs a finite pose and non-zero scale");
     }
+    const auto [local_min, local_max] = mesh_boxes.Of(*m.mesh);
+    const Vec3 half_m = 0.5 * ((local_max - local_min).cwiseProduct(m.scale.cwiseAbs()));
+    const Vec3 center_m = m.T_world_mesh * (0.5 * (local_min + local_max)).cwiseProduct(m.scale);
+    CheckObstacleExtent(world, "mesh instance " + std::to_string(i) + " ('" + m.name + "' from '" + m.mesh->source + "')",
+                        center_m, 2.0 * half_m.maxCoeff());
   }
   if (!Finite(world.start.position_m) || !std::isfinite(world.start.yaw_rad)) Fail(world, "start pose must be finite");
   if (!world.bounds.Contains(world.start.position_m)) Fail(world, "start lies outside the bounds");

@@ -21,6 +21,9 @@ class OcTree;
 
 namespace fpas::planner {
 
+/// More key threads than this never pay (a scan is 5760 rays) and only risk the thread limit.
+inline constexpr int kMaxKeyThreads = 64;
+
 struct MapOptions {
   /// Voxel edge length. DSVP uses 0.35 m; 0.3 m keeps a 0.8 m wide door 2+ cells wide while the
   /// cost (distinct voxels touched per scan) stays within the budget.
@@ -74,7 +77,7 @@ struct MapOptions {
   /// scan, so D = 2 clears each subset every 0.8 m driven, with free space at most one scan old.
   int free_space_decimation = 2;
   /// Threads computing ray keys (the OcTree update itself is single-threaded). 1 on this shared
-  /// 2-core machine; see the benchmark for the trade-off.
+  /// 2-core machine; see the benchmark for the trade-off. From 1 to kMaxKeyThreads.
   int key_threads = 1;
   /// Every this many scans the inner nodes are refreshed and the tree pruned, halving memory
   /// (19 -> 11 MB after a 150 m forest drive) but costing O(tree size) each time, which grows with

@@ -103,6 +103,10 @@ struct WorldSpec {
 /// twice as many triangles (4M samples = 2000 x 2000, e.g. 2 km square at 1 m).
 inline constexpr std::size_t kMaxTerrainSamples = 4'000'000;
 
+/// An obstacle's size, and its distance outside the bounds, may be at most this many times the
+/// bounds' diagonal (docs/worlds.md).
+inline constexpr double kObstacleLimitBoundsFactor = 10.0;
+
 /// Checks internal consistency (grid sizes, positive extents, finite numbers). Throws InputError
 /// naming the world and the offending element.
 void ValidateWorldSpec(const WorldSpec& world);

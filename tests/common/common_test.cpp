@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include "fpas/common/fields.h"
 #include "fpas/common/geometry.h"
 #include "fpas/common/path.h"
 #include "fpas/common/rng.h"
@@ -60,6 +61,89 @@ TEST(Rng, SameSeedSameSequenceDifferentSeedDifferent) {
     any_difference |= va != c.Uniform(0, 1);
   }
   EXPECT_TRUE(any_difference);
+}
+
+}  // namespace
+}  // namespace fpas
+
+// ---- Options declared once (fields.h) ----
+namespace fpas::fields_test {
+
+enum class Shade { kLight, kDark };
+
+struct Inner {
+  double radius_m = 0.5;
+  int threads = 1;
+  template <class V>
+  void VisitFields(V& v) {
+    v(FieldInfo{"radius_m", "a radius", 0.0, 10.0}, radius_m);
+    v(FieldInfo{"threads", "a count", 1, 64}, threads);
+  }
+};
+
+struct Outer {
+  bool enabled = false;
+  Shade shade = Shade::kLight;
+  std::uint64_t seed = 1;
+  Inner inner;
+  template <class V>
+  void VisitFields(V& v) {
+    v(FieldInfo{"enabled", "on or off"}, enabled);
+    v(FieldInfo{"shade", "light or dark"}, shade);
+    v(FieldInfo{"seed", "a seed"}, seed);
+    v.Section("inner", inner);
+  }
+};
+
+}  // namespace fpas::fields_test
+
+template <>
+struct fpas::EnumNames<fpas::fields_test::Shade> {
+  static constexpr std::array<std::pair<fpas::fields_test::Shade, std::string_view>, 2> kNames{
+      {{fpas::fields_test::Shade::kLight, "light"}, {fpas::fields_test::Shade::kDark, "dark"}}};
+};
+
+namespace fpas {
+namespace {
+
+TEST(Fields, ListsEveryFieldWithItsDottedKeyInOrder) {
+  fields_test::Outer options;
+  std::vector<std::string> keys;
+  ForEachField(options, [&](const std::string& key, const FieldInfo&, auto&) { keys.push_back(key); });
+  EXPECT_EQ(keys, (std::vector<std::string>{"enabled", "shade", "seed", "inner.radius_m", "inner.threads"}));
+}
+
+TEST(Fields, SetsFromTextAndRefusesNonsenseNamingKeyAndValue) {
+  fields_test::Outer options;
+  EXPECT_TRUE(SetFieldFromText(options, "--set", "inner.radius_m", "2.5"));
+  EXPECT_TRUE(SetFieldFromText(options, "--set", "shade", "dark"));
+  EXPECT_TRUE(SetFieldFromText(options, "--set", "enabled", "true"));
+  EXPECT_EQ(options.inner.radius_m, 2.5);
+  EXPECT_EQ(options.shade, fields_test::Shade::kDark);
+  EXPECT_TRUE(options.enabled);
+  EXPECT_FALSE(SetFieldFromText(options, "--set", "inner.colour", "1"));
+  const auto error_of = [&](const char* key, const char* text) -> std::string {
+    try {
+      SetFieldFromText(options, "--set", key, text);
+    } catch (const InputError& e) {
+      return e.what();
+    }
+    return "no error";
+  };
+  EXPECT_EQ(error_of("inner.radius_m", "nan"), "--set: inner.radius_m = 'nan': must be a finite number");
+  EXPECT_EQ(error_of("inner.radius_m", "11"), "--set: inner.radius_m = '11': must be from 0 to 10");
+  EXPECT_EQ(error_of("inner.threads", "100000"), "--set: inner.threads = '100000': must be from 1 to 64");
+  EXPECT_EQ(error_of("inner.threads", "2.5"), "--set: inner.threads = '2.5': must be an integer in range");
+  EXPECT_EQ(error_of("seed", "-5"), "--set: seed = '-5': must be an integer in range");
+  EXPECT_EQ(error_of("shade", "grey"), "--set: shade = 'grey': must be one of light|dark");
+  EXPECT_EQ(options.inner.radius_m, 2.5);  // a refused value leaves the field as it was
+}
+
+TEST(Fields, FormatReadsBackExactly) {
+  const double third = 1.0 / 3.0;
+  EXPECT_EQ(ParseFieldValue<double>(FieldInfo{"x", ""}, "t", "x", FormatFieldValue(third)), third);
+  EXPECT_EQ(FormatFieldValue(fields_test::Shade::kDark), "dark");
+  EXPECT_EQ(FormatFieldValue(true), "true");
 }
 
 }  // namespace

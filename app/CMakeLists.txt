@@ -1,29 +1,60 @@
-# The closed loops and their file formats, as a library the tests can drive.
-fpas_add_module(app
-  SOURCES src/sim_rig.cpp src/drive_episode.cpp src/episode.cpp src/frame_state.cpp src/frame_renderer.cpp
-          src/episode_video.cpp src/episode_log.cpp src/io.cpp src/world_loader.cpp
-          src/bench/sweep.cpp src/bench/child_process.cpp src/bench/sweep_runner.cpp src/bench/episode_records.cpp
-          src/bench/paper_numbers.cpp src/bench/report.cpp src/bench/report_format.cpp
-  PUBLIC_DEPS fpas::render fpas::planner fpas::vehicles fpas::sim fpas::worlds fpas::common
-  PRIVATE_DEPS nlohmann_json::nlohmann_json ZLIB::ZLIB)
+# Where all modules meet, in rooms with one job each (docs/architecture.md). Each room is a library
+# whose include/ holds only its own headers, so a room can include another only by linking it:
+#
+#   harness  the closed loop: SimRig, RunDrive, RunEpisode          -> planner, vehicles, sim, worlds
+#   records  the run folder: the one writer and reader of its files -> harness
+#   film     frames of episodes, their renderer, video, episode log -> harness, render
+#   sweep    fpas bench and fpas report (runs read through records)  -> records
+#   cli      the fpas executable: parse and print only               -> every room
+function(fpas_add_room name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;PUBLIC_DEPS;PRIVATE_DEPS" ${ARGN})
+  add_library(fpas_${name} STATIC ${ARG_SOURCES})
+  add_library(fpas::${name} ALIAS fpas_${name})
+  target_include_directories(fpas_${name} PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/${name}/include)
+  target_link_libraries(fpas_${name} PUBLIC ${ARG_PUBLIC_DEPS} PRIVATE ${ARG_PRIVATE_DEPS})
+  fpas_set_warnings(fpas_${name})
+endfunction()
+
+fpas_add_room(harness
+  SOURCES harness/src/sim_rig.cpp harness/src/drive.cpp harness/src/episode.cpp
+  PUBLIC_DEPS fpas::planner fpas::vehicles fpas::sim fpas::worlds fpas::common
+  PRIVATE_DEPS nlohmann_json::nlohmann_json)
+fpas_add_room(records
+  SOURCES records/src/files.cpp
+  PUBLIC_DEPS fpas::harness
+  PRIVATE_DEPS nlohmann_json::nlohmann_json)
+fpas_add_room(film
+  SOURCES film/src/frame_state.cpp film/src/frame_renderer.cpp film/src/episode_video.cpp film/src/episode_log.cpp
+  PUBLIC_DEPS fpas::harness fpas::render
+  PRIVATE_DEPS ZLIB::ZLIB)
+fpas_add_room(sweep
+  SOURCES sweep/src/sweep.cpp sweep/src/child_process.cpp sweep/src/sweep_runner.cpp sweep/src/episode_records.cpp
+          sweep/src/paper_numbers.cpp sweep/src/report.cpp sweep/src/report_format.cpp
+  PUBLIC_DEPS fpas::records
+  PRIVATE_DEPS nlohmann_json::nlohmann_json)
+
+# Every room, for the tests that drive the app as a whole.
+add_library(fpas_app INTERFACE)
+add_library(fpas::app ALIAS fpas_app)
+target_link_libraries(fpas_app INTERFACE fpas::harness fpas::records fpas::film fpas::sweep)
 
 # The fpas command line: one source file per command, registered in main.cpp.
 add_executable(fpas
-  src/main.cpp
-  src/drive_command.cpp
-  src/run_command.cpp
-  src/plot_command.cpp
-  src/render_command.cpp
-  src/world_command.cpp
-  src/world_source.cpp
-  src/bench_command.cpp
-  src/bench_progress.cpp
-  src/report_command.cpp)
+  cli/main.cpp
+  cli/drive_command.cpp
+  cli/run_command.cpp
+  cli/plot_command.cpp
+  cli/render_command.cpp
+  cli/world_command.cpp
+  cli/world_options.cpp
+  cli/bench_command.cpp
+  cli/bench_progress.cpp
+  cli/report_command.cpp)
 target_link_libraries(fpas PRIVATE fpas::app CLI11::CLI11 nlohmann_json::nlohmann_json PkgConfig::CAIRO)
 fpas_set_warnings(fpas)
 
-# bench.json records which fpas ran a sweep: `git describe` of the source tree, refreshed at every
-# build (the header is rewritten only when the description changes).
+# fpas --version, bench.json, metrics.json and run.json record which fpas ran: `git describe` of
+# the source tree, refreshed at every build (the header is rewritten only when it changes).
 set(FPAS_GENERATED_DIR ${CMAKE_BINARY_DIR}/generated)
 add_custom_target(fpas_git_describe
   COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DOUT=${FPAS_GENERATED_DIR}/fpas_git_describe.h

@@ -3,7 +3,7 @@
 
 #include <benchmark/benchmark.h>
 
-#include "fpas/app/sim_rig.h"
+#include "fpas/app/harness/sim_rig.h"
 #include "fpas/common/rng.h"
 #include "fpas/worlds/registry.h"
 

@@ -2,6 +2,7 @@ fpas_add_module(worlds
   SOURCES
     src/world_spec.cpp
     src/registry.cpp
+    src/world_source.cpp
     src/flat_world.cpp
     src/image.cpp
     src/mesh_import.cpp

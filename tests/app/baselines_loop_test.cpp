@@ -7,7 +7,7 @@
 #include <string>
 
 #include "../support/test_worlds.h"
-#include "fpas/app/episode.h"
+#include "fpas/app/harness/episode.h"
 #include "fpas/worlds/ground_truth.h"
 #include "fpas/worlds/registry.h"
 

@@ -8,7 +8,7 @@
 #include <cstdio>
 
 #include "../support/test_worlds.h"
-#include "fpas/app/episode.h"
+#include "fpas/app/harness/episode.h"
 #include "fpas/worlds/ground_truth.h"
 
 namespace fpas::app {

@@ -8,7 +8,7 @@
 #include <cstdio>
 
 #include "../support/test_worlds.h"
-#include "fpas/app/drive_episode.h"
+#include "fpas/app/harness/drive.h"
 #include "fpas/common/error.h"
 #include "fpas/worlds/registry.h"
 

@@ -8,7 +8,7 @@
 #include <iterator>
 #include <string>
 
-#include "fpas/app/episode_log.h"
+#include "fpas/app/film/episode_log.h"
 #include "fpas/common/error.h"
 #include "fpas/common/rng.h"
 #include "fpas/worlds/registry.h"

@@ -7,11 +7,11 @@
 #include <nlohmann/json.hpp>
 
 #include "../support/test_worlds.h"
-#include "fpas/app/episode.h"
-#include "fpas/app/episode_log.h"
-#include "fpas/app/episode_video.h"
-#include "fpas/app/frame_renderer.h"
-#include "fpas/app/frame_state.h"
+#include "fpas/app/harness/episode.h"
+#include "fpas/app/film/episode_log.h"
+#include "fpas/app/film/episode_video.h"
+#include "fpas/app/film/frame_renderer.h"
+#include "fpas/app/film/frame_state.h"
 #include "fpas/common/error.h"
 #include "fpas/worlds/registry.h"
 

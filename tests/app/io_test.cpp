@@ -2,7 +2,7 @@
 
 #include <fstream>
 
-#include "fpas/app/io.h"
+#include "fpas/app/records/files.h"
 #include "fpas/common/error.h"
 
 namespace fpas::app {

@@ -2,7 +2,7 @@
 // episodes (one did not reach goal 3), forest fpas-fixed with one good, one cut-off (corrupt),
 // one timed-out (status.json only) and one never-finished (log only) episode, and the garage with
 // a field of the wrong type. The numbers are chosen so every cell can be checked by hand.
-#include "fpas/app/bench/report.h"
+#include "fpas/app/sweep/report.h"
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -12,7 +12,7 @@
 
 #include "fpas/common/error.h"
 
-namespace fpas::app::bench {
+namespace fpas::app::sweep {
 namespace {
 
 using ::testing::HasSubstr;
@@ -148,4 +148,4 @@ TEST(Report, AFolderWithoutEpisodesIsAnInputError) {
 }
 
 }  // namespace
-}  // namespace fpas::app::bench
+}  // namespace fpas::app::sweep

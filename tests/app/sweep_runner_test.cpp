@@ -1,7 +1,7 @@
 // The sweep runner against a stand-in for `fpas run` (tests/fixtures/bench/fake_fpas.sh) that
 // ends in every way an episode can: success, goals not reached, a crash, a hang, bad input, no
 // metrics, someone else's metrics. Also the process group kill and Ctrl-C.
-#include "fpas/app/bench/sweep_runner.h"
+#include "fpas/app/sweep/sweep_runner.h"
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -12,13 +12,13 @@
 #include <fstream>
 #include <thread>
 
-#include "fpas/app/bench/child_process.h"
-#include "fpas/app/bench/episode_records.h"
-#include "fpas/app/bench/sweep.h"
+#include "fpas/app/sweep/child_process.h"
+#include "fpas/app/sweep/episode_records.h"
+#include "fpas/app/sweep/sweep.h"
 #include "fpas/common/error.h"
 #include "fpas/common/stopwatch.h"
 
-namespace fpas::app::bench {
+namespace fpas::app::sweep {
 namespace {
 
 using ::testing::HasSubstr;
@@ -224,4 +224,4 @@ TEST(ChildProcess, DescribesHowAChildEnded) {
 }
 
 }  // namespace
-}  // namespace fpas::app::bench
+}  // namespace fpas::app::sweep

@@ -1,5 +1,5 @@
 // The episode list and its shards: no episode lost, none run twice, the order documented.
-#include "fpas/app/bench/sweep.h"
+#include "fpas/app/sweep/sweep.h"
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -7,10 +7,10 @@
 #include <algorithm>
 #include <map>
 
-#include "fpas/app/bench/sweep_runner.h"
+#include "fpas/app/sweep/sweep_runner.h"
 #include "fpas/common/error.h"
 
-namespace fpas::app::bench {
+namespace fpas::app::sweep {
 namespace {
 
 using ::testing::ElementsAre;
@@ -110,4 +110,4 @@ TEST(EpisodeCommand, RunsTheSameBinaryIntoTheFixedLayout) {
 }
 
 }  // namespace
-}  // namespace fpas::app::bench
+}  // namespace fpas::app::sweep

@@ -5,7 +5,7 @@
 #include <cmath>
 #include <cstdio>
 
-#include "fpas/app/sim_rig.h"
+#include "fpas/app/harness/sim_rig.h"
 #include "fpas/common/error.h"
 #include "fpas/vehicles/speed_controller.h"
 #include "fpas/worlds/registry.h"

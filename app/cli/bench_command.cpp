@@ -1,0 +1,202 @@
+#include "bench_command.h"
+
+#include <unistd.h>
+
+#include <algorithm>
+#include <csignal>
+#include <cstdio>
+#include <fstream>
+#include <memory>
+#include <sstream>
+#include <nlohmann/json.hpp>
+#include <thread>
+
+#include "bench_progress.h"
+#include "run_command.h"
+#include "fpas/app/sweep/sweep.h"
+#include "fpas/app/sweep/sweep_runner.h"
+#include "fpas/app/records/files.h"
+#include "fpas/common/error.h"
+#include "fpas/planner/planner.h"
+#include "fpas/worlds/registry.h"
+#include "fpas_git_describe.h"  // generated at build time (cmake/FpasGitDescribe.cmake)
+
+namespace fpas::app {
+
+namespace {
+
+int HardwareCores() { return std::max(1, static_cast<int>(std::thread::hardware_concurrency())); }
+
+struct BenchArguments {
+  std::string worlds = sweep::JoinNames(sweep::DefaultSweepWorlds(), ",");
+  std::string planners = sweep::JoinNames(sweep::DefaultSweepPlanners(), ",");
+  int seeds = 10;
+  std::uint64_t world_seed = 1;
+  int jobs = HardwareCores();
+  std::string shard;
+  double timeout_s = 0.0;
+  double max_sim_time_s = 0.0;
+  std::string run_args;
+  std::string out_dir;
+};
+
+/// --run-args split on whitespace, each checked by `fpas run`'s own parser now, so a typo fails
+/// the sweep before any episode starts instead of failing every episode.
+std::vector<std::string> ParseRunArgs(const std::string& text) {
+  std::vector<std::string> tokens;
+  std::istringstream in(text);
+  for (std::string token; in >> token;) tokens.push_back(token);
+  for (const std::string& t : tokens) {
+    for (const char* reserved : {"--world", "--world-seed", "--seed", "--planner", "--out", "--max-sim-time"}) {
+      if (t == reserved || t.rfind(std::string(reserved) + "=", 0) == 0) {
+        throw InputError("--run-args '" + text + "': " + reserved + " is set by fpas bench itself");
+      }
+    }
+  }
+  CLI::App parser;
+  // Kept alive through parse(): CLI11 writes the values into the arguments this Command owns.
+  const Command run = AddRunCommand(parser);
+  std::vector<std::string> argv = {"run"};
+  argv.insert(argv.end(), tokens.begin(), tokens.end());
+  std::reverse(argv.begin(), argv.end());  // CLI11 parses a reversed vector
+  try {
+    parser.parse(argv);
+  } catch (const CLI::ParseError& e) {
+    throw InputError("--run-args '" + text + "': " + e.what());
+  }
+  return tokens;
+}
+
+/// The "model name" of the first CPU in /proc/cpuinfo ("unknown" where there is none).
+std::string CpuModel() {
+  std::ifstream in("/proc/cpuinfo");
+  for (std::string line; std::getline(in, line);) {
+    if (line.rfind("model name", 0) == 0) {
+      const std::size_t colon = line.find(':');
+      if (colon != std::string::npos) return line.substr(line.find_first_not_of(" \t", colon + 1));
+    }
+  }
+  return "unknown";
+}
+
+/// The sweep as one reproducible command line (every option explicit).
+std::string CommandLine(const BenchArguments& a, const std::vector<std::string>& worlds,
+                        const std::vector<std::string>& planners) {
+  std::string command = "fpas bench --worlds " + sweep::JoinNames(worlds, ",") + " --planners " +
+                        sweep::JoinNames(planners, ",") + " --seeds " + std::to_string(a.seeds) + " --world-seed " +
+                        std::to_string(a.world_seed) + " --jobs " + std::to_string(a.jobs);
+  if (!a.shard.empty()) command += " --shard " + a.shard;
+  if (a.timeout_s > 0.0) command += " --timeout " + sweep::NumberArgument(a.timeout_s);
+  if (a.max_sim_time_s > 0.0) command += " --max-sim-time " + sweep::NumberArgument(a.max_sim_time_s);
+  if (!a.run_args.empty()) command += " --run-args '" + a.run_args + "'";
+  return command + " --out " + a.out_dir;
+}
+
+/// bench.json, or bench.shard-<i>-of-<N>.json for a shard, so shards sharing a folder on a cluster
+/// file system never overwrite each other's record.
+std::filesystem::path RecordFile(const BenchArguments& a, const sweep::Shard& shard) {
+  if (a.shard.empty()) return std::filesystem::path(a.out_dir) / "bench.json";
+  return std::filesystem::path(a.out_dir) /
+         ("bench.shard-" + std::to_string(shard.index) + "-of-" + std::to_string(shard.count) + ".json");
+}
+
+}  // namespace
+
+Command AddBenchCommand(CLI::App& app) {
+  auto args = std::make_shared<BenchArguments>();
+  CLI::App* cmd =
+      app.add_subcommand("bench", "Run every (world, planner, seed) episode as its own process: the paper's benchmark");
+  cmd->add_option("--worlds", args->worlds, "Comma-separated built-in worlds")->capture_default_str();
+  cmd->add_option("--planners", args->planners, "Comma-separated planners")->capture_default_str();
+  cmd->add_option("--seeds", args->seeds, "Seeds 1..N per world and planner")->capture_default_str();
+  cmd->add_option("--world-seed", args->world_seed, "Seed of the procedural worlds (the same for every episode)")
+      ->capture_default_str();
+  cmd->add_option("--jobs", args->jobs, "Episodes run in parallel (default: hardware cores)")->capture_default_str();
+  cmd->add_option("--shard", args->shard,
+                  "Run only slice i of N (0-based): the episodes at positions k with k % N == i");
+  cmd->add_option("--timeout", args->timeout_s,
+                  "Wall-clock limit per episode in seconds; the episode is killed and recorded failed (0: none)")
+      ->capture_default_str();
+  cmd->add_option("--max-sim-time", args->max_sim_time_s,
+                  "Sim-time budget per episode, passed to run (0: run's default)")
+      ->capture_default_str();
+  cmd->add_option("--run-args", args->run_args,
+                  "Extra fpas run options for every episode, e.g. '--stage-margin favour-reactive' (an A/B of a parameter)");
+  cmd->add_option("--out", args->out_dir, "Sweep folder: <world>/<planner>/seed-<S>/ per episode, bench.json")
+      ->required();
+
+  return {
+      cmd, [args]() {
+        std::vector<std::string> world_names;
+        for (const worlds::BuiltinWorldInfo& w : worlds::BuiltinWorlds()) world_names.push_back(w.name);
+        const std::vector<std::string> worlds = sweep::ParseNameList("--worlds", args->worlds, world_names);
+        const std::vector<std::string> planners =
+            sweep::ParseNameList("--planners", args->planners, planner::PlannerNames());
+        const sweep::Shard shard = args->shard.empty() ? sweep::Shard{} : sweep::ParseShard(args->shard);
+        const std::vector<sweep::SweepEpisode> all = sweep::MakeEpisodeList(worlds, planners, args->seeds);
+        const std::vector<sweep::SweepEpisode> episodes = sweep::SelectShard(all, shard);
+
+        sweep::SweepOptions options;
+        options.sweep_dir = args->out_dir;
+        options.world_seed = args->world_seed;
+        options.jobs = args->jobs;
+        options.timeout_s = args->timeout_s;
+        options.max_sim_time_s = args->max_sim_time_s;
+        options.extra_run_args = ParseRunArgs(args->run_args);
+        sweep::PlanSweep(episodes, options);  // every input error before anything is written
+        PrepareOutputDirectory(options.sweep_dir);
+
+        nlohmann::ordered_json record = {
+            {"schema", "fpas.bench/1"},
+            {"command", CommandLine(*args, worlds, planners)},
+            {"arguments",
+             {{"worlds", worlds},
+              {"planners", planners},
+              {"seeds", args->seeds},
+              {"world_seed", args->world_seed},
+              {"jobs", args->jobs},
+              {"shard", args->shard.empty() ? nlohmann::ordered_json(nullptr) : nlohmann::ordered_json(args->shard)},
+              {"timeout_s", args->timeout_s},
+              {"max_sim_time_s", args->max_sim_time_s},
+              {"run_args", options.extra_run_args},
+              {"out", args->out_dir}}},
+            {"episodes", episodes.size()},
+            {"episodes_in_sweep", all.size()},
+            {"machine", {{"cpu_model", CpuModel()}, {"cores", HardwareCores()}}},
+            {"fpas_version", std::string(FPAS_GIT_DESCRIBE).empty() ? nlohmann::ordered_json(nullptr)
+                                                                    : nlohmann::ordered_json(FPAS_GIT_DESCRIBE)},
+            {"date_utc", sweep::UtcTimestamp()}};
+        const std::filesystem::path record_file = RecordFile(*args, shard);
+        WriteFileAtomically(record_file, record.dump(2) + "\n");
+
+        const bool terminal = isatty(STDERR_FILENO) == 1;
+        std::unique_ptr<sweep::SweepObserver> observer = terminal ? MakeProgressBar(stderr) : MakeProgressLog(stdout);
+        const sweep::SweepSummary summary = sweep::RunSweep(episodes, options, observer.get());
+        observer.reset();  // ends the progress line
+
+        const sweep::SweepProgress& p = summary.progress;
+        record["result"] = {{"completed", p.completed},
+                            {"failed", p.failed},
+                            {"skipped", p.skipped},
+                            {"interrupted_by",
+                             summary.interrupt_signal == 0
+                                 ? nlohmann::ordered_json(nullptr)
+                                 : nlohmann::ordered_json(std::string("SIG") + sigabbrev_np(summary.interrupt_signal))},
+                            {"wall_time_s", summary.wall_time_s},
+                            {"finished_utc", sweep::UtcTimestamp()}};
+        WriteFileAtomically(record_file, record.dump(2) + "\n");
+
+        std::printf(
+            "fpas bench: %zu episodes: %zu skipped (already complete), %zu completed, %zu failed; wall time %s\n",
+            p.total, p.skipped, p.completed, p.failed, FormatDuration(summary.wall_time_s).c_str());
+        if (summary.interrupt_signal != 0) {
+          std::printf("fpas bench: stopped by SIG%s; rerun the same command to resume\n",
+                      sigabbrev_np(summary.interrupt_signal));
+          return 128 + summary.interrupt_signal;
+        }
+        std::printf("fpas bench: wrote %s; tables: fpas report %s\n", record_file.c_str(), args->out_dir.c_str());
+        return p.failed > 0 ? 1 : 0;
+      }};
+}
+
+}  // namespace fpas::app

@@ -1,0 +1,12 @@
+#include "world_options.h"
+
+namespace fpas::app {
+
+void AddWorldFileOptions(CLI::App& cmd, worlds::WorldSource& source) {
+  cmd.add_option("--wall-height", source.wall_height_m, "Wall height for ROS / MovingAI maps [m]")->capture_default_str();
+  cmd.add_option("--map-cell", source.map_cell_m, "Cell size of a MovingAI map [m]")->capture_default_str();
+  cmd.add_option("--mesh-dir", source.mesh_dirs, "Extra folder to search for SDF mesh URIs (repeatable)");
+  cmd.add_option("--scen", source.scenario, "MovingAI scenario file (default: <map>.scen if present)");
+}
+
+}  // namespace fpas::app

@@ -1,0 +1,158 @@
+#pragma once
+// One planner episode: LiDAR -> planner map -> planner -> pure pursuit -> Bullet vehicle, over a
+// sequence of goals, on simulated time. The map and the planner's graph persist across goals.
+// Metrics per goal and per episode as in the paper, plus collisions, success and suboptimality.
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "fpas/app/harness/drive.h"
+#include "fpas/planner/fpas_planner.h"
+#include "fpas/worlds/world_spec.h"
+
+namespace fpas::app {
+
+/// Dead-reckoning drift injected into the pose the planner and follower see ("planner against
+/// physics drift"). The estimate integrates the true motion with a scale error and a heading
+/// error growing with distance; scans are registered with the estimate, as a real robot would.
+struct OdometryDriftOptions {
+  double scale_error = 0.0;            ///< fraction of distance travelled (0.01 = 1 % too long)
+  double yaw_drift_rad_per_m = 0.0;    ///< heading error accumulated per metre travelled
+  bool enabled() const { return scale_error != 0.0 || yaw_drift_rad_per_m != 0.0; }
+};
+
+struct EpisodeOptions {
+  sim::PhysicsOptions physics;
+  vehicles::VehicleParams vehicle;
+  vehicles::PurePursuitOptions follower;
+  vehicles::SpeedControllerOptions speed_controller;
+  sim::LidarOptions lidar;
+  std::string planner = "fpas";
+  planner::FpasOptions planner_options;
+  OdometryDriftOptions drift;
+  /// Follower rate; the planner runs once per LiDAR scan.
+  double control_rate_hz = 50.0;
+  /// Sim-time budget for the whole episode; 0 picks 4 x (optimal length / cruise speed) + 60 s per goal.
+  double max_sim_time_s = 0.0;
+  /// The episode ends as "stalled" when the vehicle stays within stall_radius_m of one spot for
+  /// stall_timeout_s of sim time without reaching the goal: a planner dithering between two
+  /// choices (seen in the tunnel: ~1100 s back and forth in one place) would otherwise burn the
+  /// whole budget. 0 disables it.
+  double stall_timeout_s = 120.0;
+  double stall_radius_m = 3.0;
+  /// Keep the whole trajectory (trajectory.csv) at the control rate. (A video observer reads it
+  /// for the trail, so it stays on when one is attached.)
+  bool record_trajectory = true;
+  /// Keep one PlanCycleRecord per planning cycle (planner_trace.csv): why a run stalled or
+  /// backtracked, readable without re-running it.
+  bool record_plan_trace = true;
+  /// When set, the planner's final OctoMap is written here (.bt).
+  std::string save_map_path;
+};
+
+struct GoalMetrics {
+  int index = 0;  ///< 1-based
+  Vec2 goal_m = Vec2::Zero();
+  bool reached = false;
+  std::string status;  ///< reached | unreachable | timeout | stalled | left the world | not attempted
+  double travel_distance_m = 0.0;
+  double optimal_distance_m = 0.0;  ///< omniscient optimum of this leg (0 if unknown)
+  double planner_time_ms_mean = 0.0;
+  double planner_time_ms_median = 0.0;
+  double map_update_ms_mean = 0.0;
+  double map_update_ms_median = 0.0;
+  int planner_cycles = 0;
+  int replanning_cycles = 0;  ///< cycles in which the replanning stage ran
+  std::size_t graph_nodes = 0;  ///< global-graph size when the leg ended
+  int collisions = 0;
+  int recoveries = 0;  ///< stuck recoveries the follower ran during this leg (backing out)
+  double sim_time_s = 0.0;  ///< duration of this leg
+  double final_distance_to_goal_m = 0.0;  ///< true distance when the leg ended
+};
+
+/// One planning cycle as the planner saw it (estimated pose) and answered (planner_trace.csv).
+struct PlanCycleRecord {
+  double time_s = 0.0;
+  int goal_index = 0;  ///< 1-based
+  Pose2 pose_estimate;
+  planner::PlanStatus status = planner::PlanStatus::kNoPath;
+  planner::Stage stage = planner::Stage::kNone;
+  bool reused_previous_path = false;
+  int local_frontiers = 0;
+  int global_frontiers = 0;
+  std::optional<Vec3> subgoal_m;
+  double path_length_m = 0.0;
+  std::optional<Vec2> path_end_m;
+  double openness = 0.0;
+  double plan_ms = 0.0;
+  double map_update_ms = 0.0;
+  int graph_nodes = 0;
+  int tree_nodes = 0;
+  int recoveries = 0;  ///< the follower's stuck recoveries so far in the episode
+};
+
+struct EpisodeResult {
+  std::string world;
+  std::uint64_t world_seed = 0;
+  std::string planner;
+  std::uint64_t seed = 0;
+  std::vector<GoalMetrics> goals;
+  bool success = false;  ///< every goal reached
+  int collisions = 0;
+  int recoveries = 0;  ///< stuck recoveries over the episode
+  std::vector<sim::ContactEvent> collision_events;
+  double travel_distance_m = 0.0;
+  double optimal_distance_m = 0.0;
+  double sim_time_s = 0.0;
+  double wall_time_s = 0.0;
+  double real_time_factor = 0.0;
+  double lidar_ms_median = 0.0;
+  std::string end_reason;  ///< all goals reached | goal N unreachable | sim-time budget ran out
+  std::string world_source;  ///< what --world named (a built-in or a file), so tools can reload it
+  std::vector<TrajectorySample> trajectory;
+  std::vector<PlanCycleRecord> plan_trace;
+  /// The planner's global graph at the end (graph.json; `fpas plot` draws it).
+  std::vector<Vec3> final_graph_nodes;
+  std::vector<std::pair<int, int>> final_graph_edges;
+};
+
+class SimRig;
+
+/// What an observer (a video recorder) may read at a frame, all const: observing never changes
+/// the run, so the same seed gives the same metrics with or without it.
+struct EpisodeView {
+  double time_s = 0.0;
+  const worlds::WorldSpec& world;
+  const SimRig& rig;
+  const planner::Planner& planner;
+  const PointScan& last_scan;
+  const std::vector<TrajectorySample>& trajectory;
+  std::size_t goal_index = 0;  ///< 0-based goal being driven to
+  double travel_distance_m = 0.0;
+  double last_plan_ms = 0.0;
+};
+
+class EpisodeObserver {
+ public:
+  virtual ~EpisodeObserver() = default;
+  /// Frames per second of simulated time.
+  virtual double frame_rate_hz() const = 0;
+  virtual void OnFrame(const EpisodeView& view) = 0;
+};
+
+/// Runs the episode. `optimal_leg_lengths_m` (one per goal, may be empty) fills optimal_distance_m.
+/// The observer, if any, is called at its frame rate of simulated time.
+EpisodeResult RunEpisode(const worlds::WorldSpec& world, const EpisodeOptions& options,
+                         const std::vector<double>& optimal_leg_lengths_m = {}, EpisodeObserver* observer = nullptr);
+
+/// planner_trace.csv (columns: docs/metrics.md).
+std::string PlanTraceCsv(const std::vector<PlanCycleRecord>& trace);
+
+/// metrics.json (schema: docs/metrics.md).
+std::string MetricsJson(const EpisodeResult& result);
+/// graph.json: {"nodes": [[x, y, z], ...], "edges": [[i, j], ...]}.
+std::string GraphJson(const EpisodeResult& result);
+
+}  // namespace fpas::app

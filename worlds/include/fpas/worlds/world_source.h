@@ -1,0 +1,27 @@
+#pragma once
+// How a run names its world: a built-in name or a file, its seed, and the importer options (map
+// wall height and cell, SDF mesh folders, MovingAI scenario). Plain data, so a run's episode log
+// can store it and `fpas render` can load the same world again.
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "fpas/worlds/importers.h"
+#include "fpas/worlds/world_spec.h"
+
+namespace fpas::worlds {
+
+struct WorldSource {
+  std::string world;                ///< built-in name or world file
+  std::uint64_t world_seed = 1;     ///< seed of a procedural world
+  double wall_height_m = OccupancyExtrusionOptions{}.wall_height_m;  ///< ROS / MovingAI wall height
+  double map_cell_m = MovingAiOptions{}.cell_size_m;                 ///< MovingAI cell size
+  std::vector<std::string> mesh_dirs;  ///< extra folders for SDF mesh URIs
+  std::string scenario;             ///< MovingAI .scen (default <map>.scen)
+};
+
+/// LoadWorld with the source's options; throws InputError for bad input.
+WorldSpec LoadWorld(const WorldSource& source);
+
+}  // namespace fpas::worlds

@@ -16,19 +16,19 @@ function(fpas_add_room name)
 endfunction()
 
 fpas_add_room(harness
-  SOURCES harness/src/sim_rig.cpp harness/src/drive.cpp harness/src/episode.cpp
-  PUBLIC_DEPS fpas::planner fpas::vehicles fpas::sim fpas::worlds fpas::common
-  PRIVATE_DEPS nlohmann_json::nlohmann_json)
+  SOURCES harness/src/sim_rig.cpp harness/src/closed_loop.cpp harness/src/pose_estimator.cpp harness/src/drive.cpp
+          harness/src/episode.cpp
+  PUBLIC_DEPS fpas::planner fpas::vehicles fpas::sim fpas::worlds fpas::common)
 fpas_add_room(records
-  SOURCES records/src/files.cpp
-  PUBLIC_DEPS fpas::harness
-  PRIVATE_DEPS nlohmann_json::nlohmann_json)
+  SOURCES records/src/files.cpp records/src/json_file.cpp records/src/metrics.cpp records/src/run_folder.cpp
+          records/src/version.cpp
+  PUBLIC_DEPS fpas::harness nlohmann_json::nlohmann_json)
 fpas_add_room(film
   SOURCES film/src/frame_state.cpp film/src/frame_renderer.cpp film/src/episode_video.cpp film/src/episode_log.cpp
   PUBLIC_DEPS fpas::harness fpas::render
   PRIVATE_DEPS ZLIB::ZLIB)
 fpas_add_room(sweep
-  SOURCES sweep/src/sweep.cpp sweep/src/child_process.cpp sweep/src/sweep_runner.cpp sweep/src/episode_records.cpp
+  SOURCES sweep/src/sweep.cpp sweep/src/child_process.cpp sweep/src/sweep_runner.cpp sweep/src/episode_status.cpp
           sweep/src/paper_numbers.cpp sweep/src/report.cpp sweep/src/report_format.cpp
   PUBLIC_DEPS fpas::records
   PRIVATE_DEPS nlohmann_json::nlohmann_json)
@@ -61,5 +61,6 @@ add_custom_target(fpas_git_describe
           -P ${PROJECT_SOURCE_DIR}/cmake/FpasGitDescribe.cmake
   BYPRODUCTS ${FPAS_GENERATED_DIR}/fpas_git_describe.h
   VERBATIM)
-add_dependencies(fpas fpas_git_describe)
-target_include_directories(fpas PRIVATE ${FPAS_GENERATED_DIR})
+add_dependencies(fpas_records fpas_git_describe)
+target_include_directories(fpas_records PRIVATE ${FPAS_GENERATED_DIR})
+target_compile_definitions(fpas_records PRIVATE FPAS_VERSION="${PROJECT_VERSION}")

@@ -19,7 +19,7 @@
 #include "fpas/common/error.h"
 #include "fpas/planner/planner.h"
 #include "fpas/worlds/registry.h"
-#include "fpas_git_describe.h"  // generated at build time (cmake/FpasGitDescribe.cmake)
+#include "fpas/app/records/version.h"
 
 namespace fpas::app {
 
@@ -163,8 +163,7 @@ Command AddBenchCommand(CLI::App& app) {
             {"episodes", episodes.size()},
             {"episodes_in_sweep", all.size()},
             {"machine", {{"cpu_model", CpuModel()}, {"cores", HardwareCores()}}},
-            {"fpas_version", std::string(FPAS_GIT_DESCRIBE).empty() ? nlohmann::ordered_json(nullptr)
-                                                                    : nlohmann::ordered_json(FPAS_GIT_DESCRIBE)},
+            {"fpas_version", records::FpasVersion()},
             {"date_utc", sweep::UtcTimestamp()}};
         const std::filesystem::path record_file = RecordFile(*args, shard);
         WriteFileAtomically(record_file, record.dump(2) + "\n");

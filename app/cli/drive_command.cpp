@@ -6,6 +6,7 @@
 
 #include "fpas/app/harness/drive.h"
 #include "fpas/app/records/files.h"
+#include "fpas/app/records/run_folder.h"
 #include "fpas/worlds/registry.h"
 #include "world_options.h"
 
@@ -78,7 +79,7 @@ Command AddDriveCommand(CLI::App& app) {
             const DriveResult result = RunDrive(world, path, options);
             PrintSummary(result, world.name);
             if (!args->out_dir.empty()) {
-              const std::filesystem::path file = std::filesystem::path(args->out_dir) / "trajectory.csv";
+              const std::filesystem::path file = records::RunFolder(args->out_dir).File(records::RunFiles::kTrajectory);
               WriteFileAtomically(file, TrajectoryCsv(result.trajectory));
               std::printf("  wrote                %s\n", file.c_str());
             }

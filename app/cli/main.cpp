@@ -8,6 +8,7 @@
 #include "bench_command.h"
 #include "commands.h"
 #include "drive_command.h"
+#include "fpas/app/records/version.h"
 #include "plot_command.h"
 #include "render_command.h"
 #include "report_command.h"
@@ -17,7 +18,7 @@
 
 int main(int argc, char** argv) {
   CLI::App app{"fpas: frontier-based path planning with adaptive sampling, in a Bullet simulation"};
-  app.set_version_flag("--version", "fpas 0.1.0");
+  app.set_version_flag("--version", "fpas " + fpas::app::records::FpasVersion());
   app.require_subcommand(1);
 
   std::vector<fpas::app::Command> commands;

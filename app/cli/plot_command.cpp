@@ -11,6 +11,7 @@
 
 #include "fpas/app/sweep/report.h"
 #include "fpas/app/records/files.h"
+#include "fpas/app/records/run_folder.h"
 #include "fpas/common/error.h"
 #include "fpas/render/bar_chart.h"
 #include "fpas/render/top_down_plot.h"
@@ -38,33 +39,12 @@ nlohmann::json ReadJson(const fs::path& file) {
   }
 }
 
-/// A field of a JSON file, with an InputError naming the file and field when it is missing or of
-/// the wrong type.
-template <class T>
-T Field(const nlohmann::json& json, const char* key, const fs::path& file) {
-  try {
-    return json.at(key).get<T>();
-  } catch (const nlohmann::json::exception&) {
-    throw InputError("'" + file.string() + "': field '" + key + "' is missing or not a " +
-                     (std::is_same_v<T, std::string> ? "string" : "number"));
-  }
-}
-
-/// The world a run drove in (metrics.json names it), with the goals it was given.
-worlds::WorldSpec WorldOfRun(const nlohmann::json& metrics, const fs::path& metrics_file) {
-  if (!metrics.contains("world_source") || !metrics.contains("world_seed")) {
-    throw InputError("'" + metrics_file.string() + "' lacks world_source / world_seed (written by an older fpas?)");
-  }
-  worlds::WorldSpec world = worlds::LoadWorldUnchecked(Field<std::string>(metrics, "world_source", metrics_file),
-                                                       Field<std::uint64_t>(metrics, "world_seed", metrics_file));
-  if (metrics.contains("goals")) {
-    world.goals.clear();
-    try {
-      for (const auto& g : metrics["goals"]) world.goals.emplace_back(g.at("goal").at(0).get<double>(), g.at("goal").at(1).get<double>());
-    } catch (const nlohmann::json::exception&) {
-      throw InputError("'" + metrics_file.string() + "': goals[].goal must be [x, y]");
-    }
-  }
+/// The world a run drove in, with its goals (run.json; a folder from before run.json by the
+/// world's name, with a note).
+worlds::WorldSpec WorldOfRun(const fs::path& dir) {
+  std::string note;
+  worlds::WorldSpec world = records::LoadWorldOfRun(records::RunFolder(dir), &note);
+  if (!note.empty()) std::fprintf(stderr, "fpas: note: %s\n", note.c_str());
   return world;
 }
 
@@ -106,17 +86,17 @@ std::size_t DrawGraph(render::TopDownPlot& plot, const fs::path& graph_file) {
 // ---- One run -----------------------------------------------------------------------------------
 
 int PlotRun(const fs::path& dir, int width_px) {
-  const nlohmann::json metrics = ReadJson(dir / "metrics.json");
-  const std::vector<TrajectorySample> trajectory = ReadTrajectoryCsv(dir / "trajectory.csv");
-  const worlds::WorldSpec world = WorldOfRun(metrics, dir / "metrics.json");
+  const records::RunFolder folder(dir);
+  const records::MetricsRecord metrics = folder.ReadMetrics();
+  const std::vector<TrajectorySample> trajectory = folder.ReadTrajectory();
+  const worlds::WorldSpec world = WorldOfRun(dir);
   const worlds::OccupancyGrid2 obstacles = worlds::RasterizeObstacles(world, worlds::GroundTruthOptions{});
 
   const std::vector<Vec2> points = TrailOf(trajectory);
   std::vector<double> times;
   for (const TrajectorySample& s : trajectory) times.push_back(s.time_s);
-  const std::string title = metrics.value("planner", std::string("?")) + " in " + world.name + " (seed " +
-                            std::to_string(metrics.value("seed", 0)) + "): " +
-                            std::to_string(static_cast<int>(metrics.value("travel_distance_m", 0.0))) + " m driven";
+  const std::string title = metrics.planner + " in " + world.name + " (seed " + std::to_string(metrics.seed) +
+                            "): " + std::to_string(static_cast<int>(metrics.travel_distance_m)) + " m driven";
 
   render::TopDownPlot trajectory_plot(world.bounds.min_m, world.bounds.max_m, width_px);
   DrawWorld(trajectory_plot, world, obstacles);
@@ -126,11 +106,11 @@ int PlotRun(const fs::path& dir, int width_px) {
   trajectory_plot.WritePng(dir / "trajectory.png");
   std::printf("wrote %s\n", (dir / "trajectory.png").c_str());
 
-  if (fs::exists(dir / "graph.json")) {
+  if (fs::exists(folder.File(records::RunFiles::kGraph))) {
     render::TopDownPlot graph_plot(world.bounds.min_m, world.bounds.max_m, width_px);
     DrawWorld(graph_plot, world, obstacles);
     graph_plot.DrawPolyline(points, {0.6f, 0.6f, 0.6f, 1.0f}, 1.5);
-    const std::size_t nodes = DrawGraph(graph_plot, dir / "graph.json");
+    const std::size_t nodes = DrawGraph(graph_plot, folder.File(records::RunFiles::kGraph));
     graph_plot.DrawTitle("global graph: " + std::to_string(nodes) + " nodes");
     graph_plot.WritePng(dir / "graph.png");
     std::printf("wrote %s\n", (dir / "graph.png").c_str());
@@ -166,15 +146,16 @@ fs::path EpisodeFolder(const fs::path& dir, const sweep::EpisodeEntry& e) {
 /// The paper's Fig. 7 for one world and seed: the global graph of fpas and of fpas-fixed side by
 /// side over the ground-truth map, node counts in the titles.
 void PlotGraphComparison(const fs::path& adaptive_dir, const fs::path& fixed_dir, int width_px, const fs::path& file) {
-  const worlds::WorldSpec world = WorldOfRun(ReadJson(adaptive_dir / "metrics.json"), adaptive_dir / "metrics.json");
+  const worlds::WorldSpec world = WorldOfRun(adaptive_dir);
   const worlds::OccupancyGrid2 obstacles = worlds::RasterizeObstacles(world, worlds::GroundTruthOptions{});
   const int panel_px = std::max(64, width_px / 2);
   std::vector<std::unique_ptr<render::TopDownPlot>> panels;
   for (const auto& [run_dir, label] : {std::pair{adaptive_dir, "adaptive sampling (fpas)"}, std::pair{fixed_dir, "fixed sampling (fpas-fixed)"}}) {
     auto plot = std::make_unique<render::TopDownPlot>(world.bounds.min_m, world.bounds.max_m, panel_px, false);
     DrawWorld(*plot, world, obstacles);
-    plot->DrawPolyline(TrailOf(ReadTrajectoryCsv(run_dir / "trajectory.csv")), {0.6f, 0.6f, 0.6f, 1.0f}, 1.5);
-    const std::size_t nodes = DrawGraph(*plot, run_dir / "graph.json");
+    const records::RunFolder run(run_dir);
+    plot->DrawPolyline(TrailOf(run.ReadTrajectory()), {0.6f, 0.6f, 0.6f, 1.0f}, 1.5);
+    const std::size_t nodes = DrawGraph(*plot, run.File(records::RunFiles::kGraph));
     plot->DrawTitle(std::string(label) + ": " + std::to_string(nodes) + " nodes");
     panels.push_back(std::move(plot));
   }
@@ -192,10 +173,10 @@ int PlotBench(const fs::path& dir, int width_px) {
   // Fig. 7: every world and seed with both an fpas and an fpas-fixed run that wrote its graph.
   int comparisons = 0;
   for (const sweep::EpisodeEntry& a : folder.episodes) {
-    if (a.planner != "fpas" || !a.metrics || !fs::exists(EpisodeFolder(dir, a) / "graph.json")) continue;
+    if (a.planner != "fpas" || !a.metrics || !fs::exists(EpisodeFolder(dir, a) / records::RunFiles::kGraph)) continue;
     for (const sweep::EpisodeEntry& b : folder.episodes) {
       if (b.planner != "fpas-fixed" || b.world != a.world || b.seed != a.seed || !b.metrics ||
-          !fs::exists(EpisodeFolder(dir, b) / "graph.json")) {
+          !fs::exists(EpisodeFolder(dir, b) / records::RunFiles::kGraph)) {
         continue;
       }
       PlotGraphComparison(EpisodeFolder(dir, a), EpisodeFolder(dir, b), width_px,
@@ -256,7 +237,7 @@ int Plot(const PlotArguments& args) {
   if (!fs::is_directory(dir)) throw InputError("run folder '" + dir.string() + "' does not exist");
   if (args.width_px < 64 || args.width_px > 16384) throw InputError("--width " + std::to_string(args.width_px) + ": must be from 64 to 16384");
   PrepareOutputDirectory(dir);  // the figures go beside the data: fail now, not after the work
-  if (fs::exists(dir / "metrics.json")) return PlotRun(dir, args.width_px);
+  if (fs::exists(dir / records::RunFiles::kMetrics)) return PlotRun(dir, args.width_px);
   if (!HasEpisodeFolder(dir)) {
     throw InputError("'" + dir.string() + "' is neither a run folder (metrics.json) nor a bench folder (WORLD/PLANNER/seed-N/)");
   }

@@ -7,6 +7,7 @@
 
 #include "fpas/app/film/episode_log.h"
 #include "fpas/app/film/episode_video.h"
+#include "fpas/app/records/run_folder.h"
 #include "fpas/common/error.h"
 #include "fpas/common/stopwatch.h"
 
@@ -31,12 +32,17 @@ int Render(const RenderArguments& args) {
   ParseResolution(args.resolution, &settings.width, &settings.height);
   if (args.fps < 0) throw InputError("--video-fps " + std::to_string(args.fps) + ": must be positive (0: the log's rate)");
 
-  EpisodeLogReader log(dir / kEpisodeLogName);
+  const std::filesystem::path log_file = records::RunFolder(dir).File(records::RunFiles::kEpisodeLog);
+  if (!std::filesystem::exists(log_file)) {
+    throw InputError("run folder '" + dir.string() + "' has no " + records::RunFiles::kEpisodeLog +
+                     " (the run was made without --out, or with --no-record)");
+  }
+  EpisodeLogReader log(log_file);
   const EpisodeLogHeader& header = log.header();
   worlds::WorldSpec world = worlds::LoadWorld(header.world);
   if (WorldFingerprint(world) != header.world_fingerprint) {
     throw InputError("world '" + header.world.world + "' (seed " + std::to_string(header.world.world_seed) +
-                     ") no longer matches the one '" + (dir / kEpisodeLogName).string() + "' was recorded in");
+                     ") no longer matches the one '" + log_file.string() + "' was recorded in");
   }
   world.goals = header.goals;
   settings.fps = args.fps > 0 ? args.fps : static_cast<int>(std::lround(header.frame_rate_hz));
@@ -48,7 +54,7 @@ int Render(const RenderArguments& args) {
   FilmEpisodeLog(log, video);
   video.Finish();
   const double seconds = wall.ElapsedSeconds();
-  std::printf("fpas render: %s, planner %s in world %s; %lld logged frames at %.0f fps\n", (dir / kEpisodeLogName).c_str(),
+  std::printf("fpas render: %s, planner %s in world %s; %lld logged frames at %.0f fps\n", log_file.c_str(),
               header.planner.c_str(), header.world.world.c_str(), static_cast<long long>(log.frame_count()), header.frame_rate_hz);
   std::printf("wrote %s: %d frames at %dx%d, %d fps, camera %s; reading, rendering and encoding took %.2f s (%.1f frames/s)\n",
               settings.file.c_str(), video.frames(), settings.width, settings.height, settings.fps, ToString(settings.camera), seconds,

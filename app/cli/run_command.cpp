@@ -5,10 +5,12 @@
 #include <iostream>
 #include <map>
 #include <memory>
+#include <optional>
 #include <sstream>
 
 #include "fpas/app/harness/episode.h"
 #include "fpas/app/film/episode_log.h"
+#include "fpas/app/records/run_folder.h"
 #include "fpas/app/film/episode_video.h"
 #include "fpas/app/film/frame_state.h"
 #include "fpas/app/records/files.h"
@@ -72,7 +74,7 @@ void PrintTable(const EpisodeResult& r) {
     std::snprintf(position, sizeof position, "(%.1f, %.1f)", g.goal_m.x(), g.goal_m.y());
     std::printf("%-5d %-14s %9.2f %9.2f %8.2f %8.2f %8.2f %7zu %6d %8.1f %s\n", g.index, position, g.travel_distance_m,
                 g.optimal_distance_m, g.planner_time_ms_mean, g.planner_time_ms_median, g.map_update_ms_median, g.graph_nodes,
-                g.collisions, g.sim_time_s, g.status.c_str());
+                g.collisions, g.sim_time_s, ToString(g.status));
   }
   std::printf("total: travel %.2f m (optimal %.2f m), %d collisions, sim %.1f s, wall %.2f s, real-time factor %.1fx, lidar %.2f ms/scan\n",
               r.travel_distance_m, r.optimal_distance_m, r.collisions, r.sim_time_s, r.wall_time_s, r.real_time_factor,
@@ -80,160 +82,202 @@ void PrintTable(const EpisodeResult& r) {
   std::printf("result: %s (%s)\n", r.success ? "success" : "failure", r.end_reason.c_str());
 }
 
-}  // namespace
-
-Command AddRunCommand(CLI::App& app) {
-  auto args = std::make_shared<RunArguments>();
-  CLI::App* cmd = app.add_subcommand("run", "Run one closed-loop planner episode over a world's goal sequence");
-  cmd->add_option("--world", args->source.world, "Built-in world name or world file")->capture_default_str();
-  cmd->add_option("--world-seed", args->source.world_seed, "Seed of a procedural world")->capture_default_str();
-  AddWorldFileOptions(*cmd, args->source);
-  cmd->add_option("--seed", args->seed, "Seed of the planner and the sensor noise")->capture_default_str();
-  cmd->add_option("--planner", args->options.planner, "Planner: " + [] {
+/// The world, seeds, planner, goals, budgets and output files.
+void AddEpisodeOptions(CLI::App& cmd, RunArguments& args) {
+  cmd.add_option("--world", args.source.world, "Built-in world name or world file")->capture_default_str();
+  cmd.add_option("--world-seed", args.source.world_seed, "Seed of a procedural world")->capture_default_str();
+  AddWorldFileOptions(cmd, args.source);
+  cmd.add_option("--seed", args.seed, "Seed of the planner and the sensor noise")->capture_default_str();
+  cmd.add_option("--planner", args.options.planner, "Planner: " + [] {
     std::string names;
     for (const std::string& n : planner::PlannerNames()) names += (names.empty() ? "" : ", ") + n;
     return names;
   }())->capture_default_str();
-  cmd->add_option("--goals", args->goals, "Goal sequence 'x,y;x,y;...' (default: the world's own)");
-  cmd->add_option("--max-sim-time", args->options.max_sim_time_s, "Sim-time budget in seconds (0: 4 x optimal time + 60 s per goal)")
+  cmd.add_option("--goals", args.goals, "Goal sequence 'x,y;x,y;...' (default: the world's own)");
+  cmd.add_option("--max-sim-time", args.options.max_sim_time_s, "Sim-time budget in seconds (0: 4 x optimal time + 60 s per goal)")
       ->capture_default_str();
-  cmd->add_option("--stall-timeout", args->options.stall_timeout_s,
+  cmd.add_option("--stall-timeout", args.options.stall_timeout_s,
                   "End the episode as stalled after this long within 3 m of one spot (0: never)")
       ->capture_default_str();
-  cmd->add_option("--out", args->out_dir, "Write metrics.json and trajectory.csv into this directory");
-  cmd->add_option("--save-map", args->save_map, "Write the final OctoMap (.bt, opens in octovis)");
-  cmd->add_option("--speed", args->options.follower.cruise_speed_mps, "Cruise speed (m/s)")->capture_default_str();
-  cmd->add_option("--lidar-azimuth-samples", args->options.lidar.azimuth_samples, "LiDAR samples per ring")->capture_default_str();
-  cmd->add_option("--lidar-rate", args->options.lidar.rate_hz, "LiDAR scan rate (Hz); the planner runs once per scan")
+  cmd.add_option("--out", args.out_dir, "Write metrics.json and trajectory.csv into this directory");
+  cmd.add_option("--save-map", args.save_map, "Write the final OctoMap (.bt, opens in octovis)");
+}
+
+/// Speed, LiDAR and map.
+void AddSensorAndMapOptions(CLI::App& cmd, RunArguments& args) {
+  cmd.add_option("--speed", args.options.follower.cruise_speed_mps, "Cruise speed (m/s)")->capture_default_str();
+  cmd.add_option("--lidar-azimuth-samples", args.options.lidar.azimuth_samples, "LiDAR samples per ring")->capture_default_str();
+  cmd.add_option("--lidar-rate", args.options.lidar.rate_hz, "LiDAR scan rate (Hz); the planner runs once per scan")
       ->capture_default_str();
-  cmd->add_option("--map-threads", args->options.planner_options.map.key_threads, "Threads computing OctoMap ray keys")
+  cmd.add_option("--map-threads", args.options.planner_options.map.key_threads, "Threads computing OctoMap ray keys")
       ->check(CLI::Range(1, planner::kMaxKeyThreads))
       ->capture_default_str();
-  cmd->add_option("--stage-margin", args->options.planner_options.stage_margin,
+}
+
+/// FPAS's stage-selection options.
+void AddStageOptions(CLI::App& cmd, RunArguments& args) {
+  cmd.add_option("--stage-margin", args.options.planner_options.stage_margin,
                   "How FPAS applies Alg. 1's beta2 test: literal (as printed), favour-reactive (the text's intent) or cost-to-go (docs/algorithm.md)")
       ->transform(CLI::CheckedTransformer(std::map<std::string, planner::StageMargin>{
           {"literal", planner::StageMargin::kLiteral},
           {"favour-reactive", planner::StageMargin::kFavourReactive},
           {"cost-to-go", planner::StageMargin::kCostToGo}}))
       ->option_text("literal|favour-reactive|cost-to-go")
-      ->default_str(planner::ToString(args->options.planner_options.stage_margin));
-  cmd->add_option("--subgoal-switch-margin", args->options.planner_options.subgoal_switch_margin_m,
+      ->default_str(planner::ToString(args.options.planner_options.stage_margin));
+  cmd.add_option("--subgoal-switch-margin", args.options.planner_options.subgoal_switch_margin_m,
                   "FPAS keeps its replanning subgoal unless another frontier is this much closer to the goal (m; 0: re-pick every cycle)")
       ->check(CLI::NonNegativeNumber)
       ->capture_default_str();
-  cmd->add_option("--stage-dwell", args->options.planner_options.stage_dwell_m,
+  cmd.add_option("--stage-dwell", args.options.planner_options.stage_dwell_m,
                   "FPAS holds a new stage until the vehicle has moved this far (m; 0: Alg. 1's choice every cycle)")
       ->check(CLI::NonNegativeNumber)
       ->capture_default_str();
-  cmd->add_flag("--local-frontiers-until-out-of-range", args->options.planner_options.frontiers.local_until_out_of_range,
+  cmd.add_flag("--local-frontiers-until-out-of-range", args.options.planner_options.frontiers.local_until_out_of_range,
                "A thinned local frontier stays local until it leaves the sensor range (the paper's wording)");
-  cmd->add_flag("--far-obstacles-need-span", args->options.planner_options.map.far_obstacles_need_span,
+  cmd.add_flag("--far-obstacles-need-span", args.options.planner_options.map.far_obstacles_need_span,
                 "Beyond the free range, only hits spanning obstacle_run_m vertically make an obstacle (ramps stay unknown)");
-  cmd->add_flag("--overhangs-unknown,!--no-overhangs-unknown", args->options.planner_options.map.overhangs_unknown,
+  cmd.add_flag("--overhangs-unknown,!--no-overhangs-unknown", args.options.planner_options.map.overhangs_unknown,
                 "A column with free space seen under its lowest hit and no ground found is unknown, not an obstacle (default on)");
-  cmd->add_option("--lidar-noise", args->options.lidar.range_noise_stddev_m, "LiDAR range noise std dev (m)")->capture_default_str();
-  cmd->add_option("--odometry-scale-error", args->options.drift.scale_error, "Injected odometry scale error (fraction)")
-      ->capture_default_str();
-  cmd->add_option("--video", args->video_file, "Film the run to this .mp4 (H.264, yuv420p)");
-  cmd->add_option("--video-fps", args->video.fps, "Video frames per second of sim time")->capture_default_str();
-  cmd->add_option("--resolution", args->resolution, "Video size WIDTHxHEIGHT (even)")->capture_default_str();
-  cmd->add_option("--camera", args->camera, "Video camera: chase, top, overview")->capture_default_str();
-  cmd->add_option("--odometry-yaw-drift", args->options.drift.yaw_drift_rad_per_m, "Injected heading drift (rad per m)")
-      ->capture_default_str();
-  cmd->add_option("--record-fps", args->record_fps, "Episode-log frames per second of sim time (with --out; fpas render films it)")
-      ->capture_default_str();
-  cmd->add_flag("--no-record", args->no_record, "Do not write OUT/episode.fpaslog");
+}
 
-  return {cmd, [args]() {
-            EpisodeOptions options = args->options;
-            options.planner_options.seed = args->seed;
-            options.lidar.noise_seed = args->seed;
-            options.save_map_path = args->save_map;
-            worlds::WorldSpec world = worlds::LoadWorld(args->source);
-            const worlds::GroundTruthOptions truth_options;
-            if (!args->goals.empty()) {
-              world.goals = ParseGoals(args->goals);
-              worlds::ValidateWorldSpec(world);
-              worlds::CheckStartAndGoalsFree(world, truth_options);
-            }
-            if (!args->out_dir.empty()) PrepareOutputDirectory(args->out_dir);
-            if (!args->save_map.empty()) PrepareOutputDirectory(std::filesystem::absolute(args->save_map).parent_path());
+/// Injected odometry drift, the video and the episode log.
+void AddDriftAndFilmingOptions(CLI::App& cmd, RunArguments& args) {
+  cmd.add_option("--lidar-noise", args.options.lidar.range_noise_stddev_m, "LiDAR range noise std dev (m)")->capture_default_str();
+  cmd.add_option("--odometry-scale-error", args.options.drift.scale_error, "Injected odometry scale error (fraction)")
+      ->capture_default_str();
+  cmd.add_option("--video", args.video_file, "Film the run to this .mp4 (H.264, yuv420p)");
+  cmd.add_option("--video-fps", args.video.fps, "Video frames per second of sim time")->capture_default_str();
+  cmd.add_option("--resolution", args.resolution, "Video size WIDTHxHEIGHT (even)")->capture_default_str();
+  cmd.add_option("--camera", args.camera, "Video camera: chase, top, overview")->capture_default_str();
+  cmd.add_option("--odometry-yaw-drift", args.options.drift.yaw_drift_rad_per_m, "Injected heading drift (rad per m)")
+      ->capture_default_str();
+  cmd.add_option("--record-fps", args.record_fps, "Episode-log frames per second of sim time (with --out; fpas render films it)")
+      ->capture_default_str();
+  cmd.add_flag("--no-record", args.no_record, "Do not write OUT/episode.fpaslog");
+}
 
-            const worlds::GroundTruth truth = worlds::ComputeGroundTruth(world, truth_options);
-            std::vector<double> optimal;
-            for (const worlds::GoalLeg& leg : truth.legs) {
-              if (!leg.problem.empty()) std::cerr << "fpas: warning: " << leg.problem << "\n";
-              optimal.push_back(leg.optimum.reachable ? leg.optimum.length_m : 0.0);
-            }
+/// Filming: one FrameCapture feeds the video and the episode log the same frames.
+struct Filming {
+  std::unique_ptr<EpisodeVideo> video;
+  std::unique_ptr<EpisodeLogWriter> log;
+  std::unique_ptr<FrameCapture> capture;
+};
 
-            // Filming: one FrameCapture feeds the video and the episode log the same frames.
-            std::vector<FrameSink*> sinks;
-            std::unique_ptr<EpisodeVideo> video;
-            if (!args->video_file.empty()) {
-              VideoSettings settings = args->video;
-              settings.file = args->video_file;
-              settings.camera = ParseCameraMode(args->camera);
-              ParseResolution(args->resolution, &settings.width, &settings.height);
-              video = std::make_unique<EpisodeVideo>(world, VehicleShape::Of(options.vehicle), settings);
-              sinks.push_back(video.get());
-            }
-            std::unique_ptr<EpisodeLogWriter> log;
-            if (!args->out_dir.empty() && !args->no_record) {
-              if (args->record_fps < 1 || args->record_fps > 240) {
-                throw InputError("--record-fps " + std::to_string(args->record_fps) + ": must be from 1 to 240");
-              }
-              EpisodeLogHeader header;
-              // Paths made absolute, so fpas render finds the world from any folder.
-              header.world = args->source;
-              // (A regular file wins over a built-in name, as in worlds::LoadWorld; a folder does not.)
-              const auto absolute_if = [](std::string& path, bool is_folder) {
-                std::error_code error;
-                if (!path.empty() && (is_folder ? std::filesystem::is_directory(path, error) : std::filesystem::is_regular_file(path, error))) {
-                  path = std::filesystem::absolute(path).string();
-                }
-              };
-              absolute_if(header.world.world, false);
-              absolute_if(header.world.scenario, false);
-              for (std::string& d : header.world.mesh_dirs) absolute_if(d, true);
-              header.world_fingerprint = WorldFingerprint(world);
-              header.goals = world.goals;
-              header.planner = options.planner;
-              header.seed = args->seed;
-              header.vehicle = VehicleShape::Of(options.vehicle);
-              header.voxel_resolution_m = options.planner_options.map.resolution_m;
-              header.frame_rate_hz = args->record_fps;
-              log = std::make_unique<EpisodeLogWriter>(std::filesystem::path(args->out_dir) / kEpisodeLogName, header);
-              sinks.push_back(log.get());
-            }
-            std::unique_ptr<FrameCapture> capture;
-            if (!sinks.empty()) capture = std::make_unique<FrameCapture>(sinks);
-            EpisodeResult result = RunEpisode(world, options, optimal, capture.get());
-            result.world_seed = args->source.world_seed;
-            result.world_source = args->source.world;
-            PrintTable(result);
-            if (video) {
-              video->Finish();
-              std::printf("wrote %s: %d frames, rendering and encoding took %.2f s (%.1f frames/s)\n", args->video_file.c_str(),
-                          video->frames(), video->render_seconds(), video->frames() / std::max(video->render_seconds(), 1e-9));
-            }
-            if (log) {
-              log->Finish();
-              std::printf("wrote %s: %lld frames, %.2f MB; recording took %.2f s (frames %.2f s, encoding %.2f s)\n",
-                          (std::filesystem::path(args->out_dir) / kEpisodeLogName).c_str(), static_cast<long long>(log->frames()),
-                          log->compressed_bytes() / 1e6, capture->capture_seconds() + log->write_seconds(), capture->capture_seconds(),
-                          log->write_seconds());
-            }
-            if (!args->out_dir.empty()) {
-              const std::filesystem::path dir(args->out_dir);
-              WriteFileAtomically(dir / "metrics.json", MetricsJson(result));
-              WriteFileAtomically(dir / "trajectory.csv", TrajectoryCsv(result.trajectory));
-              WriteFileAtomically(dir / "graph.json", GraphJson(result));
-              WriteFileAtomically(dir / "planner_trace.csv", PlanTraceCsv(result.plan_trace));
-              std::printf("wrote %s, %s and %s\n", (dir / "metrics.json").c_str(), (dir / "trajectory.csv").c_str(),
-                          (dir / "planner_trace.csv").c_str());
-            }
-            return result.success ? 0 : 1;
-          }};
+/// Every filming setting checked before anything is written (--camera is checked without --video).
+VideoSettings CheckFilmingArguments(const RunArguments& args) {
+  VideoSettings settings = args.video;
+  settings.file = args.video_file;
+  settings.camera = ParseCameraMode(args.camera);
+  ParseResolution(args.resolution, &settings.width, &settings.height);
+  if (args.record_fps < 1 || args.record_fps > 240) {
+    throw InputError("--record-fps " + std::to_string(args.record_fps) + ": must be from 1 to 240");
+  }
+  return settings;
+}
+
+Filming StartFilming(const RunArguments& args, const VideoSettings& settings, const records::RunDescription& run,
+                     const worlds::WorldSpec& world) {
+  Filming filming;
+  std::vector<FrameSink*> sinks;
+  if (!args.video_file.empty()) {
+    filming.video = std::make_unique<EpisodeVideo>(world, VehicleShape::Of(run.options.vehicle), settings);
+    sinks.push_back(filming.video.get());
+  }
+  if (!args.out_dir.empty() && !args.no_record) {
+    EpisodeLogHeader header;
+    header.world = run.world;  // absolute paths: fpas render finds the world from any folder
+    header.world_fingerprint = WorldFingerprint(world);
+    header.goals = run.goals;
+    header.planner = run.options.planner;
+    header.seed = run.seed;
+    header.vehicle = VehicleShape::Of(run.options.vehicle);
+    header.voxel_resolution_m = run.options.planner_options.map.resolution_m;
+    header.frame_rate_hz = args.record_fps;
+    const records::RunFolder folder(args.out_dir);
+    filming.log = std::make_unique<EpisodeLogWriter>(folder.File(records::RunFiles::kEpisodeLog), header);
+    sinks.push_back(filming.log.get());
+  }
+  if (!sinks.empty()) filming.capture = std::make_unique<FrameCapture>(sinks);
+  return filming;
+}
+
+void FinishFilming(const RunArguments& args, Filming& filming) {
+  if (filming.video) {
+    filming.video->Finish();
+    std::printf("wrote %s: %d frames, rendering and encoding took %.2f s (%.1f frames/s)\n", args.video_file.c_str(),
+                filming.video->frames(), filming.video->render_seconds(),
+                filming.video->frames() / std::max(filming.video->render_seconds(), 1e-9));
+  }
+  if (filming.log) {
+    filming.log->Finish();
+    std::printf("wrote %s: %lld frames, %.2f MB; recording took %.2f s (frames %.2f s, encoding %.2f s)\n",
+                records::RunFolder(args.out_dir).File(records::RunFiles::kEpisodeLog).c_str(),
+                static_cast<long long>(filming.log->frames()), filming.log->compressed_bytes() / 1e6,
+                filming.capture->capture_seconds() + filming.log->write_seconds(), filming.capture->capture_seconds(),
+                filming.log->write_seconds());
+  }
+}
+
+/// The effective run: options with the seeds, the world with --goals, every input checked.
+records::RunDescription DescribeRun(const RunArguments& args, worlds::WorldSpec* world) {
+  records::RunDescription run;
+  run.options = args.options;
+  run.options.planner_options.seed = args.seed;
+  run.options.lidar.noise_seed = args.seed;
+  run.options.save_map_path = args.save_map;
+  run.seed = args.seed;
+  run.world = records::AbsoluteWorldSource(args.source);
+  *world = worlds::LoadWorld(args.source);
+  if (!args.goals.empty()) {
+    world->goals = ParseGoals(args.goals);
+    worlds::ValidateWorldSpec(*world);
+    worlds::CheckStartAndGoalsFree(*world, worlds::GroundTruthOptions{});
+  }
+  run.goals = world->goals;
+  return run;
+}
+
+int Run(const RunArguments& args) {
+  worlds::WorldSpec world;
+  const records::RunDescription run = DescribeRun(args, &world);
+  const VideoSettings video_settings = CheckFilmingArguments(args);
+  const std::optional<records::RunFolder> folder =
+      args.out_dir.empty() ? std::nullopt : std::optional<records::RunFolder>(args.out_dir);
+  if (folder) folder->PrepareForRun();
+  if (!args.save_map.empty()) PrepareOutputDirectory(std::filesystem::absolute(args.save_map).parent_path());
+  if (folder) folder->WriteDescription(run);
+
+  const worlds::GroundTruth truth = worlds::ComputeGroundTruth(world, worlds::GroundTruthOptions{});
+  std::vector<double> optimal;
+  for (const worlds::GoalLeg& leg : truth.legs) {
+    if (!leg.problem.empty()) std::cerr << "fpas: warning: " << leg.problem << "\n";
+    optimal.push_back(leg.optimum.reachable ? leg.optimum.length_m : 0.0);
+  }
+
+  Filming filming = StartFilming(args, video_settings, run, world);
+  EpisodeResult result = RunEpisode(world, run.options, optimal, filming.capture.get());
+  result.world_seed = args.source.world_seed;
+  result.world_source = args.source.world;
+  PrintTable(result);
+  FinishFilming(args, filming);
+  if (folder) {
+    folder->WriteResult(result);
+    std::printf("wrote %s, %s, %s and %s\n", folder->File(records::RunFiles::kRun).c_str(),
+                folder->File(records::RunFiles::kMetrics).c_str(), folder->File(records::RunFiles::kTrajectory).c_str(),
+                folder->File(records::RunFiles::kPlanTrace).c_str());
+  }
+  return result.success ? 0 : 1;
+}
+}  // namespace
+
+Command AddRunCommand(CLI::App& app) {
+  auto args = std::make_shared<RunArguments>();
+  CLI::App* cmd = app.add_subcommand("run", "Run one closed-loop planner episode over a world's goal sequence");
+  AddEpisodeOptions(*cmd, *args);
+  AddSensorAndMapOptions(*cmd, *args);
+  AddStageOptions(*cmd, *args);
+  AddDriftAndFilmingOptions(*cmd, *args);
+  return {cmd, [args]() { return Run(*args); }};
 }
 
 }  // namespace fpas::app

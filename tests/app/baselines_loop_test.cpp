@@ -22,7 +22,7 @@ void Print(const EpisodeResult& r) {
               r.collisions, r.sim_time_s, r.wall_time_s);
   for (const GoalMetrics& g : r.goals) {
     std::printf("  goal %d: %s, %.2f m (optimal %.2f m), plan median %.2f ms, graph %zu nodes\n", g.index,
-                g.status.c_str(), g.travel_distance_m, g.optimal_distance_m, g.planner_time_ms_median, g.graph_nodes);
+                ToString(g.status), g.travel_distance_m, g.optimal_distance_m, g.planner_time_ms_median, g.graph_nodes);
   }
 }
 
@@ -56,7 +56,7 @@ TEST_P(BaselineLoop, ReachesEveryGoalOfForestSmall) {
   Print(r);
   EXPECT_TRUE(r.success) << r.end_reason;
   ASSERT_EQ(r.goals.size(), 3U);
-  for (const GoalMetrics& g : r.goals) EXPECT_TRUE(g.reached) << "goal " << g.index << ": " << g.status;
+  for (const GoalMetrics& g : r.goals) EXPECT_TRUE(g.reached) << "goal " << g.index << ": " << ToString(g.status);
   EXPECT_LT(r.travel_distance_m, 2.0 * r.optimal_distance_m);
 }
 

@@ -8,6 +8,7 @@
 
 #include "../support/test_worlds.h"
 #include "fpas/app/harness/episode.h"
+#include "fpas/app/records/metrics.h"
 #include "fpas/app/film/episode_log.h"
 #include "fpas/app/film/episode_video.h"
 #include "fpas/app/film/frame_renderer.h"
@@ -46,7 +47,7 @@ TEST(Episode, TheDefaultWorldForestSmallReachesAllThreeGoals) {
   EXPECT_TRUE(r.success) << r.end_reason;
   EXPECT_EQ(r.collisions, 0);
   ASSERT_EQ(r.goals.size(), 3u);
-  for (const GoalMetrics& g : r.goals) EXPECT_TRUE(g.reached) << "goal " << g.index << ": " << g.status;
+  for (const GoalMetrics& g : r.goals) EXPECT_TRUE(g.reached) << "goal " << g.index << ": " << ToString(g.status);
   EXPECT_LT(r.travel_distance_m, 1.5 * 88.35);  // the omniscient optimum is 88.35 m
 }
 
@@ -85,7 +86,7 @@ TEST(Episode, EndsAsStalledWhenTheVehicleStaysInOnePlace) {
   o.stall_radius_m = 50.0;  // 30 m away, so "staying in one place" for 4 s is certain
   const EpisodeResult r = RunEpisode(world, o);
   EXPECT_FALSE(r.success);
-  EXPECT_EQ(r.goals[0].status, "stalled");
+  EXPECT_EQ(r.goals[0].status, GoalStatus::kStalled);
   EXPECT_NEAR(r.sim_time_s, 4.0, 0.05);
   EXPECT_NE(r.end_reason.find("stalled"), std::string::npos) << r.end_reason;
   o.stall_radius_m = 0.0;
@@ -96,7 +97,7 @@ TEST(Episode, MetricsJsonCarriesTheDocumentedFields) {
   worlds::WorldSpec world = worlds::MakeFlatWorld();
   world.goals = {Vec2(6, 0)};
   const EpisodeResult r = RunEpisode(world, ShortEpisode(), {6.0});
-  const nlohmann::json json = nlohmann::json::parse(MetricsJson(r));
+  const nlohmann::json json = nlohmann::json::parse(records::MetricsJson(r));
   for (const char* key : {"world", "planner", "seed", "collisions", "success", "wall_time_s", "sim_time_s"}) {
     EXPECT_TRUE(json.contains(key)) << key;
   }
@@ -111,7 +112,7 @@ TEST(Episode, MetricsJsonCarriesTheDocumentedFields) {
   ASSERT_EQ(static_cast<int>(r.plan_trace.size()), r.goals[0].planner_cycles);
   EXPECT_EQ(r.plan_trace.back().status, planner::PlanStatus::kGoalReached);
   EXPECT_EQ(r.plan_trace.front().goal_index, 1);
-  const std::string csv = PlanTraceCsv(r.plan_trace);
+  const std::string csv = records::PlanTraceCsv(r.plan_trace);
   EXPECT_EQ(csv.rfind("t,goal,x,y,yaw,status,stage,reused_previous_path,", 0), 0u);
   EXPECT_EQ(static_cast<std::size_t>(std::count(csv.begin(), csv.end(), '\n')), r.plan_trace.size() + 1);
 }

@@ -13,7 +13,7 @@
 #include <thread>
 
 #include "fpas/app/sweep/child_process.h"
-#include "fpas/app/sweep/episode_records.h"
+#include "fpas/app/sweep/episode_status.h"
 #include "fpas/app/sweep/sweep.h"
 #include "fpas/common/error.h"
 #include "fpas/common/stopwatch.h"

@@ -2,7 +2,7 @@
 # End-to-end checks of the fpas command line: exit codes and messages for bad input, and that a
 # good run writes its outputs. Usage: cli_test.sh <fpas binary> <source dir>
 set -u
-fpas="$1"
+fpas="$(cd "$(dirname "$1")" && pwd)/$(basename "$1")"
 src="$2"
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
@@ -66,6 +66,21 @@ if [ "$(head -c 8 "$tmp/episode/trajectory.png" | od -An -tx1 | tr -d ' ')" = "8
 else
   echo "FAIL trajectory.png is not a 510 px wide PNG (width $png_width)"; failures=$((failures + 1))
 fi
+# run.json describes the run; plot and render work from any directory on a run made elsewhere
+# (a world file named relative to where the run started).
+if grep -q '"schema": "fpas.run/1"' "$tmp/episode/run.json" && grep -q '"fpas_version": "' "$tmp/episode/metrics.json"; then
+  echo "ok   run wrote run.json and versioned metrics.json"; passes=$((passes + 1))
+else
+  echo "FAIL run.json or metrics.json fpas_version missing"; failures=$((failures + 1))
+fi
+mkdir -p "$tmp/here/worlds" "$tmp/elsewhere"
+printf 'bounds: {min: [-5, -5], max: [15, 15]}\nboxes:\n  - {pose: [5, 4, 0.5], size: [1, 1, 1]}\nstart: {position: [0, 0]}\ngoals: [[8, 2]]\n' > "$tmp/here/worlds/small.yaml"
+(cd "$tmp/here" && "$fpas" run --world worlds/small.yaml --out run --record-fps 5 >/dev/null 2>&1)
+expect "plot elsewhere"     0 "wrote .*trajectory.png"      -- bash -c "cd '$tmp/elsewhere' && '$fpas' plot '$tmp/here/run' --width 300"
+expect "render elsewhere"   0 "wrote .*v.mp4"               -- bash -c "cd '$tmp/elsewhere' && '$fpas' render '$tmp/here/run' --camera top --resolution 320x240 --video '$tmp/elsewhere/v.mp4'"
+# A run without a log into an old run folder leaves no stale log for render to film.
+expect "no-record reuse"    0 "result: success"             -- "$fpas" run --world flat --goals "6,2" --out "$tmp/here/run" --no-record
+expect "render no log"      2 "has no episode.fpaslog"      -- "$fpas" render "$tmp/here/run"
 expect "plot missing dir"   2 "run folder '$tmp/nope' does not exist" -- "$fpas" plot "$tmp/nope"
 mkdir -p "$tmp/empty"
 expect "plot neither"       2 "neither a run folder .* nor a bench folder" -- "$fpas" plot "$tmp/empty"
@@ -85,7 +100,7 @@ if [ -s "$tmp/episode/episode.fpaslog" ]; then echo "ok   run recorded episode.f
 expect "render"             0 "wrote .*video-top.mp4: [1-9][0-9]* frames at 320x180, 30 fps, camera top" -- "$fpas" render "$tmp/episode" --camera top --resolution 320x180
 expect "render to a file"   0 "wrote $tmp/clip.mp4: [1-9][0-9]* frames at 160x90, 10 fps" -- "$fpas" render "$tmp/episode" --video "$tmp/clip.mp4" --resolution 160x90 --video-fps 10
 expect "render missing dir" 2 "run folder '$tmp/nope' does not exist" -- "$fpas" render "$tmp/nope"
-expect "render no log"      2 "episode log '$tmp/run/episode.fpaslog' does not exist" -- "$fpas" render "$tmp/run"
+expect "render no log dir"  2 "run folder '$tmp/run' has no episode.fpaslog" -- "$fpas" render "$tmp/run"
 expect "render bad camera"  2 "unknown camera 'drone'"      -- "$fpas" render "$tmp/episode" --camera drone
 expect "render odd size"    2 "--resolution '641x360'"      -- "$fpas" render "$tmp/episode" --resolution 641x360
 expect "render unwritable"  2 "cannot .*/proc/nope/clip.mp4" -- "$fpas" render "$tmp/episode" --video /proc/nope/clip.mp4

@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "fpas/app/harness/closed_loop.h"
 #include "fpas/app/harness/sim_rig.h"
 #include "fpas/common/error.h"
 #include "fpas/common/stats.h"
@@ -9,18 +10,84 @@
 
 namespace fpas::app {
 
-int StepsPerPeriod(double physics_step_s, double rate_hz, const char* field) {
-  if (!(rate_hz > 0.0) || !std::isfinite(rate_hz)) {
-    throw InputError(std::string(field) + " = " + std::to_string(rate_hz) + ": must be positive");
+namespace {
+
+/// fpas drive on the closed loop: the follower tracks the given path; the LiDAR only senses.
+class DriveController final : public LoopController {
+ public:
+  DriveController(SimRig& rig, const Path2& path, const DriveOptions& options, double max_sim_time_s)
+      : rig_(rig),
+        options_(options),
+        follower_(FollowerFor(options.follower, options.vehicle)),
+        speed_controller_(options.speed_controller),
+        max_sim_time_s_(max_sim_time_s),
+        last_position_(rig.vehicle().State().T_world_chassis.translation()) {
+    follower_.SetPath(path);
   }
-  const double steps = 1.0 / (rate_hz * physics_step_s);
-  const long rounded = std::lround(steps);
-  if (rounded < 1 || std::abs(steps - static_cast<double>(rounded)) > 1e-6) {
-    throw InputError(std::string(field) + " = " + std::to_string(rate_hz) + " Hz must divide the physics rate of " +
-                     std::to_string(1.0 / physics_step_s) + " Hz");
+
+  bool Sense(const vehicles::VehicleState& state) override {
+    const Vec3 position = state.T_world_chassis.translation();
+    result_.travel_distance_m += (position - last_position_).norm();
+    last_position_ = position;
+    result_.trajectory.push_back({rig_.time_s(), position, state.pose.yaw_rad, state.speed_mps});
+    return true;
   }
-  return static_cast<int>(rounded);
-}
+
+  bool OnScan() override {
+    const Stopwatch scan_timer;
+    const PointScan scan = rig_.lidar()->Scan(rig_.vehicle().T_world_lidar(), rig_.time_s());
+    scan_ms_.push_back(scan_timer.ElapsedMilliseconds());
+    result_.rays_per_scan = static_cast<int>(scan.size());
+    return true;
+  }
+
+  bool Act(const vehicles::VehicleState& state, double control_dt_s) override {
+    const vehicles::FollowerCommand command = follower_.Update(state.rear_axle, state.speed_mps, rig_.time_s());
+    const vehicles::FollowerStatus& status = follower_.status();
+    if (!status.reached_end) cross_track_m_.push_back(status.cross_track_error_m);
+    ApplyFollowerCommand(rig_, speed_controller_, command, state.speed_mps, options_.vehicle.max_steering_rad, control_dt_s);
+    if (status.reached_end && std::abs(state.speed_mps) < 0.05) {
+      result_.reached_end = true;
+      return false;
+    }
+    if (status.stuck && options_.stop_when_stuck) {
+      result_.stuck = true;
+      return false;
+    }
+    if (rig_.time_s() >= max_sim_time_s_) {
+      result_.timed_out = true;
+      return false;
+    }
+    return true;
+  }
+
+  bool AfterAct() override { return true; }
+
+  DriveResult Finish(double wall_time_s) {
+    result_.wall_time_s = wall_time_s;
+    result_.sim_time_s = rig_.time_s();
+    result_.real_time_factor = result_.wall_time_s > 0.0 ? result_.sim_time_s / result_.wall_time_s : 0.0;
+    result_.max_cross_track_error_m = MaxAbs(cross_track_m_);
+    result_.rms_cross_track_error_m = Rms(cross_track_m_);
+    result_.collisions = rig_.contacts().events();
+    result_.lidar_scans = static_cast<int>(scan_ms_.size());
+    result_.lidar_scan_ms_median = Median(scan_ms_);
+    return std::move(result_);
+  }
+
+ private:
+  SimRig& rig_;
+  const DriveOptions& options_;
+  vehicles::PurePursuit follower_;
+  vehicles::SpeedController speed_controller_;
+  double max_sim_time_s_;
+  Vec3 last_position_;
+  DriveResult result_;
+  std::vector<double> cross_track_m_;
+  std::vector<double> scan_ms_;
+};
+
+}  // namespace
 
 DriveResult RunDrive(const worlds::WorldSpec& world, const Path2& path, const DriveOptions& options) {
   for (std::size_t i = 0; i < path.size(); ++i) {
@@ -39,67 +106,13 @@ DriveResult RunDrive(const worlds::WorldSpec& world, const Path2& path, const Dr
   if (options.lidar_enabled) rig_options.lidar = options.lidar;
   SimRig rig(world, rig_options);
 
-  const vehicles::PurePursuitOptions follower_options = FollowerFor(options.follower, options.vehicle);
-  vehicles::PurePursuit follower(follower_options);
-  follower.SetPath(path);
-  vehicles::SpeedController speed_controller(options.speed_controller);
-
-  const double max_sim_time_s = options.max_sim_time_s > 0.0
-                                    ? options.max_sim_time_s
-                                    : 3.0 * PathLength(path) / follower_options.cruise_speed_mps + 30.0;
-  const double control_dt_s = control_steps * options.physics.step_s;
-
-  DriveResult result;
-  std::vector<double> cross_track_m;
-  std::vector<double> scan_ms;
-  Vec3 last_position = rig.vehicle().State().T_world_chassis.translation();
+  const double cruise_speed_mps = FollowerFor(options.follower, options.vehicle).cruise_speed_mps;
+  const double max_sim_time_s =
+      options.max_sim_time_s > 0.0 ? options.max_sim_time_s : 3.0 * PathLength(path) / cruise_speed_mps + 30.0;
+  DriveController controller(rig, path, options, max_sim_time_s);
   const Stopwatch wall;
-
-  for (std::int64_t step = 0;; ++step) {
-    if (lidar_steps > 0 && step % lidar_steps == 0) {
-      const Stopwatch scan_timer;
-      const PointScan scan = rig.lidar()->Scan(rig.vehicle().T_world_lidar(), rig.time_s());
-      scan_ms.push_back(scan_timer.ElapsedMilliseconds());
-      result.rays_per_scan = static_cast<int>(scan.size());
-    }
-    if (step % control_steps == 0) {
-      const vehicles::VehicleState state = rig.vehicle().State();
-      const Vec3 position = state.T_world_chassis.translation();
-      result.travel_distance_m += (position - last_position).norm();
-      last_position = position;
-      result.trajectory.push_back({rig.time_s(), position, state.pose.yaw_rad, state.speed_mps});
-
-      const vehicles::FollowerCommand command = follower.Update(state.rear_axle, state.speed_mps, rig.time_s());
-      const vehicles::FollowerStatus& status = follower.status();
-      if (!status.reached_end) cross_track_m.push_back(status.cross_track_error_m);
-      const vehicles::DriveCommand drive = speed_controller.Update(command.speed_mps, state.speed_mps, control_dt_s);
-      rig.vehicle().SetControls({drive.throttle, drive.brake, command.steering_rad / options.vehicle.max_steering_rad});
-
-      if (status.reached_end && std::abs(state.speed_mps) < 0.05) {
-        result.reached_end = true;
-        break;
-      }
-      if (status.stuck && options.stop_when_stuck) {
-        result.stuck = true;
-        break;
-      }
-      if (rig.time_s() >= max_sim_time_s) {
-        result.timed_out = true;
-        break;
-      }
-    }
-    rig.Step();
-  }
-
-  result.wall_time_s = wall.ElapsedSeconds();
-  result.sim_time_s = rig.time_s();
-  result.real_time_factor = result.wall_time_s > 0.0 ? result.sim_time_s / result.wall_time_s : 0.0;
-  result.max_cross_track_error_m = MaxAbs(cross_track_m);
-  result.rms_cross_track_error_m = Rms(cross_track_m);
-  result.collisions = rig.contacts().events();
-  result.lidar_scans = static_cast<int>(scan_ms.size());
-  result.lidar_scan_ms_median = Median(scan_ms);
-  return result;
+  RunClosedLoop(rig, {control_steps, lidar_steps}, controller);
+  return controller.Finish(wall.ElapsedSeconds());
 }
 
 }  // namespace fpas::app

@@ -1,6 +1,8 @@
 // Reading a sweep folder and merging its episodes into the report's tables.
 #include "fpas/app/sweep/report.h"
 
+#include "fpas/app/records/run_folder.h"
+
 #include <algorithm>
 #include <charconv>
 #include <fstream>
@@ -138,7 +140,7 @@ BenchFolder LoadBenchFolder(const fs::path& dir) {
         EpisodeEntry entry{world_dir.filename().string(), planner_dir.filename().string(), seed, std::nullopt,
                            std::nullopt};
         const std::string where = entry.world + "/" + entry.planner + "/seed-" + std::to_string(seed);
-        const fs::path metrics_file = seed_dir / "metrics.json";
+        const fs::path metrics_file = seed_dir / records::RunFiles::kMetrics;
         const fs::path status_file = seed_dir / "status.json";
         std::string problem;
         if (fs::exists(metrics_file)) {

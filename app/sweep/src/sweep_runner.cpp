@@ -1,5 +1,7 @@
 #include "fpas/app/sweep/sweep_runner.h"
 
+#include "fpas/app/records/run_folder.h"
+
 #include <pthread.h>
 #include <signal.h>
 
@@ -22,7 +24,7 @@ namespace fpas::app::sweep {
 
 namespace {
 
-constexpr const char* kMetricsFile = "metrics.json";
+constexpr const char* kMetricsFile = records::RunFiles::kMetrics;
 constexpr const char* kStatusFile = "status.json";
 constexpr const char* kLogFile = "run.log";
 /// How often the loop wakes without a signal: redraws the progress line, checks timeouts.

@@ -2,6 +2,7 @@
 // A Bullet dynamics world built from a WorldSpec and stepped at a fixed rate on simulated time.
 // Nothing here reads the wall clock: a run is a pure function of its inputs and seeds.
 
+#include "fpas/common/fields.h"
 #include <cstdint>
 #include <memory>
 #include <vector>
@@ -19,6 +20,13 @@ struct PhysicsOptions {
   double gravity_mps2 = 9.81;
   /// Friction of the terrain and obstacle surfaces (chassis contacts; the wheels use their own).
   double surface_friction = 0.8;
+
+  template <class V>
+  void VisitFields(V& v) {  // options declared once (fpas/common/fields.h)
+    v(FieldInfo{"step_s", "Fixed physics step", 0.0}, step_s);
+    v(FieldInfo{"gravity_mps2", "Gravity along -z.", 0.0}, gravity_mps2);
+    v(FieldInfo{"surface_friction", "Friction of the terrain and obstacle surfaces (chassis contacts; the wheels use their own).", 0.0}, surface_friction);
+  }
 };
 
 class PhysicsWorld {

@@ -22,8 +22,6 @@
 namespace fpas::app {
 
 inline constexpr std::uint32_t kEpisodeLogVersion = 1;
-/// The log's name inside a run folder.
-inline constexpr const char* kEpisodeLogName = "episode.fpaslog";
 
 struct EpisodeLogHeader {
   worlds::WorldSource world;                     ///< how to load the world again

@@ -9,6 +9,7 @@
 #include "fpas/sim/contact_monitor.h"
 #include "fpas/sim/lidar.h"
 #include "fpas/sim/physics_world.h"
+#include "fpas/app/harness/sim_rig.h"
 #include "fpas/vehicles/pure_pursuit.h"
 #include "fpas/vehicles/raycast_vehicle.h"
 #include "fpas/vehicles/speed_controller.h"
@@ -16,15 +17,8 @@
 
 namespace fpas::app {
 
-struct DriveOptions {
-  sim::PhysicsOptions physics;
-  vehicles::VehicleParams vehicle;
-  vehicles::PurePursuitOptions follower;
-  vehicles::SpeedControllerOptions speed_controller;
-  sim::LidarOptions lidar;
+struct DriveOptions : RigOptions {
   bool lidar_enabled = true;
-  /// Follower and speed-controller rate; must divide the physics rate.
-  double control_rate_hz = 50.0;
   /// Sim-time budget; 0 picks 3 x (path length / cruise speed) + 30 s.
   double max_sim_time_s = 0.0;
   /// End the run when the follower reports "stuck".
@@ -54,10 +48,6 @@ struct DriveResult {
   double lidar_scan_ms_median = 0.0;
   std::vector<TrajectorySample> trajectory;  ///< at the control rate
 };
-
-/// Integer number of physics steps per period of `rate_hz`; throws InputError naming the field if
-/// the rate does not divide the physics rate.
-int StepsPerPeriod(double physics_step_s, double rate_hz, const char* field);
 
 DriveResult RunDrive(const worlds::WorldSpec& world, const Path2& path, const DriveOptions& options);
 

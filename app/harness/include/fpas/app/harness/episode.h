@@ -6,34 +6,22 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "fpas/app/harness/drive.h"
+#include "fpas/app/harness/pose_estimator.h"
+#include "fpas/app/harness/sim_rig.h"
 #include "fpas/planner/fpas_planner.h"
 #include "fpas/worlds/world_spec.h"
 
 namespace fpas::app {
 
-/// Dead-reckoning drift injected into the pose the planner and follower see ("planner against
-/// physics drift"). The estimate integrates the true motion with a scale error and a heading
-/// error growing with distance; scans are registered with the estimate, as a real robot would.
-struct OdometryDriftOptions {
-  double scale_error = 0.0;            ///< fraction of distance travelled (0.01 = 1 % too long)
-  double yaw_drift_rad_per_m = 0.0;    ///< heading error accumulated per metre travelled
-  bool enabled() const { return scale_error != 0.0 || yaw_drift_rad_per_m != 0.0; }
-};
-
-struct EpisodeOptions {
-  sim::PhysicsOptions physics;
-  vehicles::VehicleParams vehicle;
-  vehicles::PurePursuitOptions follower;
-  vehicles::SpeedControllerOptions speed_controller;
-  sim::LidarOptions lidar;
+struct EpisodeOptions : RigOptions {
   std::string planner = "fpas";
   planner::FpasOptions planner_options;
   OdometryDriftOptions drift;
-  /// Follower rate; the planner runs once per LiDAR scan.
-  double control_rate_hz = 50.0;
+  // (The planner runs once per LiDAR scan.)
   /// Sim-time budget for the whole episode; 0 picks 4 x (optimal length / cruise speed) + 60 s per goal.
   double max_sim_time_s = 0.0;
   /// The episode ends as "stalled" when the vehicle stays within stall_radius_m of one spot for
@@ -50,13 +38,34 @@ struct EpisodeOptions {
   bool record_plan_trace = true;
   /// When set, the planner's final OctoMap is written here (.bt).
   std::string save_map_path;
+
+  /// Every option that changes what a run does (run.json records them; the output switches
+  /// record_trajectory, record_plan_trace and save_map_path do not change a run and are not listed).
+  template <class V>
+  void VisitFields(V& v) {
+    v(FieldInfo{"planner", "the planner (fpas registry name)"}, planner);
+    v(FieldInfo{"max_sim_time_s", "sim-time budget (s); 0: 4 x optimal time + 60 s per goal", 0.0, 1e7}, max_sim_time_s);
+    v(FieldInfo{"stall_timeout_s", "end as stalled after this long within stall_radius_m of one spot (s; 0: never)", 0.0, 1e7},
+      stall_timeout_s);
+    v(FieldInfo{"stall_radius_m", "radius of the stall test (m)", 1e-3, 1e4}, stall_radius_m);
+    RigOptions::VisitFields(v);
+    v.Section("drift", drift);
+  }
 };
+
+/// How a leg (the drive to one goal) ended.
+enum class GoalStatus { kNotAttempted, kReached, kUnreachable, kTimeout, kStalled, kLeftTheWorld };
+/// The names metrics.json uses: "not attempted", "reached", "unreachable", "timeout", "stalled",
+/// "left the world".
+const char* ToString(GoalStatus status);
+/// The status of a name ToString gives; nullopt for any other text.
+std::optional<GoalStatus> ParseGoalStatus(std::string_view name);
 
 struct GoalMetrics {
   int index = 0;  ///< 1-based
   Vec2 goal_m = Vec2::Zero();
   bool reached = false;
-  std::string status;  ///< reached | unreachable | timeout | stalled | left the world | not attempted
+  GoalStatus status = GoalStatus::kNotAttempted;
   double travel_distance_m = 0.0;
   double optimal_distance_m = 0.0;  ///< omniscient optimum of this leg (0 if unknown)
   double planner_time_ms_mean = 0.0;
@@ -146,13 +155,5 @@ class EpisodeObserver {
 /// The observer, if any, is called at its frame rate of simulated time.
 EpisodeResult RunEpisode(const worlds::WorldSpec& world, const EpisodeOptions& options,
                          const std::vector<double>& optimal_leg_lengths_m = {}, EpisodeObserver* observer = nullptr);
-
-/// planner_trace.csv (columns: docs/metrics.md).
-std::string PlanTraceCsv(const std::vector<PlanCycleRecord>& trace);
-
-/// metrics.json (schema: docs/metrics.md).
-std::string MetricsJson(const EpisodeResult& result);
-/// graph.json: {"nodes": [[x, y, z], ...], "edges": [[i, j], ...]}.
-std::string GraphJson(const EpisodeResult& result);
 
 }  // namespace fpas::app

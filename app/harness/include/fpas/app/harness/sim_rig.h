@@ -11,6 +11,7 @@
 #include "fpas/sim/physics_world.h"
 #include "fpas/vehicles/pure_pursuit.h"
 #include "fpas/vehicles/raycast_vehicle.h"
+#include "fpas/vehicles/speed_controller.h"
 #include "fpas/worlds/world_spec.h"
 
 namespace fpas::app {
@@ -19,6 +20,30 @@ struct SimRigOptions {
   sim::PhysicsOptions physics;
   vehicles::VehicleParams vehicle;
   std::optional<sim::LidarOptions> lidar = sim::LidarOptions{};  ///< nullopt: no LiDAR
+};
+
+/// What every closed loop (fpas drive, fpas run) drives with: the physics, the vehicle, its
+/// follower and speed controller, the LiDAR, and the control rate. DriveOptions and
+/// EpisodeOptions extend it, so the two loops can never configure these differently.
+struct RigOptions {
+  sim::PhysicsOptions physics;
+  vehicles::VehicleParams vehicle;
+  vehicles::PurePursuitOptions follower;
+  vehicles::SpeedControllerOptions speed_controller;
+  sim::LidarOptions lidar;
+  /// Follower and speed-controller rate; must divide the physics rate.
+  double control_rate_hz = 50.0;
+
+  template <class V>
+  void VisitFields(V& v) {  // options declared once (fpas/common/fields.h)
+    v(FieldInfo{"control_rate_hz", "follower and speed-controller rate (Hz); divides the physics rate", 1.0, 1000.0},
+      control_rate_hz);
+    v.Section("physics", physics);
+    v.Section("vehicle", vehicle);
+    v.Section("follower", follower);
+    v.Section("speed_controller", speed_controller);
+    v.Section("lidar", lidar);
+  }
 };
 
 /// The follower's options with the car geometry (wheelbase, steering lock) taken from the vehicle

@@ -16,7 +16,7 @@
 #include <string>
 #include <vector>
 
-#include "fpas/app/sweep/episode_records.h"
+#include "fpas/app/sweep/episode_status.h"
 
 namespace fpas::app::sweep {
 

@@ -16,7 +16,7 @@
 #include <string>
 #include <vector>
 
-#include "fpas/app/sweep/episode_records.h"
+#include "fpas/app/sweep/episode_status.h"
 #include "fpas/app/sweep/sweep.h"
 
 namespace fpas::app::sweep {

@@ -3,6 +3,7 @@ fpas_add_module(worlds
     src/world_spec.cpp
     src/registry.cpp
     src/world_source.cpp
+    src/world_fingerprint.cpp
     src/flat_world.cpp
     src/image.cpp
     src/mesh_import.cpp

@@ -9,6 +9,7 @@
 #include "fpas/app/film/episode_video.h"
 #include "fpas/common/error.h"
 #include "fpas/common/stopwatch.h"
+#include "fpas/worlds/world_fingerprint.h"
 
 namespace fpas::app {
 
@@ -34,7 +35,7 @@ int Render(const RenderArguments& args) {
   EpisodeLogReader log(dir / kEpisodeLogName);
   const EpisodeLogHeader& header = log.header();
   worlds::WorldSpec world = worlds::LoadWorld(header.world);
-  if (WorldFingerprint(world) != header.world_fingerprint) {
+  if (worlds::WorldFingerprint(world) != header.world_fingerprint) {
     throw InputError("world '" + header.world.world + "' (seed " + std::to_string(header.world.world_seed) +
                      ") no longer matches the one '" + (dir / kEpisodeLogName).string() + "' was recorded in");
   }

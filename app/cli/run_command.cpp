@@ -17,6 +17,7 @@
 #include "fpas/planner/planner.h"
 #include "fpas/worlds/ground_truth.h"
 #include "fpas/worlds/registry.h"
+#include "fpas/worlds/world_fingerprint.h"
 #include "world_options.h"
 
 namespace fpas::app {
@@ -195,7 +196,7 @@ Command AddRunCommand(CLI::App& app) {
               absolute_if(header.world.world, false);
               absolute_if(header.world.scenario, false);
               for (std::string& d : header.world.mesh_dirs) absolute_if(d, true);
-              header.world_fingerprint = WorldFingerprint(world);
+              header.world_fingerprint = worlds::WorldFingerprint(world);
               header.goals = world.goals;
               header.planner = options.planner;
               header.seed = args->seed;

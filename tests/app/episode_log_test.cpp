@@ -12,6 +12,7 @@
 #include "fpas/common/error.h"
 #include "fpas/common/rng.h"
 #include "fpas/worlds/registry.h"
+#include "fpas/worlds/world_fingerprint.h"
 
 namespace fpas::app {
 namespace {
@@ -23,7 +24,7 @@ EpisodeLogHeader SmallHeader() {
   h.world.world = "flat";
   h.world.world_seed = 7;
   h.world.mesh_dirs = {"/a", "/b"};
-  h.world_fingerprint = WorldFingerprint(worlds::MakeFlatWorld());
+  h.world_fingerprint = worlds::WorldFingerprint(worlds::MakeFlatWorld());
   h.goals = {Vec2(5, 1), Vec2(-3, 2)};
   h.planner = "fpas-fixed";
   h.seed = 3;
@@ -131,7 +132,7 @@ TEST(EpisodeLog, EveryFrameRoundTripsBitExact) {
   EXPECT_EQ(h.world.world, "flat");
   EXPECT_EQ(h.world.world_seed, 7u);
   EXPECT_EQ(h.world.mesh_dirs, (std::vector<std::string>{"/a", "/b"}));
-  EXPECT_EQ(h.world_fingerprint, WorldFingerprint(worlds::MakeFlatWorld()));
+  EXPECT_EQ(h.world_fingerprint, worlds::WorldFingerprint(worlds::MakeFlatWorld()));
   ASSERT_EQ(h.goals.size(), 2u);
   EXPECT_EQ(h.goals[1], Vec2(-3, 2));
   EXPECT_EQ(h.planner, "fpas-fixed");
@@ -201,11 +202,11 @@ TEST(EpisodeLog, ForeignFileFutureVersionAndMissingFileAreInputErrors) {
 
 TEST(EpisodeLog, FingerprintTellsWorldsApart) {
   const worlds::WorldSpec a = worlds::MakeBuiltinWorld("forest-small", 1);
-  EXPECT_EQ(WorldFingerprint(a), WorldFingerprint(worlds::MakeBuiltinWorld("forest-small", 1)));
-  EXPECT_NE(WorldFingerprint(a), WorldFingerprint(worlds::MakeBuiltinWorld("forest-small", 2)));
+  EXPECT_EQ(worlds::WorldFingerprint(a), worlds::WorldFingerprint(worlds::MakeBuiltinWorld("forest-small", 1)));
+  EXPECT_NE(worlds::WorldFingerprint(a), worlds::WorldFingerprint(worlds::MakeBuiltinWorld("forest-small", 2)));
   worlds::WorldSpec moved = a;
   moved.cylinders.front().center_m.x() += 0.01;
-  EXPECT_NE(WorldFingerprint(a), WorldFingerprint(moved));
+  EXPECT_NE(worlds::WorldFingerprint(a), worlds::WorldFingerprint(moved));
 }
 
 }  // namespace

@@ -14,6 +14,7 @@
 #include "fpas/app/film/frame_state.h"
 #include "fpas/common/error.h"
 #include "fpas/worlds/registry.h"
+#include "fpas/worlds/world_fingerprint.h"
 
 namespace fpas::app {
 namespace {
@@ -186,7 +187,7 @@ worlds::WorldSpec ObstacleWorld() {
 EpisodeLogHeader HeaderFor(const worlds::WorldSpec& world, const EpisodeOptions& o, double fps) {
   EpisodeLogHeader h;
   h.world.world = world.name;
-  h.world_fingerprint = WorldFingerprint(world);
+  h.world_fingerprint = worlds::WorldFingerprint(world);
   h.goals = world.goals;
   h.planner = o.planner;
   h.vehicle = VehicleShape::Of(o.vehicle);

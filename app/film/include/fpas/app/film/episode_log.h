@@ -27,7 +27,7 @@ inline constexpr const char* kEpisodeLogName = "episode.fpaslog";
 
 struct EpisodeLogHeader {
   worlds::WorldSource world;                     ///< how to load the world again
-  std::uint64_t world_fingerprint = 0;   ///< WorldFingerprint of the world as run
+  std::uint64_t world_fingerprint = 0;   ///< worlds::WorldFingerprint of the world as run
   std::vector<Vec2> goals;               ///< the goal sequence (--goals may override the world's)
   std::string planner;
   std::uint64_t seed = 0;
@@ -35,10 +35,6 @@ struct EpisodeLogHeader {
   double voxel_resolution_m = 0.3;
   double frame_rate_hz = 30.0;
 };
-
-/// A hash of the world's geometry (terrain, obstacles, meshes, bounds): `fpas render` refuses a
-/// world that no longer matches the one the log was recorded in (e.g. an edited world file).
-std::uint64_t WorldFingerprint(const worlds::WorldSpec& world);
 
 /// Writes the log as frames arrive (compressed on the fly, so memory stays at the zlib window).
 class EpisodeLogWriter final : public FrameSink {

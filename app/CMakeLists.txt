@@ -25,6 +25,7 @@ fpas_add_room(records
   PRIVATE_DEPS nlohmann_json::nlohmann_json)
 fpas_add_room(film
   SOURCES film/src/frame_state.cpp film/src/frame_renderer.cpp film/src/episode_video.cpp film/src/episode_log.cpp
+          film/src/episode_log_encode.cpp film/src/episode_log_decode.cpp film/src/zlib_stream.cpp film/src/byte_codec.cpp
   PUBLIC_DEPS fpas::harness fpas::render
   PRIVATE_DEPS ZLIB::ZLIB)
 fpas_add_room(sweep

@@ -1,11 +1,15 @@
-// The episode log on hand-made frames: every field round-trips bit-exact, and a truncated,
-// corrupt, foreign, future-version or missing log is an InputError naming the file.
+// The episode log on hand-made frames: every field round-trips bit-exact, a log of format
+// version 1 written before is read and written again byte for byte, and a truncated, corrupt,
+// hostile, foreign, future-version or missing log is an InputError naming the file.
 
 #include <gtest/gtest.h>
+#include <zlib.h>
 
 #include <filesystem>
 #include <fstream>
+#include <cstring>
 #include <iterator>
+#include <limits>
 #include <string>
 
 #include "fpas/app/film/episode_log.h"
@@ -207,6 +211,122 @@ TEST(EpisodeLog, FingerprintTellsWorldsApart) {
   worlds::WorldSpec moved = a;
   moved.cylinders.front().center_m.x() += 0.01;
   EXPECT_NE(worlds::WorldFingerprint(a), worlds::WorldFingerprint(moved));
+}
+
+// ---- Format stability and hostile input ---------------------------------------------------------
+
+/// The decompressed records of a log file's bytes (after the 12-byte prefix).
+std::string Records(const std::string& file_bytes) {
+  z_stream z{};
+  EXPECT_EQ(inflateInit(&z), Z_OK);
+  z.next_in = reinterpret_cast<Bytef*>(const_cast<char*>(file_bytes.data() + 12));
+  z.avail_in = static_cast<uInt>(file_bytes.size() - 12);
+  std::string out;
+  char buffer[1 << 16];
+  int rc = Z_OK;
+  while (rc == Z_OK) {
+    z.next_out = reinterpret_cast<Bytef*>(buffer);
+    z.avail_out = sizeof buffer;
+    rc = inflate(&z, Z_NO_FLUSH);
+    out.append(buffer, sizeof buffer - z.avail_out);
+  }
+  EXPECT_EQ(rc, Z_STREAM_END);
+  inflateEnd(&z);
+  return out;
+}
+
+/// A log file holding `records`, with the prefix of `file_bytes`.
+std::string WithRecords(const std::string& file_bytes, const std::string& records) {
+  uLongf size = compressBound(static_cast<uLong>(records.size()));
+  std::string compressed(size, '\0');
+  EXPECT_EQ(compress2(reinterpret_cast<Bytef*>(compressed.data()), &size, reinterpret_cast<const Bytef*>(records.data()),
+                      static_cast<uLong>(records.size()), 3),
+            Z_OK);
+  return file_bytes.substr(0, 12) + compressed.substr(0, size);
+}
+
+std::string Varint(std::uint64_t v) {
+  std::string out;
+  for (; v >= 0x80; v >>= 7) out.push_back(static_cast<char>((v & 0x7f) | 0x80));
+  out.push_back(static_cast<char>(v));
+  return out;
+}
+
+/// Bytes of the header record of SmallHeader() (a log without frames ends in 'E', varint 0).
+std::size_t HeaderRecordBytes() {
+  const std::string records = Records(ReadBytes(WriteLog("fpas_log_empty.fpaslog", {})));
+  EXPECT_EQ(records.substr(records.size() - 2), std::string("E\0", 2));
+  return records.size() - 2;
+}
+
+TEST(EpisodeLog, AVersion1LogFromBeforeIsReadAndWrittenAgainByteForByte) {
+  // tests/fixtures/episode_log/synthetic-v1.fpaslog: SyntheticFrames(40) under SmallHeader(),
+  // written by the episode log before its codec, stream and format were split.
+  const std::filesystem::path fixture = std::filesystem::path(FPAS_SOURCE_DIR) / "tests/fixtures/episode_log/synthetic-v1.fpaslog";
+  EpisodeLogReader reader(fixture);
+  EXPECT_EQ(reader.frame_count(), 40);
+  const std::filesystem::path again = TempFile("fpas_log_again.fpaslog");
+  std::filesystem::remove(again);
+  EpisodeLogWriter writer(again, reader.header());
+  FrameState f;
+  while (reader.Next(&f)) writer.Consume(f);
+  writer.Finish();
+  EXPECT_TRUE(ReadBytes(again) == ReadBytes(fixture));
+}
+
+TEST(EpisodeLog, AFrameTimeFarAheadOfTheFrameRateIsRefused) {
+  // Was: `fpas render` filmed the gap up to 1e300 s, frame by frame (no answer, v.mp4.partial left).
+  const std::string bytes = ReadBytes(WriteLog("fpas_log_time.fpaslog", SyntheticFrames(3)));
+  const std::size_t frame = HeaderRecordBytes();
+  std::string records = Records(bytes);
+  ASSERT_EQ(records[frame], 'F');
+  for (double t : {1e300, std::numeric_limits<double>::quiet_NaN(), -1.0, 3.0}) {
+    std::memcpy(&records[frame + 1], &t, sizeof t);
+    const std::filesystem::path file = TempFile("fpas_log_time.fpaslog");
+    WriteBytes(file, WithRecords(bytes, records));
+    const std::string error = OpenError(file);
+    EXPECT_NE(error.find(file.string()), std::string::npos) << t << ": '" << error << "'";
+    EXPECT_NE(error.find("frame 0 at time"), std::string::npos) << t << ": '" << error << "'";
+  }
+  // Frame 1 before frame 0.
+  std::string backwards = Records(bytes);
+  const double late = 0.15;
+  std::memcpy(&backwards[frame + 1], &late, sizeof late);
+  WriteBytes(TempFile("fpas_log_time.fpaslog"), WithRecords(bytes, backwards));
+  EXPECT_NE(OpenError(TempFile("fpas_log_time.fpaslog")).find("frame 1 at time"), std::string::npos);
+}
+
+TEST(EpisodeLog, TheWriterRefusesAFrameTheReaderWould) {
+  const std::filesystem::path file = TempFile("fpas_log_refused.fpaslog");
+  EpisodeLogWriter writer(file, SmallHeader());
+  FrameState f = SyntheticFrames(1).front();
+  f.time_s = 1e300;
+  EXPECT_THROW(writer.Consume(f), std::logic_error);
+  EpisodeLogHeader fast = SmallHeader();
+  fast.frame_rate_hz = 1e6;
+  EXPECT_THROW(EpisodeLogWriter(file, fast), InputError);
+}
+
+TEST(EpisodeLog, ACountClaiming2To60EntriesIsRefusedBeforeAllocating) {
+  const std::string bytes = ReadBytes(WriteLog("fpas_log_count.fpaslog", SyntheticFrames(3)));
+  const std::string records = Records(bytes);
+  const std::uint64_t huge = std::uint64_t{1} << 60;
+  // The header's first field, the world name "flat": its length.
+  ASSERT_EQ(records.substr(1, 5), Varint(4) + "flat");
+  const std::filesystem::path file = TempFile("fpas_log_count.fpaslog");
+  WriteBytes(file, WithRecords(bytes, records.substr(0, 1) + Varint(huge) + records.substr(2)));
+  std::string error = OpenError(file);
+  EXPECT_NE(error.find(file.string()), std::string::npos) << error;
+  EXPECT_NE(error.find("entries"), std::string::npos) << error;
+  // Frame 0's scan (300 returns, stored as 301) after its tag, time, goal, distance, planner
+  // time, stage, node count, five poses and the scan's origin.
+  const std::size_t scan = HeaderRecordBytes() + 1 + 8 + 1 + 8 + 8 + 1 + 1 + 5 * 28 + 12;
+  ASSERT_EQ(records.substr(scan, 2), Varint(301));
+  for (std::uint64_t claim : {huge + 1, (std::uint64_t{1} << 24) + 2, std::uint64_t{1} << 23}) {
+    WriteBytes(file, WithRecords(bytes, records.substr(0, scan) + Varint(claim) + records.substr(scan + 2)));
+    error = OpenError(file);
+    EXPECT_NE(error.find("a scan of"), std::string::npos) << claim << ": " << error;
+  }
 }
 
 }  // namespace

@@ -7,7 +7,8 @@
 // count. Each frame stores only what changed since the previous one: every list is "keep the
 // first K entries of the previous frame's list, then append these", the voxel set as keys removed
 // and added, the trail as the points added. zlib's checksum and the end record catch a corrupt or
-// truncated file. Written to FILE.partial and renamed when finished.
+// truncated file. Written to FILE.partial and renamed when finished. The reader holds every
+// count, length and time to what the writer could have written (limits in docs/rendering.md).
 
 #include <cstdint>
 #include <filesystem>
@@ -20,6 +21,8 @@
 #include "fpas/worlds/world_source.h"
 
 namespace fpas::app {
+
+class DeflateWriter;
 
 inline constexpr std::uint32_t kEpisodeLogVersion = 1;
 /// The log's name inside a run folder.
@@ -39,13 +42,16 @@ struct EpisodeLogHeader {
 /// Writes the log as frames arrive (compressed on the fly, so memory stays at the zlib window).
 class EpisodeLogWriter final : public FrameSink {
  public:
-  /// Opens FILE.partial; throws InputError when it cannot, before any simulation work starts.
+  /// Opens FILE.partial; throws InputError when it cannot or the header is out of range (a frame
+  /// rate outside [1, 240]), before any simulation work starts.
   EpisodeLogWriter(const std::filesystem::path& file, const EpisodeLogHeader& header);
   ~EpisodeLogWriter() override;  ///< without Finish(), removes the partial file
   EpisodeLogWriter(const EpisodeLogWriter&) = delete;
   EpisodeLogWriter& operator=(const EpisodeLogWriter&) = delete;
 
   double frame_rate_hz() const override { return header_.frame_rate_hz; }
+  /// Throws std::logic_error for a frame the reader would refuse (out of time order, a trail
+  /// that shrinks, a list over the format's limit).
   void Consume(const FrameState& frame) override;
   /// Writes the end record, flushes and renames FILE.partial to FILE.
   void Finish();
@@ -57,14 +63,13 @@ class EpisodeLogWriter final : public FrameSink {
   double write_seconds() const { return write_s_; }
 
  private:
-  struct Deflater;
   void Emit(bool finish);
 
   std::filesystem::path file_;
   std::filesystem::path partial_;
   EpisodeLogHeader header_;
   std::ofstream out_;
-  std::unique_ptr<Deflater> deflater_;
+  std::unique_ptr<DeflateWriter> deflater_;
   std::string pending_;  // encoded, not yet compressed
   FrameState previous_;
   std::int64_t frames_ = 0;

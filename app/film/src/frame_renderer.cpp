@@ -78,6 +78,71 @@ double HeadingOf(const Eigen::Isometry3d& T_world_chassis) {
   return std::atan2(forward.y(), forward.x());
 }
 
+/// The scan's returns, the frontiers, the RRT and the global graph, lifted over the ground.
+void AddPlannerState(const FrameState& frame, render::Scene& scene) {
+  render::PointSet lidar{{}, {}, kLidar, 2.0f};
+  lidar.points_world.reserve(frame.lidar_returns.size());
+  for (std::size_t i = 0; i < frame.lidar_returns.size(); ++i) lidar.points_world.push_back(frame.LidarReturnWorld(i));
+  scene.points.push_back(std::move(lidar));
+
+  const Eigen::Vector3f lift(0, 0, 0.15f);
+  render::PointSet local{{}, {}, kLocalFrontier, 5.0f}, global{{}, {}, kGlobalFrontier, 5.0f};
+  for (const Eigen::Vector3f& f : frame.local_frontiers) local.points_world.push_back(f + lift);
+  for (const Eigen::Vector3f& f : frame.global_frontiers) global.points_world.push_back(f + lift);
+  scene.points.push_back(std::move(local));
+  scene.points.push_back(std::move(global));
+
+  render::LineSet tree{{}, kTree, 1.0f};
+  for (std::size_t i = 0; i < frame.tree_nodes.size() && i < frame.tree_parents.size(); ++i) {
+    const std::int32_t parent = frame.tree_parents[i];
+    if (parent < 0 || static_cast<std::size_t>(parent) >= frame.tree_nodes.size()) continue;
+    tree.vertices_world.push_back(frame.tree_nodes[i] + lift);
+    tree.vertices_world.push_back(frame.tree_nodes[static_cast<std::size_t>(parent)] + lift);
+  }
+  scene.lines.push_back(std::move(tree));
+  render::LineSet graph{{}, kGraph, 1.5f};
+  for (const auto& [a, b] : frame.graph_edges) {
+    if (a < 0 || b < 0 || static_cast<std::size_t>(a) >= frame.graph_nodes.size() || static_cast<std::size_t>(b) >= frame.graph_nodes.size()) {
+      continue;
+    }
+    graph.vertices_world.push_back(frame.graph_nodes[static_cast<std::size_t>(a)] + 2.0f * lift);
+    graph.vertices_world.push_back(frame.graph_nodes[static_cast<std::size_t>(b)] + 2.0f * lift);
+  }
+  scene.lines.push_back(std::move(graph));
+  render::PointSet graph_nodes{{}, {}, kGraph, 4.0f};
+  for (const Eigen::Vector3f& n : frame.graph_nodes) graph_nodes.points_world.push_back(n + 2.0f * lift);
+  scene.points.push_back(std::move(graph_nodes));
+}
+
+/// The planned path (at path_z) and the trail driven so far.
+void AddPathAndTrail(const FrameState& frame, float path_z, render::Scene& scene) {
+  render::LineSet path{{}, kPath, 3.0f};
+  for (std::size_t i = 1; i < frame.path.size(); ++i) {
+    path.vertices_world.emplace_back(frame.path[i - 1].x(), frame.path[i - 1].y(), path_z);
+    path.vertices_world.emplace_back(frame.path[i].x(), frame.path[i].y(), path_z);
+  }
+  scene.lines.push_back(std::move(path));
+  render::LineSet trail{{}, kTrail, 2.0f};
+  if (frame.trail != nullptr) {
+    const std::size_t n = std::min(frame.trail_size, frame.trail->size());
+    for (std::size_t i = 1; i < n; ++i) {
+      trail.vertices_world.push_back((*frame.trail)[i - 1]);
+      trail.vertices_world.push_back((*frame.trail)[i]);
+    }
+  }
+  scene.lines.push_back(std::move(trail));
+}
+
+std::vector<std::string> HudLines(const FrameState& frame, std::size_t goal_count) {
+  char line[4][96];
+  std::snprintf(line[0], sizeof line[0], "t %.1f s   goal %zu/%zu", frame.time_s,
+                std::min(static_cast<std::size_t>(frame.goal_index) + 1, goal_count), goal_count);
+  std::snprintf(line[1], sizeof line[1], "stage %s", planner::ToString(frame.stage));
+  std::snprintf(line[2], sizeof line[2], "distance %.1f m", frame.travel_distance_m);
+  std::snprintf(line[3], sizeof line[3], "planner %.2f ms   graph %u", frame.planner_ms, frame.graph_node_count);
+  return {line[0], line[1], line[2], line[3]};
+}
+
 }  // namespace
 
 CameraMode ParseCameraMode(const std::string& name) {
@@ -211,14 +276,10 @@ render::Camera FrameRenderer::NextCamera(const FrameState& frame) {
   return camera;
 }
 
-const render::Image& FrameRenderer::Render(const FrameState& frame) {
-  render::Scene scene = static_scene_;
-  scene.camera = NextCamera(frame);
+void FrameRenderer::AddVehicle(const FrameState& frame, render::Scene& scene) const {
   const VehicleShape& v = vehicle_;
-  const Eigen::Isometry3d T_world_chassis = frame.chassis.ToIsometry();
-
-  // The vehicle: body and wheels at their Bullet transforms.
-  Eigen::Isometry3d T_body = T_world_chassis;
+  // Body and wheels at their Bullet transforms.
+  Eigen::Isometry3d T_body = frame.chassis.ToIsometry();
   T_body.translate(Vec3(0, 0, v.ground_clearance_m + 0.5 * v.body_height_m - v.center_of_mass_height_m));
   scene.meshes.push_back({render::UnitCube(), T_body, 0.5 * Vec3(v.body_length_m, v.body_width_m, v.body_height_m), kChassis});
   for (const RigidPose& wheel : frame.wheels) {
@@ -227,9 +288,10 @@ const render::Image& FrameRenderer::Render(const FrameState& frame) {
     T_wheel.rotate(Eigen::AngleAxisd(kPi / 2, Vec3::UnitX()));
     scene.meshes.push_back({wheel_mesh_, T_wheel, Vec3(v.wheel_radius_m, v.wheel_radius_m, 0.5 * v.wheel_width_m), kWheel});
   }
+}
 
-  // The map: occupied voxels near the vehicle, coloured by height.
-  const Vec3 vehicle_position = T_world_chassis.translation();
+void FrameRenderer::AddVoxels(const FrameState& frame, const Vec3& vehicle_position, render::Scene& scene) {
+  // Occupied voxels near the vehicle, coloured by height.
   if (frame.voxels != nullptr) UpdateVoxelTiles(frame.voxels);
   const auto [lo_x, lo_y] = TileOf(vehicle_position - Vec3(kVoxelRadiusM, kVoxelRadiusM, 0));
   const auto [hi_x, hi_y] = TileOf(vehicle_position + Vec3(kVoxelRadiusM, kVoxelRadiusM, 0));
@@ -237,73 +299,28 @@ const render::Image& FrameRenderer::Render(const FrameState& frame) {
     if (it->first.second < lo_y || it->first.second > hi_y) continue;
     scene.meshes.push_back({it->second.mesh, Eigen::Isometry3d::Identity(), Vec3::Ones(), {}});
   }
+}
 
-  // The current LiDAR returns.
-  render::PointSet lidar{{}, {}, kLidar, 2.0f};
-  lidar.points_world.reserve(frame.lidar_returns.size());
-  for (std::size_t i = 0; i < frame.lidar_returns.size(); ++i) lidar.points_world.push_back(frame.LidarReturnWorld(i));
-  scene.points.push_back(std::move(lidar));
-
-  const Eigen::Vector3f lift(0, 0, 0.15f);
-  render::PointSet local{{}, {}, kLocalFrontier, 5.0f}, global{{}, {}, kGlobalFrontier, 5.0f};
-  for (const Eigen::Vector3f& f : frame.local_frontiers) local.points_world.push_back(f + lift);
-  for (const Eigen::Vector3f& f : frame.global_frontiers) global.points_world.push_back(f + lift);
-  scene.points.push_back(std::move(local));
-  scene.points.push_back(std::move(global));
-
-  render::LineSet tree{{}, kTree, 1.0f};
-  for (std::size_t i = 0; i < frame.tree_nodes.size() && i < frame.tree_parents.size(); ++i) {
-    const std::int32_t parent = frame.tree_parents[i];
-    if (parent < 0 || static_cast<std::size_t>(parent) >= frame.tree_nodes.size()) continue;
-    tree.vertices_world.push_back(frame.tree_nodes[i] + lift);
-    tree.vertices_world.push_back(frame.tree_nodes[static_cast<std::size_t>(parent)] + lift);
-  }
-  scene.lines.push_back(std::move(tree));
-  render::LineSet graph{{}, kGraph, 1.5f};
-  for (const auto& [a, b] : frame.graph_edges) {
-    if (a < 0 || b < 0 || static_cast<std::size_t>(a) >= frame.graph_nodes.size() || static_cast<std::size_t>(b) >= frame.graph_nodes.size()) {
-      continue;
-    }
-    graph.vertices_world.push_back(frame.graph_nodes[static_cast<std::size_t>(a)] + 2.0f * lift);
-    graph.vertices_world.push_back(frame.graph_nodes[static_cast<std::size_t>(b)] + 2.0f * lift);
-  }
-  scene.lines.push_back(std::move(graph));
-  render::PointSet graph_nodes{{}, {}, kGraph, 4.0f};
-  for (const Eigen::Vector3f& n : frame.graph_nodes) graph_nodes.points_world.push_back(n + 2.0f * lift);
-  scene.points.push_back(std::move(graph_nodes));
-
-  const float path_z = static_cast<float>(vehicle_position.z() - v.center_of_mass_height_m + 0.3);
-  render::LineSet path{{}, kPath, 3.0f};
-  for (std::size_t i = 1; i < frame.path.size(); ++i) {
-    path.vertices_world.emplace_back(frame.path[i - 1].x(), frame.path[i - 1].y(), path_z);
-    path.vertices_world.emplace_back(frame.path[i].x(), frame.path[i].y(), path_z);
-  }
-  scene.lines.push_back(std::move(path));
-  render::LineSet trail{{}, kTrail, 2.0f};
-  if (frame.trail != nullptr) {
-    const std::size_t n = std::min(frame.trail_size, frame.trail->size());
-    for (std::size_t i = 1; i < n; ++i) {
-      trail.vertices_world.push_back((*frame.trail)[i - 1]);
-      trail.vertices_world.push_back((*frame.trail)[i]);
-    }
-  }
-  scene.lines.push_back(std::move(trail));
-
-  const std::size_t goal_count = world_.goals.size();
-  for (std::size_t g = 0; g < goal_count; ++g) {
+void FrameRenderer::AddGoals(const FrameState& frame, render::Scene& scene) const {
+  for (std::size_t g = 0; g < world_.goals.size(); ++g) {
     const Vec2& goal = world_.goals[g];
     Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
     T.translation() = Vec3(goal.x(), goal.y(), world_.terrain.HeightAt(goal) + 1.5);
     scene.meshes.push_back({cylinder_mesh_, T, Vec3(0.4, 0.4, 1.5), g < frame.goal_index ? kGoalDone : kGoal});
   }
+}
 
-  char line[4][96];
-  std::snprintf(line[0], sizeof line[0], "t %.1f s   goal %zu/%zu", frame.time_s,
-                std::min(static_cast<std::size_t>(frame.goal_index) + 1, goal_count), goal_count);
-  std::snprintf(line[1], sizeof line[1], "stage %s", planner::ToString(frame.stage));
-  std::snprintf(line[2], sizeof line[2], "distance %.1f m", frame.travel_distance_m);
-  std::snprintf(line[3], sizeof line[3], "planner %.2f ms   graph %u", frame.planner_ms, frame.graph_node_count);
-  scene.hud_lines = {line[0], line[1], line[2], line[3]};
+const render::Image& FrameRenderer::Render(const FrameState& frame) {
+  render::Scene scene = static_scene_;
+  scene.camera = NextCamera(frame);
+  const Vec3 vehicle_position = frame.chassis.ToIsometry().translation();
+  AddVehicle(frame, scene);
+  AddVoxels(frame, vehicle_position, scene);
+  AddPlannerState(frame, scene);
+  const float path_z = static_cast<float>(vehicle_position.z() - vehicle_.center_of_mass_height_m + 0.3);
+  AddPathAndTrail(frame, path_z, scene);
+  AddGoals(frame, scene);
+  scene.hud_lines = HudLines(frame, world_.goals.size());
   return renderer_->Render(scene);
 }
 

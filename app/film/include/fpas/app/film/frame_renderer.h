@@ -48,6 +48,9 @@ class FrameRenderer {
  private:
   render::Camera NextCamera(const FrameState& frame);
   void UpdateVoxelTiles(const std::shared_ptr<const VoxelSet>& voxels);
+  void AddVehicle(const FrameState& frame, render::Scene& scene) const;
+  void AddVoxels(const FrameState& frame, const Vec3& vehicle_position, render::Scene& scene);
+  void AddGoals(const FrameState& frame, render::Scene& scene) const;
 
   struct VoxelTile {
     std::vector<std::uint64_t> keys;

@@ -10,6 +10,7 @@
 #include "fpas/app/records/run_folder.h"
 #include "fpas/common/error.h"
 #include "fpas/common/stopwatch.h"
+#include "fpas/worlds/world_fingerprint.h"
 
 namespace fpas::app {
 
@@ -40,7 +41,7 @@ int Render(const RenderArguments& args) {
   EpisodeLogReader log(log_file);
   const EpisodeLogHeader& header = log.header();
   worlds::WorldSpec world = worlds::LoadWorld(header.world);
-  if (WorldFingerprint(world) != header.world_fingerprint) {
+  if (worlds::WorldFingerprint(world) != header.world_fingerprint) {
     throw InputError("world '" + header.world.world + "' (seed " + std::to_string(header.world.world_seed) +
                      ") no longer matches the one '" + log_file.string() + "' was recorded in");
   }

@@ -19,6 +19,7 @@
 #include "fpas/planner/planner.h"
 #include "fpas/worlds/ground_truth.h"
 #include "fpas/worlds/registry.h"
+#include "fpas/worlds/world_fingerprint.h"
 #include "world_options.h"
 
 namespace fpas::app {
@@ -186,7 +187,7 @@ Filming StartFilming(const RunArguments& args, const VideoSettings& settings, co
   if (!args.out_dir.empty() && !args.no_record) {
     EpisodeLogHeader header;
     header.world = run.world;  // absolute paths: fpas render finds the world from any folder
-    header.world_fingerprint = WorldFingerprint(world);
+    header.world_fingerprint = worlds::WorldFingerprint(world);
     header.goals = run.goals;
     header.planner = run.options.planner;
     header.seed = run.seed;

@@ -1,8 +1,5 @@
 #include "fpas/planner/baseline_planner.h"
 
-#include <cstdio>
-#include <cstdlib>
-
 #include "fpas/common/error.h"
 #include "fpas/common/stopwatch.h"
 #include "fpas/planner/fpas_planner.h"
@@ -63,44 +60,7 @@ PlanResult BaselinePlanner::Plan(const Pose2& pose_estimate, const Vec2& goal_m)
     scans_since_plan_.clear();
   }
 
-  std::optional<Path2> path_dbg = PlanPath(vehicle, goal_m, new_goal);
-  if (std::getenv("FPAS_DEBUG")) {
-    std::fprintf(stderr, "DBG %s v=(%.2f,%.2f) found=%d", name_.c_str(), vehicle.x(), vehicle.y(), path_dbg ? 1 : 0);
-    if (path_dbg)
-      for (std::size_t i = 0; i < std::min<std::size_t>(path_dbg->size(), 8); ++i)
-        std::fprintf(stderr, " (%.2f,%.2f)", (*path_dbg)[i].x(), (*path_dbg)[i].y());
-    std::fprintf(stderr, "\n");
-    static int cycles_dbg = 0;
-    ++cycles_dbg;
-    if (std::getenv("FPAS_DEBUG_CYCLE") && cycles_dbg == std::atoi(std::getenv("FPAS_DEBUG_CYCLE"))) {
-      const auto& g = map_.Grid();
-      FILE* f = std::fopen("/tmp/dbg_dump.txt", "w");
-      const int n = std::getenv("FPAS_DEBUG_N") ? std::atoi(std::getenv("FPAS_DEBUG_N")) : 150;
-      const int cx = std::getenv("FPAS_DEBUG_CX") ? std::atoi(std::getenv("FPAS_DEBUG_CX")) : 0;
-      std::fprintf(f, "W %d %f %f %f %f %f %d\n", n, g.resolution_m(), vehicle.x(), vehicle.y(), goal_m.x(), goal_m.y(),
-                   cx);
-      for (int r = 0; r < n; ++r) {
-        for (int c = 0; c < n; ++c) {
-          const CellIndex ci{c - n / 2 + cx, r - n / 2};
-          const GridCell& cell = g.Cell(ci);
-          char v = cell.state == CellState::kObstacle ? 'o' : (cell.state == CellState::kFree ? '.' : ' ');
-          if (layer_ && layer_->IsConfirmedObstacle(ci))
-            v = '#';
-          else if (layer_ && layer_->IsBlocked(ci))
-            v = '+';
-          if (!g.InRegion(ci)) v = 'X';
-          std::fputc(v, f);
-        }
-        std::fputc('\n', f);
-      }
-      for (const Vec3& nd : diagnostics_.graph_nodes) std::fprintf(f, "N %f %f\n", nd.x(), nd.y());
-      for (const auto& [a, b] : diagnostics_.graph_edges) std::fprintf(f, "E %d %d\n", a, b);
-      if (path_dbg)
-        for (const Vec2& q : *path_dbg) std::fprintf(f, "P %f %f\n", q.x(), q.y());
-      std::fclose(f);
-    }
-  }
-  if (std::optional<Path2> path = path_dbg; path && path->size() >= 2) {
+  if (std::optional<Path2> path = PlanPath(vehicle, goal_m, new_goal); path && path->size() >= 2) {
     cycles_without_path_ = 0;
     result.status = PlanStatus::kPathFound;
     result.stage = Stage::kDirectToGoal;

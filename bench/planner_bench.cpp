@@ -11,7 +11,7 @@
 #include "fpas/planner/d_star_lite.h"
 #include "fpas/planner/dsvp_graph.h"
 #include "fpas/planner/far_planner.h"
-#include "fpas/planner/fpas_planner.h"
+#include "fpas/planner/registry.h"
 #include "fpas/planner/grid_planner.h"
 #include "fpas/planner/occupancy_map.h"
 #include "fpas/planner/testing/synthetic_scan.h"
@@ -54,7 +54,7 @@ Planner& Driven(const std::string& name) {
   static std::map<std::string, std::unique_ptr<Planner>> planners;
   auto& planner = planners[name];
   if (!planner) {
-    planner = MakePlanner(name, FpasOptions{});
+    planner = MakePlanner(name, PlannerConfig{});
     const auto& scans = Drive(360);
     for (int i = 0; i < 60; ++i) {
       const Pose2 pose{Vec2(0.2 * i, 0.5), 0.0};

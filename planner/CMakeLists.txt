@@ -14,13 +14,14 @@ fpas_add_module(planner
     src/fpas_planner.cpp
     src/dsvp_graph.cpp
     src/obstacle_layer.cpp
-    src/baseline_planner.cpp
+    src/cycle_planner.cpp
     src/far_contours.cpp
     src/far_planner.cpp
     src/d_star_lite.cpp
     src/grid_planner.cpp
     src/oracle_planner.cpp
     src/planner.cpp
+    src/registry.cpp
   PUBLIC_DEPS fpas::common
   PRIVATE_DEPS ${OCTOMAP_LIBRARIES} Threads::Threads fpas::opencv)
 # OctoMap headers stay private: only occupancy_map.cpp includes them (the public header

@@ -17,7 +17,7 @@
 #include "fpas/app/bench/sweep_runner.h"
 #include "fpas/app/io.h"
 #include "fpas/common/error.h"
-#include "fpas/planner/planner.h"
+#include "fpas/planner/registry.h"
 #include "fpas/worlds/registry.h"
 #include "fpas_git_describe.h"  // generated at build time (cmake/FpasGitDescribe.cmake)
 

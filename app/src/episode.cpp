@@ -70,12 +70,12 @@ EpisodeResult RunEpisode(const worlds::WorldSpec& world, const EpisodeOptions& o
   SimRig rig(world, {options.physics, options.vehicle, options.lidar});
 
   // The planner's map must agree with the robot it serves.
-  planner::FpasOptions planner_options = options.planner_options;
-  planner_options.map.sensor_height_m = options.vehicle.lidar_height_m;
-  planner_options.map.hit_range_m = std::min(planner_options.map.hit_range_m, options.lidar.max_range_m);
+  planner::PlannerConfig planner_options = options.planner_options;
+  planner_options.shared.map.sensor_height_m = options.vehicle.lidar_height_m;
+  planner_options.shared.map.hit_range_m = std::min(planner_options.shared.map.hit_range_m, options.lidar.max_range_m);
   // The world ends at its bounds (no ground beyond): the planner must not plan or explore there.
-  planner_options.map.traversability.region_min_m = world.bounds.min_m;
-  planner_options.map.traversability.region_max_m = world.bounds.max_m;
+  planner_options.shared.map.traversability.region_min_m = world.bounds.min_m;
+  planner_options.shared.map.traversability.region_max_m = world.bounds.max_m;
   // The oracle plans on the ground truth: the same rasterization as the optimum's (not inflated).
   std::optional<OccupancyGrid2> truth;
   planner::PlannerPrior prior;
@@ -102,7 +102,7 @@ EpisodeResult RunEpisode(const worlds::WorldSpec& world, const EpisodeOptions& o
   EpisodeResult result;
   result.world = world.name;
   result.planner = options.planner;
-  result.seed = planner_options.seed;
+  result.seed = planner_options.shared.seed;
   for (std::size_t i = 0; i < world.goals.size(); ++i) {
     GoalMetrics goal;
     goal.index = static_cast<int>(i + 1);

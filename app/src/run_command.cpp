@@ -14,7 +14,7 @@
 #include "fpas/app/io.h"
 #include "fpas/common/error.h"
 #include "fpas/planner/occupancy_map.h"
-#include "fpas/planner/planner.h"
+#include "fpas/planner/registry.h"
 #include "fpas/worlds/ground_truth.h"
 #include "fpas/worlds/registry.h"
 #include "world_source.h"
@@ -106,30 +106,30 @@ Command AddRunCommand(CLI::App& app) {
   cmd->add_option("--lidar-azimuth-samples", args->options.lidar.azimuth_samples, "LiDAR samples per ring")->capture_default_str();
   cmd->add_option("--lidar-rate", args->options.lidar.rate_hz, "LiDAR scan rate (Hz); the planner runs once per scan")
       ->capture_default_str();
-  cmd->add_option("--map-threads", args->options.planner_options.map.key_threads, "Threads computing OctoMap ray keys")
+  cmd->add_option("--map-threads", args->options.planner_options.shared.map.key_threads, "Threads computing OctoMap ray keys")
       ->check(CLI::Range(1, planner::kMaxKeyThreads))
       ->capture_default_str();
-  cmd->add_option("--stage-margin", args->options.planner_options.stage_margin,
+  cmd->add_option("--stage-margin", args->options.planner_options.fpas.stage_margin,
                   "How FPAS applies Alg. 1's beta2 test: literal (as printed), favour-reactive (the text's intent) or cost-to-go (docs/algorithm.md)")
       ->transform(CLI::CheckedTransformer(std::map<std::string, planner::StageMargin>{
           {"literal", planner::StageMargin::kLiteral},
           {"favour-reactive", planner::StageMargin::kFavourReactive},
           {"cost-to-go", planner::StageMargin::kCostToGo}}))
       ->option_text("literal|favour-reactive|cost-to-go")
-      ->default_str(planner::ToString(args->options.planner_options.stage_margin));
-  cmd->add_option("--subgoal-switch-margin", args->options.planner_options.subgoal_switch_margin_m,
+      ->default_str(planner::ToString(args->options.planner_options.fpas.stage_margin));
+  cmd->add_option("--subgoal-switch-margin", args->options.planner_options.fpas.subgoal_switch_margin_m,
                   "FPAS keeps its replanning subgoal unless another frontier is this much closer to the goal (m; 0: re-pick every cycle)")
       ->check(CLI::NonNegativeNumber)
       ->capture_default_str();
-  cmd->add_option("--stage-dwell", args->options.planner_options.stage_dwell_m,
+  cmd->add_option("--stage-dwell", args->options.planner_options.fpas.stage_dwell_m,
                   "FPAS holds a new stage until the vehicle has moved this far (m; 0: Alg. 1's choice every cycle)")
       ->check(CLI::NonNegativeNumber)
       ->capture_default_str();
-  cmd->add_flag("--local-frontiers-until-out-of-range", args->options.planner_options.frontiers.local_until_out_of_range,
+  cmd->add_flag("--local-frontiers-until-out-of-range", args->options.planner_options.fpas.frontiers.local_until_out_of_range,
                "A thinned local frontier stays local until it leaves the sensor range (the paper's wording)");
-  cmd->add_flag("--far-obstacles-need-span", args->options.planner_options.map.far_obstacles_need_span,
+  cmd->add_flag("--far-obstacles-need-span", args->options.planner_options.shared.map.far_obstacles_need_span,
                 "Beyond the free range, only hits spanning obstacle_run_m vertically make an obstacle (ramps stay unknown)");
-  cmd->add_flag("--overhangs-unknown,!--no-overhangs-unknown", args->options.planner_options.map.overhangs_unknown,
+  cmd->add_flag("--overhangs-unknown,!--no-overhangs-unknown", args->options.planner_options.shared.map.overhangs_unknown,
                 "A column with free space seen under its lowest hit and no ground found is unknown, not an obstacle (default on)");
   cmd->add_option("--lidar-noise", args->options.lidar.range_noise_stddev_m, "LiDAR range noise std dev (m)")->capture_default_str();
   cmd->add_option("--odometry-scale-error", args->options.drift.scale_error, "Injected odometry scale error (fraction)")
@@ -146,7 +146,7 @@ Command AddRunCommand(CLI::App& app) {
 
   return {cmd, [args]() {
             EpisodeOptions options = args->options;
-            options.planner_options.seed = args->seed;
+            options.planner_options.shared.seed = args->seed;
             options.lidar.noise_seed = args->seed;
             options.save_map_path = args->save_map;
             worlds::WorldSpec world = LoadWorld(args->source);
@@ -200,7 +200,7 @@ Command AddRunCommand(CLI::App& app) {
               header.planner = options.planner;
               header.seed = args->seed;
               header.vehicle = VehicleShape::Of(options.vehicle);
-              header.voxel_resolution_m = options.planner_options.map.resolution_m;
+              header.voxel_resolution_m = options.planner_options.shared.map.resolution_m;
               header.frame_rate_hz = args->record_fps;
               log = std::make_unique<EpisodeLogWriter>(std::filesystem::path(args->out_dir) / kEpisodeLogName, header);
               sinks.push_back(log.get());

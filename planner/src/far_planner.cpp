@@ -17,15 +17,15 @@ double DistanceToSegment(const Vec2& p, const Vec2& a, const Vec2& b) {
 
 }  // namespace
 
-FarPlanner::FarPlanner(const SharedPlannerOptions& shared, const FarOptions& options)
-    : BaselinePlanner(shared, "far", /*free_space_view=*/true, options.caution_radius_m), options_(options) {
+FarPlanner::FarPlanner(const FarOptions& options)
+    : CyclePlanner(options.shared, "far", /*free_space_view=*/true, options.caution_radius_m), options_(options) {
   if (!(options.contours.window_half_width_m > 1.0) || !(options.match_radius_m > 0.0) || options.confirm_votes < 1 ||
       options.forget_after_misses < 1 || !(options.max_edge_m > 0.0) || options.recheck_blocked_every_cycles < 1) {
     throw InputError("FarOptions: need window_half_width_m > 1, match_radius_m > 0, max_edge_m > 0 and counts >= 1");
   }
   // Contours run through obstacle-cell centres: half a cell to the obstacle's edge, then the
   // inflation every edge check keeps, then the margin.
-  clearance_m_ = 0.5 * shared.map.resolution_m + shared.map.traversability.inflation_radius_m + options.node_margin_m;
+  clearance_m_ = 0.5 * options.shared.map.resolution_m + options.shared.map.traversability.inflation_radius_m + options.node_margin_m;
 }
 
 void FarPlanner::Kill(int node) {

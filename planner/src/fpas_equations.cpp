@@ -8,16 +8,6 @@
 
 namespace fpas::planner {
 
-const char* ToString(Stage stage) {
-  switch (stage) {
-    case Stage::kNone: return "none";
-    case Stage::kReactive: return "reactive";
-    case Stage::kReplanning: return "replanning";
-    case Stage::kDirectToGoal: return "direct";
-  }
-  return "?";
-}
-
 const char* ToString(StageMargin margin) {
   switch (margin) {
     case StageMargin::kLiteral: return "literal";

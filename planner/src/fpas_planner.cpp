@@ -24,58 +24,29 @@ std::optional<Vec2> NearestTraversableWithin(const TraversabilityGrid& grid, con
 }  // namespace
 
 FpasPlanner::FpasPlanner(const FpasOptions& options, std::string name)
-    : options_(options),
-      name_(std::move(name)),
-      map_(options.map),
+    : CyclePlanner(options.shared, std::move(name), /*free_space_view=*/false),
+      options_(options),
       frontiers_(options.frontiers),
       tree_(options.rrt),
       gain_(options.gain),
       dsvp_graph_(options.dsvp_graph),
-      rng_(options.seed) {
+      rng_(options.shared.seed) {
   if (options.delta_min_m <= 0.0 || options.delta_max_m <= options.delta_min_m) {
     throw InputError("FpasOptions: need 0 < delta_min_m < delta_max_m (got " + std::to_string(options.delta_min_m) +
                      ", " + std::to_string(options.delta_max_m) + ")");
   }
   if (options.k2_m <= 0.0) throw InputError("FpasOptions: k2_m must be > 0");
-  if (options.path_spacing_m <= 0.0) throw InputError("FpasOptions: path_spacing_m must be > 0");
 }
 
-void FpasPlanner::UpdateMap(const PointScan& scan, const Pose2& /*pose_estimate*/) {
-  // The scan is world-frame with its own origin; the pose is not needed to insert it.
-  Stopwatch watch;
-  diagnostics_.last_insert = map_.InsertScan(scan);
-  diagnostics_.map_update_ms = watch.ElapsedMilliseconds();
+void FpasPlanner::OnNewGoal() {
+  previous_target_m_.reset();
+  previous_subgoal_m_.reset();
+  dwell_stage_ = Stage::kNone;
 }
 
-PlanResult FpasPlanner::Plan(const Pose2& pose_estimate, const Vec2& goal_m) {
-  Stopwatch total;
-  const Vec2 vehicle = pose_estimate.position_m;
+// Alg. 1-3, one cycle: frontiers, the tree and its gains, the global graph, then the stages.
+std::optional<Path2> FpasPlanner::PlanPath(const Vec2& vehicle, const Vec2& goal_m, bool /*new_goal*/) {
   const TraversabilityGrid& grid = map_.Grid();
-  if (!(goal_m - previous_goal_m_).isZero(1e-9)) {  // a new goal: forget the old commitments
-    previous_goal_m_ = goal_m;
-    previous_path_.clear();
-    previous_target_m_.reset();
-    previous_subgoal_m_.reset();
-    dwell_stage_ = Stage::kNone;
-    cycles_without_path_ = 0;
-  }
-  diagnostics_.subgoal.reset();
-  diagnostics_.reused_previous_path = false;
-  diagnostics_.best_objective = 0.0;
-  PlanResult result;
-  auto finish = [&](PlanResult r) {
-    diagnostics_.stage = r.stage;
-    diagnostics_.path = r.path;
-    FillDiagnostics();
-    diagnostics_.plan_ms = total.ElapsedMilliseconds();
-    return r;
-  };
-  if ((vehicle - goal_m).norm() <= options_.goal_tolerance_m) {
-    result.status = PlanStatus::kGoalReached;
-    return finish(result);
-  }
-  if (grid.TileCount() == 0) return finish(result);  // no map yet: kNoPath
-
   Stopwatch watch;
   frontiers_.Update(grid, vehicle);
   diagnostics_.frontier_ms = watch.ElapsedMilliseconds();
@@ -110,60 +81,43 @@ PlanResult FpasPlanner::Plan(const Pose2& pose_estimate, const Vec2& goal_m) {
   UpdateGlobalGraph(vehicle, options_.adaptive_sampling ? openness : 0.0);
 
   std::optional<Path2> path = DirectPath(vehicle, goal_m);
-  result.stage = Stage::kDirectToGoal;
+  Stage stage = Stage::kDirectToGoal;
   if (!path && wanted == Stage::kReactive) {
-    result.stage = Stage::kReactive;
+    stage = Stage::kReactive;
     path = ReactiveStage(vehicle, goal_m);
     if (!path) {  // no informative path (Eq. 5 is empty): fall back to backtracking
-      result.stage = Stage::kReplanning;
+      stage = Stage::kReplanning;
       path = ReplanningStage(vehicle, goal_m);
     }
   } else if (!path) {
-    result.stage = Stage::kReplanning;
+    stage = Stage::kReplanning;
     path = ReplanningStage(vehicle, goal_m);
     if (!path && !local.empty()) {  // nothing to backtrack to: keep exploring locally
-      result.stage = Stage::kReactive;
+      stage = Stage::kReactive;
       path = ReactiveStage(vehicle, goal_m);
     }
   }
   diagnostics_.graph_ms = watch.ElapsedMilliseconds();
-  if (path && result.stage != Stage::kDirectToGoal) {
-    if (result.stage != dwell_stage_) {
-      dwell_stage_ = result.stage;
+  if (path && stage != Stage::kDirectToGoal) {
+    if (stage != dwell_stage_) {
+      dwell_stage_ = stage;
       dwell_anchor_m_ = vehicle;
       dwell_cycles_ = 0;
     } else {
       ++dwell_cycles_;
     }
   }
+  path_stage_ = stage;
+  return path;
+}
 
-  if (path) {
-    cycles_without_path_ = 0;
-    result.status = PlanStatus::kPathFound;
-    result.path = Finish(std::move(*path));
-    previous_path_ = result.path;
-    return finish(result);
+// After a failed search the previous path is driven on while it stays traversable.
+bool FpasPlanner::PathStillUsable(const Path2& path) const {
+  const TraversabilityGrid& grid = map_.Grid();
+  for (std::size_t i = 1; i < path.size(); ++i) {
+    if (!grid.SegmentTraversable(path[i - 1], path[i], i == 1)) return false;
   }
-  ++cycles_without_path_;
-  // A transient failure: keep following the previous path while it stays traversable.
-  if (previous_path_.size() >= 2) {
-    const Path2 rest = RemainingPath(previous_path_, vehicle);
-    bool ok = rest.size() >= 2;
-    for (std::size_t i = 1; ok && i < rest.size(); ++i) ok = grid.SegmentTraversable(rest[i - 1], rest[i], i == 1);
-    if (ok) {
-      diagnostics_.reused_previous_path = true;
-      result.status = PlanStatus::kPathFound;
-      result.stage = diagnostics_.stage;
-      result.path = rest;
-      previous_path_ = rest;
-      return finish(result);
-    }
-  }
-  // Nothing left to follow either: after enough such cycles the goal is out of reach.
-  result.status = cycles_without_path_ >= options_.unreachable_after_cycles ? PlanStatus::kUnreachable
-                                                                            : PlanStatus::kNoPath;
-  result.stage = Stage::kNone;
-  return finish(result);
+  return true;
 }
 
 // Once the goal is known free: straight there, or through the tree, or through the graph.
@@ -171,7 +125,7 @@ std::optional<Path2> FpasPlanner::DirectPath(const Vec2& vehicle_m, const Vec2& 
   const TraversabilityGrid& grid = map_.Grid();
   // A goal inside the inflation (next to a wall) is served by the nearest traversable cell within
   // the goal tolerance: arriving there counts as reaching it.
-  const std::optional<Vec2> target = NearestTraversableWithin(grid, goal_requested_m, options_.goal_tolerance_m);
+  const std::optional<Vec2> target = NearestTraversableWithin(grid, goal_requested_m, options_.shared.goal_tolerance_m);
   if (!target) return std::nullopt;
   const Vec2 goal_m = *target;
   if (grid.SegmentTraversable(vehicle_m, goal_m, true)) return Path2{vehicle_m, goal_m};
@@ -223,7 +177,7 @@ std::optional<Path2> FpasPlanner::ReactiveStage(const Vec2& vehicle_m, const Vec
     // tree paths do not flip the vehicle's heading every cycle (not in the paper; see docs).
     const bool previous = previous_target_m_ &&
                           (nodes[i].position_m - *previous_target_m_).norm() < 0.5 * options_.rrt.min_node_spacing_m;
-    const double score = obj + (previous ? options_.path_commitment_m : 0.0);
+    const double score = obj + (previous ? options_.shared.path_commitment_m : 0.0);
     if (best < 0 || score > best_score) {
       best = static_cast<int>(i);
       best_obj = obj;
@@ -279,7 +233,7 @@ std::optional<Path2> FpasPlanner::ReplanningStage(const Vec2& vehicle_m, const V
 std::optional<Path2> FpasPlanner::PathToSubgoal(const std::vector<int>& starts, const Vec2& vehicle_m,
                                                const Frontier& subgoal) {
   const TraversabilityGrid& grid = map_.Grid();
-  const std::optional<Vec2> target = NearestTraversableWithin(grid, subgoal.position_m, options_.goal_tolerance_m);
+  const std::optional<Vec2> target = NearestTraversableWithin(grid, subgoal.position_m, options_.shared.goal_tolerance_m);
   if (!target) return std::nullopt;
   std::vector<int> candidates = graph_.NodesWithin(subgoal.position_m, options_.subgoal_connect_radius_m);
   if (candidates.empty() && graph_.NodeCount() > 0) candidates.push_back(graph_.NearestNode(subgoal.position_m));
@@ -397,12 +351,12 @@ void FpasPlanner::TryAddGraphNode(const Vec3& p, double openness) {
 }
 
 // Greedy traversable shortcuts (look-ahead <= 10 m), then waypoints every path_spacing_m.
-Path2 FpasPlanner::Finish(Path2 path) const {
+Path2 FpasPlanner::FinishPath(const Path2& path) const {
   const TraversabilityGrid& grid = map_.Grid();
   const Path2 shortcut = ShortcutPath(path, 10.0, [&](const Vec2& a, const Vec2& b, bool first) {
     return grid.SegmentTraversable(a, b, first);
   });
-  return ResamplePath(shortcut, options_.path_spacing_m);
+  return ResamplePath(shortcut, options_.shared.path_spacing_m);
 }
 
 void FpasPlanner::FillDiagnostics() {

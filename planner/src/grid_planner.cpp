@@ -9,8 +9,8 @@
 
 namespace fpas::planner {
 
-GridPlanner::GridPlanner(const SharedPlannerOptions& shared, const GridPlannerOptions& options)
-    : BaselinePlanner(shared, "grid", /*free_space_view=*/true, options.caution_radius_m), options_(options) {
+GridPlanner::GridPlanner(const GridPlannerOptions& options)
+    : CyclePlanner(options.shared, "grid", /*free_space_view=*/true, options.caution_radius_m), options_(options) {
   if (!(options.window_margin_m > 0.0) || !(options.start_escape_radius_m >= 0.0) || options.max_window_cells == 0) {
     throw InputError("GridPlannerOptions: need window_margin_m > 0, start_escape_radius_m >= 0, max_window_cells > 0");
   }

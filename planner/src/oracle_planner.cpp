@@ -6,9 +6,8 @@
 
 namespace fpas::planner {
 
-OraclePlanner::OraclePlanner(const SharedPlannerOptions& shared, const OccupancyGrid2& ground_truth_obstacles,
-                             const OracleOptions& options)
-    : BaselinePlanner(shared, "oracle", /*free_space_view=*/false), options_(options) {
+OraclePlanner::OraclePlanner(const OccupancyGrid2& ground_truth_obstacles, const OracleOptions& options)
+    : CyclePlanner(options.shared, "oracle", /*free_space_view=*/false), options_(options) {
   if (ground_truth_obstacles.cols <= 0 || ground_truth_obstacles.rows <= 0 ||
       ground_truth_obstacles.occupied.size() !=
           static_cast<std::size_t>(ground_truth_obstacles.cols) * ground_truth_obstacles.rows) {

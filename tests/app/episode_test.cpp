@@ -190,7 +190,7 @@ EpisodeLogHeader HeaderFor(const worlds::WorldSpec& world, const EpisodeOptions&
   h.goals = world.goals;
   h.planner = o.planner;
   h.vehicle = VehicleShape::Of(o.vehicle);
-  h.voxel_resolution_m = o.planner_options.map.resolution_m;
+  h.voxel_resolution_m = o.planner_options.shared.map.resolution_m;
   h.frame_rate_hz = fps;
   return h;
 }

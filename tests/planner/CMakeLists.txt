@@ -1,6 +1,6 @@
 # Planner units on tiny hand-made maps and synthetic scans: no Bullet anywhere.
 fpas_add_test(planner_map_test SOURCES map_test.cpp DEPS fpas::planner_testing LABEL unit)
-fpas_add_test(planner_core_test SOURCES equations_test.cpp frontier_test.cpp gain_test.cpp graph_test.cpp rrt_test.cpp
+fpas_add_test(planner_core_test SOURCES equations_test.cpp options_test.cpp frontier_test.cpp gain_test.cpp graph_test.cpp rrt_test.cpp
               DEPS fpas::planner_testing LABEL unit)
 fpas_add_test(planner_fpas_test SOURCES fpas_planner_test.cpp DEPS fpas::planner_testing LABEL unit)
 # The baselines (far, grid, dsvp-rrt, oracle); the oracle's test compares with worlds/' ground truth.

@@ -10,7 +10,7 @@
 #include "fpas/planner/dsvp_graph.h"
 #include "fpas/planner/far_contours.h"
 #include "fpas/planner/far_planner.h"
-#include "fpas/planner/fpas_planner.h"
+#include "fpas/planner/registry.h"
 #include "fpas/planner/oracle_planner.h"
 #include "fpas/planner/testing/synthetic_scan.h"
 #include "fpas/worlds/ground_truth.h"
@@ -188,7 +188,7 @@ TEST_F(DsvpGraphRules, EdgesAreCheckedOnTheMapAndKeyposesChainTheRoute) {
 }
 
 TEST(DsvpRrt, GrowsAFixedSpacingGraphWithEdgesOfAtMostSixMetres) {
-  auto planner = MakePlanner("dsvp-rrt", FpasOptions{});
+  auto planner = MakePlanner("dsvp-rrt", PlannerConfig{});
   EXPECT_EQ(planner->Name(), "dsvp-rrt");
   auto& fpas = dynamic_cast<FpasPlanner&>(*planner);
   FillDisc(fpas.MutableMap().MutableGrid(), Vec2::Zero(), 15.0, CellState::kFree);
@@ -211,7 +211,7 @@ TEST(Oracle, PlansTheGroundTruthsOptimum) {
   ASSERT_TRUE(truth.all_reachable);
   OracleOptions exact;  // the ground truth's own inflation for both searches
   exact.inflation_radius_m = exact.min_inflation_radius_m = worlds::kDefaultVehicleRadius_m;
-  OraclePlanner oracle(SharedPlannerOptions{}, truth.obstacles, exact);
+  OraclePlanner oracle(truth.obstacles, exact);
   const PlanResult r = oracle.Plan(world.start, world.goals[0]);  // no scan needed
   ASSERT_EQ(r.status, PlanStatus::kPathFound);
   EXPECT_NEAR(PathLength(r.path), truth.legs[0].optimum.length_m, 1e-9);
@@ -219,7 +219,7 @@ TEST(Oracle, PlansTheGroundTruthsOptimum) {
   for (std::size_t i = 1; i < r.path.size(); ++i) EXPECT_LE((r.path[i] - r.path[i - 1]).norm(), 1.0 + 1e-9);
 
   // The default keeps more room (0.7 m) where that costs little: a little longer, never shorter.
-  OraclePlanner roomy(SharedPlannerOptions{}, truth.obstacles);
+  OraclePlanner roomy(truth.obstacles);
   const double roomy_m = PathLength(roomy.Plan(world.start, world.goals[0]).path);
   EXPECT_GT(roomy_m, truth.legs[0].optimum.length_m);
   EXPECT_LT(roomy_m, 1.05 * truth.legs[0].optimum.length_m);
@@ -227,7 +227,7 @@ TEST(Oracle, PlansTheGroundTruthsOptimum) {
 
 TEST(Oracle, FollowsItsPlanAndReplansOnlyWhenFarOff) {
   const worlds::WorldSpec world = fpas::testing::WallWorld();
-  OraclePlanner oracle(SharedPlannerOptions{}, worlds::RasterizeObstacles(world, {}));
+  OraclePlanner oracle(worlds::RasterizeObstacles(world, {}));
   const PlanResult first = oracle.Plan(world.start, world.goals[0]);
   ASSERT_EQ(first.status, PlanStatus::kPathFound);
   const PlanResult later = oracle.Plan({first.path[5], 0.0}, world.goals[0]);  // 5 m along
@@ -246,13 +246,13 @@ TEST(MakePlanner, BuildsEveryBaselineAndNamesThemAll) {
   const OccupancyGrid2 truth = worlds::RasterizeObstacles(world, {});
   PlannerPrior prior;
   prior.ground_truth_obstacles = &truth;
-  for (const std::string& name : PlannerNames()) EXPECT_EQ(MakePlanner(name, FpasOptions{}, prior)->Name(), name);
+  for (const std::string& name : PlannerNames()) EXPECT_EQ(MakePlanner(name, PlannerConfig{}, prior)->Name(), name);
   EXPECT_EQ(PlannerNames().size(), 7U);
   EXPECT_TRUE(NeedsGroundTruth("oracle"));
   EXPECT_FALSE(NeedsGroundTruth("grid"));
-  EXPECT_THROW(MakePlanner("oracle", FpasOptions{}), InputError);  // no ground truth given
+  EXPECT_THROW(MakePlanner("oracle", PlannerConfig{}), InputError);  // no ground truth given
   try {
-    MakePlanner("rrt-star", FpasOptions{});
+    MakePlanner("rrt-star", PlannerConfig{});
     FAIL() << "no exception";
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("far, grid, oracle"), std::string::npos) << e.what();

@@ -4,7 +4,7 @@
 #include <cmath>
 
 #include "fpas/common/error.h"
-#include "fpas/planner/fpas_planner.h"
+#include "fpas/planner/registry.h"
 #include "fpas/planner/testing/synthetic_scan.h"
 
 namespace fpas::planner {
@@ -67,7 +67,7 @@ TEST(FpasPlanner, AGoalNextToAWallIsApproachedToWithinTheTolerance) {
   ASSERT_FALSE(grid.IsTraversableAt(goal));
   const PlanResult r = planner.Plan(At(0, 0), goal);
   EXPECT_EQ(r.stage, Stage::kDirectToGoal);
-  EXPECT_LT((r.path.back() - goal).norm(), planner.options().goal_tolerance_m);
+  EXPECT_LT((r.path.back() - goal).norm(), planner.options().shared.goal_tolerance_m);
   EXPECT_TRUE(grid.IsTraversableAt(r.path.back()));
 }
 
@@ -115,8 +115,8 @@ TEST(FpasPlanner, ReactiveStageIgnoresPathsWithoutGainEvenTowardTheGoal) {
 TEST(FpasPlanner, AdaptiveSamplingSpacesGraphNodesByOpenness) {
   // Same open map, same seed: with adaptive sampling the spacing is > delta_min (1 + open) = 2 m;
   // without it (fpas-fixed) only > delta_min = 1 m, so the graph is denser.
-  auto adaptive = MakePlanner("fpas", FpasOptions{});
-  auto fixed = MakePlanner("fpas-fixed", FpasOptions{});
+  auto adaptive = MakePlanner("fpas", PlannerConfig{});
+  auto fixed = MakePlanner("fpas-fixed", PlannerConfig{});
   for (Planner* p : {adaptive.get(), fixed.get()}) {
     OpenMap(dynamic_cast<FpasPlanner*>(p)->MutableMap().MutableGrid());
     // The vehicle stays put, so openness stays 1 (52 local frontiers > N_max) every cycle.
@@ -177,7 +177,7 @@ TEST(FpasPlanner, AVehicleOffTheGraphDoesNotDropFrontiersAsUnreachable) {
 
 TEST(FpasPlanner, EnclosedRoomWithNoFrontierIsUnreachable) {
   FpasOptions options;
-  options.unreachable_after_cycles = 3;
+  options.shared.unreachable_after_cycles = 3;
   FpasPlanner planner(options);
   TraversabilityGrid& grid = planner.MutableMap().MutableGrid();
   FillRect(grid, Vec2(-5.1, -5.1), Vec2(5.1, 5.1), CellState::kObstacle);
@@ -194,7 +194,7 @@ TEST(FpasPlanner, EnclosedRoomWithNoFrontierIsUnreachable) {
 TEST(FpasPlanner, IsDeterministicForASeed) {
   auto run = [](std::uint64_t seed) {
     FpasOptions options;
-    options.seed = seed;
+    options.shared.seed = seed;
     FpasPlanner planner(options);
     OpenMap(planner.MutableMap().MutableGrid());
     planner.Plan(At(0, 0), Vec2(0, 60));
@@ -205,9 +205,9 @@ TEST(FpasPlanner, IsDeterministicForASeed) {
 }
 
 TEST(MakePlanner, KnowsItsNamesAndRejectsOthers) {
-  EXPECT_EQ(MakePlanner("fpas", FpasOptions{})->Name(), "fpas");
-  EXPECT_EQ(MakePlanner("fpas-fixed", FpasOptions{})->Name(), "fpas-fixed");
-  EXPECT_THROW(MakePlanner("astar", FpasOptions{}), InputError);
+  EXPECT_EQ(MakePlanner("fpas", PlannerConfig{})->Name(), "fpas");
+  EXPECT_EQ(MakePlanner("fpas-fixed", PlannerConfig{})->Name(), "fpas-fixed");
+  EXPECT_THROW(MakePlanner("astar", PlannerConfig{}), InputError);
   FpasOptions bad;
   bad.delta_max_m = 0.5;
   EXPECT_THROW(FpasPlanner{bad}, InputError);

@@ -205,9 +205,9 @@ TEST(GridPlanner, PlansThroughUnknownSpaceAndAroundANewWall) {
 }
 
 TEST(GridPlanner, AnEnclosedGoalIsUnreachableAfterTheGracePeriod) {
-  SharedPlannerOptions shared;
-  shared.unreachable_after_cycles = 5;
-  GridPlanner planner(shared);
+  GridPlannerOptions options;
+  options.shared.unreachable_after_cycles = 5;
+  GridPlanner planner(options);
   TraversabilityGrid& grid = planner.MutableMap().MutableGrid();
   FillRect(grid, Vec2(-2, -2), Vec2(2, 2), CellState::kFree);
   // A closed box of walls around the goal.

@@ -142,7 +142,7 @@ TEST(SyntheticLoop, DISABLED_SoakLongForestRoute) {
     if ((c - Vec2(0, 0)).norm() > 3.0 && (c - Vec2(150, 0)).norm() > 3.0) world.cylinders.push_back({c, 0.3, 6.0});
   }
   FpasOptions options;
-  if (const char* m = std::getenv("FPAS_SOAK_MAINTENANCE")) options.map.maintenance_every_scans = std::atoi(m);
+  if (const char* m = std::getenv("FPAS_SOAK_MAINTENANCE")) options.shared.map.maintenance_every_scans = std::atoi(m);
   FpasPlanner planner(options);
   Pose2 pose{Vec2(0, 0), 0.0};
   for (int leg = 0; leg < 5; ++leg) {

@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "fpas/app/drive_episode.h"
-#include "fpas/planner/fpas_planner.h"
+#include "fpas/planner/registry.h"
 #include "fpas/worlds/world_spec.h"
 
 namespace fpas::app {
@@ -30,7 +30,7 @@ struct EpisodeOptions {
   vehicles::SpeedControllerOptions speed_controller;
   sim::LidarOptions lidar;
   std::string planner = "fpas";
-  planner::FpasOptions planner_options;
+  planner::PlannerConfig planner_options;
   OdometryDriftOptions drift;
   /// Follower rate; the planner runs once per LiDAR scan.
   double control_rate_hz = 50.0;

@@ -5,6 +5,7 @@
 // max_edge_m from the graph, with an edge to its nearest vertex and edges to the vertices within
 // connect_radius_m whose existing graph path is >= existing_path_ratio x the straight edge.
 
+#include "fpas/common/fields.h"
 #include "fpas/common/geometry.h"
 #include "fpas/planner/graph.h"
 #include "fpas/planner/traversability_grid.h"
@@ -27,6 +28,20 @@ struct DsvpGraphOptions {
   /// (kMaxVertexAngleAlongZ, kMaxVertexDiffAlongZ).
   double max_edge_slope_deg = 38.0;
   double max_edge_rise_m = 0.5;
+
+  template <class V>
+  void VisitFields(V& v) {
+    v(FieldInfo{"min_vertex_spacing_m", "candidates closer than this to a vertex are duplicates (m)", 1e-3},
+      min_vertex_spacing_m);
+    v(FieldInfo{"keypose_spacing_m", "the vehicle's positions join at this spacing (m)", 1e-3}, keypose_spacing_m);
+    v(FieldInfo{"connect_radius_m", "a new vertex gets edges to the vertices within this (m)", 0.0}, connect_radius_m);
+    v(FieldInfo{"existing_path_ratio", "no edge where the graph path is shorter than this x the edge", 1.0},
+      existing_path_ratio);
+    v(FieldInfo{"max_edge_m", "longest edge; farther candidates are rejected (m; > min_vertex_spacing_m)", 1e-3},
+      max_edge_m);
+    v(FieldInfo{"max_edge_slope_deg", "steeper edges are rejected (deg)", 0.0, 90.0}, max_edge_slope_deg);
+    v(FieldInfo{"max_edge_rise_m", "edges rising more are rejected (m)", 0.0}, max_edge_rise_m);
+  }
 };
 
 class DsvpGraphBuilder {

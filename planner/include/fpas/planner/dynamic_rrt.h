@@ -7,6 +7,7 @@
 #include <optional>
 #include <vector>
 
+#include "fpas/common/fields.h"
 #include "fpas/common/geometry.h"
 #include "fpas/common/rng.h"
 #include "fpas/planner/traversability_grid.h"
@@ -32,6 +33,20 @@ struct RrtOptions {
   int max_iterations_per_cycle = 400;
   /// Re-rooting keeps old nodes within this radius of the new root (DSVP 15 m).
   double keep_radius_m = 15.0;
+
+  template <class V>
+  void VisitFields(V& v) {
+    v(FieldInfo{"sample_radius_m", "samples are drawn in a disc of this radius around the vehicle (m)", 1e-3},
+      sample_radius_m);
+    v(FieldInfo{"extension_m", "longest tree edge (m)", 1e-3}, extension_m);
+    v(FieldInfo{"min_node_spacing_m", "new nodes closer than this to the tree are rejected (m)", 0.0}, min_node_spacing_m);
+    v(FieldInfo{"bias_probability", "probability of sampling near the bias target", 0.0, 1.0}, bias_probability);
+    v(FieldInfo{"bias_radius_m", "radius of the disc around the bias target (m)", 0.0}, bias_radius_m);
+    v(FieldInfo{"max_new_nodes_per_cycle", "new nodes per cycle at most", 0, 1e9}, max_new_nodes_per_cycle);
+    v(FieldInfo{"max_nodes", "tree size cap (the root included)", 1, 1e9}, max_nodes);
+    v(FieldInfo{"max_iterations_per_cycle", "sampling attempts per cycle at most", 0, 1e9}, max_iterations_per_cycle);
+    v(FieldInfo{"keep_radius_m", "re-rooting keeps old nodes within this of the new root (m)", 0.0}, keep_radius_m);
+  }
 };
 
 struct RrtNode {

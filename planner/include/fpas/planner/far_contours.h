@@ -11,6 +11,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "fpas/common/fields.h"
 #include "fpas/common/geometry.h"
 #include "fpas/planner/obstacle_layer.h"
 
@@ -28,6 +29,17 @@ struct ContourOptions {
   int pillar_nodes = 4;
   /// Corners turning less than this are not nodes (FAR drops vertices along a wall).
   double min_corner_turn_deg = 20.0;
+
+  template <class V>
+  void VisitFields(V& v) {
+    v(FieldInfo{"window_half_width_m", "contours are extracted in a square of this half-width (m; > 1)", 1.001},
+      window_half_width_m);
+    v(FieldInfo{"simplify_tolerance_m", "approxPolyDP tolerance (m)", 0.0}, simplify_tolerance_m);
+    v(FieldInfo{"pillar_perimeter_m", "polygons with a smaller perimeter are pillars (m)", 0.0}, pillar_perimeter_m);
+    v(FieldInfo{"pillar_nodes", "nodes per pillar (at least 3 are placed)", 0, 1e6}, pillar_nodes);
+    v(FieldInfo{"min_corner_turn_deg", "corners turning less than this are not nodes (deg)", 0.0, 180.0},
+      min_corner_turn_deg);
+  }
 };
 
 struct ObstaclePolygon {

@@ -19,7 +19,7 @@
 #include <unordered_set>
 #include <vector>
 
-#include "fpas/planner/baseline_planner.h"
+#include "fpas/planner/cycle_planner.h"
 #include "fpas/planner/d_star_lite.h"
 #include "fpas/planner/far_contours.h"
 #include "fpas/planner/graph.h"
@@ -28,6 +28,7 @@
 namespace fpas::planner {
 
 struct FarOptions {
+  SharedPlannerOptions shared;
   ContourOptions contours;
   /// Nodes keep this much more than the map's inflation radius from the contour (which runs
   /// through obstacle-cell centres, so half a cell is added too): room for pure pursuit's corner
@@ -59,11 +60,38 @@ struct FarOptions {
   /// When no node sees the goal through the graph, the vehicle heads for the node that minimises
   /// path length + this factor x its straight distance to the goal (seeing more on the way).
   double attempt_cost_factor = 2.0;
+
+  template <class V>
+  void VisitFields(V& v) {
+    v.Section("shared", shared);
+    VisitOwnFields(v);
+  }
+  template <class V>
+  void VisitOwnFields(V& v) {
+    v.Section("contours", contours);
+    v(FieldInfo{"node_margin_m", "nodes keep this much more than the inflation from the contour (m)", 0.0}, node_margin_m);
+    v(FieldInfo{"match_radius_m", "a corner within this of a node is that node again (m)", 1e-3}, match_radius_m);
+    v(FieldInfo{"confirm_votes", "nodes take part in edges once seen in this many cycles", 1, 1e9}, confirm_votes);
+    v(FieldInfo{"forget_after_misses", "a node in view that is no corner for this many cycles is forgotten", 1, 1e9},
+      forget_after_misses);
+    v(FieldInfo{"max_edge_m", "longest visibility edge (m)", 1e-3}, max_edge_m);
+    v(FieldInfo{"recheck_blocked_every_cycles", "with no path, re-check blocked pairs at most once per this many cycles", 1,
+                1e9},
+      recheck_blocked_every_cycles);
+    v(FieldInfo{"safe_horizon_m", "the path's first metres count every obstacle, pillars too (m)", 0.0}, safe_horizon_m);
+    v(FieldInfo{"local_horizon_m", "the graph path is re-planned on the grid up to this far along (m)", 0.0},
+      local_horizon_m);
+    v(FieldInfo{"caution_radius_m", "the local planner's caution zone around confirmed obstacles (m; 0 = none)", 0.0},
+      caution_radius_m);
+    v(FieldInfo{"caution_cost_factor", "extra cost of a move between caution cells, per metre", 0.0}, caution_cost_factor);
+    v(FieldInfo{"attempt_cost_factor", "with no node seeing the goal: weight of a node's straight distance to it", 0.0},
+      attempt_cost_factor);
+  }
 };
 
-class FarPlanner final : public BaselinePlanner {
+class FarPlanner final : public CyclePlanner {
  public:
-  explicit FarPlanner(const SharedPlannerOptions& shared = {}, const FarOptions& options = {});
+  explicit FarPlanner(const FarOptions& options = {});
 
   const FarOptions& options() const { return options_; }
   /// Nodes of the visibility graph (confirmed, not forgotten).

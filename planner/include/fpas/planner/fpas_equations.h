@@ -5,13 +5,12 @@
 #include <optional>
 #include <vector>
 
+#include "fpas/common/fields.h"
 #include "fpas/common/geometry.h"
 #include "fpas/planner/frontiers.h"
+#include "fpas/planner/stage.h"
 
 namespace fpas::planner {
-
-enum class Stage { kNone, kReactive, kReplanning, kDirectToGoal };
-const char* ToString(Stage stage);
 
 /// Eq. 3: S(x) = k1 (1 / (1 + exp(-x / k2)) - 1/2). Rises from 0 at x = 0 to k1 / 2.
 double Sigmoid(double x_m, double k1, double k2_m);
@@ -42,6 +41,19 @@ bool AdaptiveSpacingAccepts(double distance_m, double delta_min_m, double delta_
 ///            third leg under the paper's rule).
 enum class StageMargin { kLiteral, kFavourReactive, kCostToGo };
 const char* ToString(StageMargin margin);
+
+}  // namespace fpas::planner
+
+template <>
+struct fpas::EnumNames<fpas::planner::StageMargin> {
+  static constexpr std::array<std::pair<planner::StageMargin, std::string_view>, 3> kNames{{
+      {planner::StageMargin::kLiteral, "literal"},
+      {planner::StageMargin::kFavourReactive, "favour-reactive"},
+      {planner::StageMargin::kCostToGo, "cost-to-go"},
+  }};
+};
+
+namespace fpas::planner {
 
 /// Alg. 1: replanning when there is no local frontier, or when some global frontier F_i satisfies
 /// dist(F_hat, robot) + beta1 < dist(F_i, robot) and the beta2 test of `margin`, where F_hat is

@@ -8,17 +8,22 @@
 #include <string_view>
 
 #include "fpas/common/rng.h"
+#include "fpas/planner/cycle_planner.h"
 #include "fpas/planner/dsvp_graph.h"
 #include "fpas/planner/dynamic_rrt.h"
 #include "fpas/planner/frontiers.h"
 #include "fpas/planner/gain.h"
 #include "fpas/planner/graph.h"
+#include "fpas/planner/fpas_equations.h"
 #include "fpas/planner/planner.h"
+#include "fpas/planner/planner_options.h"
 
 namespace fpas::planner {
 
 struct FpasOptions {
-  MapOptions map;
+  /// The map, goal tolerance, path spacing, commitment (here: the reactive stage's bonus for the
+  /// tree node chosen last cycle), unreachable rule and seed (the RRT's sampling).
+  SharedPlannerOptions shared;
   FrontierOptions frontiers;
   RrtOptions rrt;
   GainOptions gain;
@@ -64,7 +69,8 @@ struct FpasOptions {
   bool adaptive_sampling = true;
   /// How the global graph grows: FPAS's Eq. 8, or DSVP's rules (the dsvp-rrt baseline: same
   /// tree, objective and stages, DSVP's fixed-spacing graph; docs/baselines.md).
-  enum class GraphRule { kFpas, kDsvp } graph_rule = GraphRule::kFpas;
+  enum class GraphRule { kFpas, kDsvp };
+  GraphRule graph_rule = GraphRule::kFpas;
   /// DSVP's graph rules (graph_rule = kDsvp only).
   DsvpGraphOptions dsvp_graph;
   /// A replanning subgoal is served by the graph node nearest it within this radius.
@@ -72,39 +78,81 @@ struct FpasOptions {
   /// Global frontiers tried per cycle (nearest the goal first) before giving up this cycle.
   int max_subgoal_attempts = 5;
 
-  /// The vehicle is at the goal within this distance.
-  double goal_tolerance_m = 1.0;
-  /// Consecutive cycles without a new path before the goal is declared unreachable, counted only
-  /// once the previous path is used up or blocked (6 s at 5 Hz: the map settles after a turn).
-  int unreachable_after_cycles = 30;
-  /// Reactive stage: the tree node chosen last cycle gets this bonus on Obj (metres of GoalDist),
-  /// so near-equal random paths do not make the heading flicker. 0 = the paper's plain argmax.
-  double path_commitment_m = 2.0;
-  /// Returned paths are shortcut (traversable shortcuts only) and resampled to this spacing.
-  double path_spacing_m = 1.0;
-  /// Seed of the planner's only RNG (the RRT's sampling).
-  std::uint64_t seed = 1;
+  template <class V>
+  void VisitFields(V& v) {
+    v.Section("shared", shared);
+    VisitOwnFields(v);
+  }
+  template <class V>
+  void VisitOwnFields(V& v) {
+    v.Section("frontiers", frontiers);
+    v.Section("rrt", rrt);
+    v.Section("gain", gain);
+    v(FieldInfo{"k1", "Eq. 3 scale of the gain's weight", 0.0}, k1);
+    v(FieldInfo{"k2_m", "Eq. 3 distance scale (m)", 1e-3}, k2_m);
+    v(FieldInfo{"beta1_m", "Alg. 1: a global frontier must be this much farther from the robot than F_hat (m)"}, beta1_m);
+    v(FieldInfo{"beta2_m", "Alg. 1: the goal-distance margin of stage_margin's test (m)"}, beta2_m);
+    v(FieldInfo{"stage_margin", "how Alg. 1's beta2 test reads"}, stage_margin);
+    v(FieldInfo{"subgoal_switch_margin_m", "keep the replanning subgoal unless another is this much closer to the goal (m)",
+                0.0},
+      subgoal_switch_margin_m);
+    v(FieldInfo{"stage_dwell_m", "hold a new stage until the vehicle has moved this far (m; 0 = per-cycle choice)", 0.0},
+      stage_dwell_m);
+    v(FieldInfo{"stage_dwell_max_cycles", "...or for at most this many cycles", 0, 1e9}, stage_dwell_max_cycles);
+    v(FieldInfo{"subgoal_match_radius_m", "a remembered subgoal is still a frontier if one lies within this (m)", 0.0},
+      subgoal_match_radius_m);
+    v(FieldInfo{"delta_min_m", "Eq. 8 graph spacing threshold (m; < delta_max_m)", 1e-3}, delta_min_m);
+    v(FieldInfo{"delta_max_m", "Eq. 8 graph edge threshold (m; > delta_min_m)", 1e-3}, delta_max_m);
+    v(FieldInfo{"n_max", "Eq. 7 N_max: local frontiers at openness 1", 1e-3}, n_max);
+    v(FieldInfo{"adaptive_sampling", "false: openness ignored (the fpas-fixed ablation)"}, adaptive_sampling);
+    v(FieldInfo{"graph_rule", "how the global graph grows: fpas (Eq. 8) or dsvp"}, graph_rule);
+    v.Section("dsvp_graph", dsvp_graph);
+    v(FieldInfo{"subgoal_connect_radius_m", "a subgoal is served by a graph node within this (m)", 0.0},
+      subgoal_connect_radius_m);
+    v(FieldInfo{"max_subgoal_attempts", "global frontiers tried per cycle", 0, 1e9}, max_subgoal_attempts);
+  }
 };
 
-class FpasPlanner final : public Planner {
+}  // namespace fpas::planner
+
+template <>
+struct fpas::EnumNames<fpas::planner::FpasOptions::GraphRule> {
+  static constexpr std::array<std::pair<planner::FpasOptions::GraphRule, std::string_view>, 2> kNames{{
+      {planner::FpasOptions::GraphRule::kFpas, "fpas"},
+      {planner::FpasOptions::GraphRule::kDsvp, "dsvp"},
+  }};
+};
+
+namespace fpas::planner {
+
+class FpasPlanner final : public CyclePlanner {
  public:
   explicit FpasPlanner(const FpasOptions& options = {}, std::string name = "fpas");
 
-  void UpdateMap(const PointScan& scan, const Pose2& pose_estimate) override;
-  PlanResult Plan(const Pose2& pose_estimate, const Vec2& goal_m) override;
-  const PlannerDiagnostics& Diagnostics() const override { return diagnostics_; }
-  const OccupancyMap& Map() const override { return map_; }
-  void SaveMap(const std::string& path) override { map_.WriteBinary(path); }
-  std::string_view Name() const override { return name_; }
-
-  /// For tests and prior maps: write the 2.5D view or voxels directly.
-  OccupancyMap& MutableMap() { return map_; }
   const FrontierDetector& Frontiers() const { return frontiers_; }
   const DynamicRrt& Tree() const { return tree_; }
   const Graph& GlobalGraph() const { return graph_; }
   const FpasOptions& options() const { return options_; }
 
  private:
+  // The cycle skeleton is CyclePlanner's; what FPAS does differently there:
+  //  - PlanPath is Alg. 1-3 (frontiers, tree, graph, stage choice and dwell); PathStage reports
+  //    the stage it ran.
+  //  - FinishPath shortcuts the path through traversable straight lines before resampling.
+  //  - KeepsCommittedPath is false: FPAS commits inside its stages (the reactive stage's bonus for
+  //    the previous target, the replanning stage's subgoal commitment), and the path it finds is
+  //    always taken.
+  //  - A previous path driven on after a failed search reports the previous cycle's stage
+  //    (ReusedPathStage), and is usable while every segment stays traversable on the 2.5D grid.
+  std::optional<Path2> PlanPath(const Vec2& vehicle_m, const Vec2& goal_m, bool new_goal) override;
+  bool PathStillUsable(const Path2& path) const override;
+  Stage PathStage() const override { return path_stage_; }
+  Stage ReusedPathStage() const override { return diagnostics_.stage; }
+  Path2 FinishPath(const Path2& path) const override;
+  bool KeepsCommittedPath() const override { return false; }
+  void OnNewGoal() override;
+  void FillDiagnostics() override;
+
   std::optional<Path2> DirectPath(const Vec2& vehicle_m, const Vec2& goal_requested_m);
   std::optional<Path2> ReactiveStage(const Vec2& vehicle_m, const Vec2& goal_m);
   std::optional<Path2> ReplanningStage(const Vec2& vehicle_m, const Vec2& goal_m);
@@ -114,27 +162,20 @@ class FpasPlanner final : public Planner {
   std::vector<int> GraphStartNodes(const Vec2& from_m) const;
   /// starts: GraphStartNodes(from_m), computed once by the caller for all its searches.
   std::optional<Path2> GraphPath(const std::vector<int>& starts, const Vec2& from_m, const Vec2& to_m, double to_radius_m);
-  Path2 Finish(Path2 path) const;
-  void FillDiagnostics();
 
   FpasOptions options_;
-  std::string name_;
-  OccupancyMap map_;
   FrontierDetector frontiers_;
   DynamicRrt tree_;
   GainEvaluator gain_;
   Graph graph_;
   DsvpGraphBuilder dsvp_graph_;
   Rng rng_;
-  PlannerDiagnostics diagnostics_;
-  Path2 previous_path_;
+  Stage path_stage_ = Stage::kNone;         // the stage of the path PlanPath returned last
   std::optional<Vec2> previous_target_m_;  // end node of the last reactive path
   std::optional<Vec2> previous_subgoal_m_;  // the frontier the last replanning path led to
   Stage dwell_stage_ = Stage::kNone;        // the stage being held (stage_dwell_m)
   Vec2 dwell_anchor_m_ = Vec2::Zero();      // where the vehicle was when it switched to it
   int dwell_cycles_ = 0;
-  Vec2 previous_goal_m_ = Vec2::Constant(std::numeric_limits<double>::quiet_NaN());
-  int cycles_without_path_ = 0;
 };
 
 }  // namespace fpas::planner

@@ -7,6 +7,7 @@
 
 #include <vector>
 
+#include "fpas/common/fields.h"
 #include "fpas/common/geometry.h"
 #include "fpas/planner/traversability_grid.h"
 
@@ -31,6 +32,19 @@ struct FrontierOptions {
   /// only once out of range (the paper's wording), so a bin hovering at the threshold does not
   /// flip local/global, and with it Alg. 1's stage, every scan.
   bool local_until_out_of_range = false;
+
+  template <class V>
+  void VisitFields(V& v) {
+    v(FieldInfo{"local_radius_m", "frontiers within this of the vehicle are local (m)", 1e-3}, local_radius_m);
+    v(FieldInfo{"cluster_size_m", "frontier cells are binned into squares of this size (m)", 1e-3}, cluster_size_m);
+    v(FieldInfo{"min_cells_per_cluster", "bins with fewer frontier cells are noise", 1, 1e9}, min_cells_per_cluster);
+    v(FieldInfo{"global_merge_radius_m", "a new global frontier this close to another is merged into it (m)", 0.0},
+      global_merge_radius_m);
+    v(FieldInfo{"validate_radius_m", "a global frontier survives while a frontier cell lies within this (m)", 0.0},
+      validate_radius_m);
+    v(FieldInfo{"local_until_out_of_range", "a thinned local frontier stays local until it leaves the range"},
+      local_until_out_of_range);
+  }
 };
 
 struct Frontier {

@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "fpas/common/fields.h"
 #include "fpas/common/geometry.h"
 #include "fpas/planner/traversability_grid.h"
 
@@ -20,6 +21,13 @@ struct GainOptions {
   /// Below this count the gain is 0 (DSVP: 5-10 voxels), so scraps of unknown space left between
   /// rays do not make a path "informative".
   int min_gain_cells = 10;
+
+  template <class V>
+  void VisitFields(V& v) {
+    v(FieldInfo{"radius_m", "unknown cells within this of a node count as its gain (m)", 1e-3}, radius_m);
+    v(FieldInfo{"rays", "rays cast from the node", 1, 1e6}, rays);
+    v(FieldInfo{"min_gain_cells", "below this count the gain is 0", 0, 1e9}, min_gain_cells);
+  }
 };
 
 class GainEvaluator {

@@ -7,12 +7,13 @@
 
 #include <optional>
 
-#include "fpas/planner/baseline_planner.h"
+#include "fpas/planner/cycle_planner.h"
 #include "fpas/planner/d_star_lite.h"
 
 namespace fpas::planner {
 
 struct GridPlannerOptions {
+  SharedPlannerOptions shared;
   /// The search window is the usable region (the world's bounds) when that is finite and at most
   /// max_window_cells; otherwise the box around vehicle and goal grown by this margin.
   double window_margin_m = 40.0;
@@ -29,11 +30,29 @@ struct GridPlannerOptions {
   /// Grid paths are shortcut through passable straight lines (outside the caution zone) up to this
   /// far ahead, so the follower does not zig-zag along cell diagonals (Nav2 smooths its paths too).
   double shortcut_lookahead_m = 10.0;
+
+  template <class V>
+  void VisitFields(V& v) {
+    v.Section("shared", shared);
+    VisitOwnFields(v);
+  }
+  template <class V>
+  void VisitOwnFields(V& v) {
+    v(FieldInfo{"window_margin_m", "the search box around vehicle and goal grows by this (m)", 1e-3}, window_margin_m);
+    v(FieldInfo{"max_window_cells", "the world's bounds are the window when at most this many cells", 1, 1e12},
+      max_window_cells);
+    v(FieldInfo{"start_escape_radius_m", "a vehicle inside an inflation starts from a cell within this (m)", 0.0},
+      start_escape_radius_m);
+    v(FieldInfo{"caution_radius_m", "cells within this of a confirmed obstacle cost more (m; 0 = none)", 0.0},
+      caution_radius_m);
+    v(FieldInfo{"caution_cost_factor", "extra cost of a move between caution cells, per metre", 0.0}, caution_cost_factor);
+    v(FieldInfo{"shortcut_lookahead_m", "grid paths are shortcut up to this far ahead (m)", 0.0}, shortcut_lookahead_m);
+  }
 };
 
-class GridPlanner final : public BaselinePlanner {
+class GridPlanner final : public CyclePlanner {
  public:
-  explicit GridPlanner(const SharedPlannerOptions& shared = {}, const GridPlannerOptions& options = {});
+  explicit GridPlanner(const GridPlannerOptions& options = {});
 
   const GridPlannerOptions& options() const { return options_; }
   const DStarLite& Search() const { return search_; }

@@ -6,6 +6,7 @@
 #include <cstddef>
 #include <optional>
 
+#include "fpas/common/fields.h"
 #include "fpas/common/path.h"
 #include "fpas/planner/traversability_grid.h"
 
@@ -16,6 +17,12 @@ struct GridSearchOptions {
   double window_margin_m = 15.0;
   /// Gives up after this many expanded cells (bounds the cost when no path exists).
   std::size_t max_expansions = 60000;
+
+  template <class V>
+  void VisitFields(V& v) {
+    v(FieldInfo{"window_margin_m", "the search box around the end points grows by this (m)", 0.0}, window_margin_m);
+    v(FieldInfo{"max_expansions", "expanded cells before giving up", 1, 1e12}, max_expansions);
+  }
 };
 
 /// Cell-centre path from `from` to `to` (exact end points), or nothing when `to` is not

@@ -85,6 +85,35 @@ struct MapOptions {
   /// refreshes): ~0.13 MB per metre driven is affordable, a growing per-scan cost is not.
   int maintenance_every_scans = 0;
   TraversabilityOptions traversability;
+
+  template <class V>
+  void VisitFields(V& v) {
+    v(FieldInfo{"resolution_m", "voxel edge length (m)", 1e-3, 10.0}, resolution_m);
+    v(FieldInfo{"prob_hit", "OctoMap sensor model: occupancy probability of a hit", 0.5, 0.999}, prob_hit);
+    v(FieldInfo{"prob_miss", "OctoMap sensor model: occupancy probability of a miss", 1e-3, 0.5}, prob_miss);
+    v(FieldInfo{"clamping_min", "OctoMap lower clamping probability", 1e-3, 0.5}, clamping_min);
+    v(FieldInfo{"clamping_max", "OctoMap upper clamping probability", 0.5, 0.999}, clamping_max);
+    v(FieldInfo{"sensor_height_m", "sensor origin above the ground under the vehicle (m)", 0.0}, sensor_height_m);
+    v(FieldInfo{"free_range_m", "rays clear free space up to this range (m)", 1e-3}, free_range_m);
+    v(FieldInfo{"hit_range_m", "hits farther than this are ignored (m)", 1e-3}, hit_range_m);
+    v(FieldInfo{"min_range_m", "rays ending closer than this are dropped (m)", 0.0}, min_range_m);
+    v(FieldInfo{"ground_window_m", "ground is searched within +- this of the reference height (m)", 0.0}, ground_window_m);
+    v(FieldInfo{"clearance_height_m", "occupied within this above the ground is an obstacle (m)", 1e-3}, clearance_height_m);
+    v(FieldInfo{"band_slope_deg", "the height band widens by tan(this) per metre from the sensor (deg)", 0.0, 89.0},
+      band_slope_deg);
+    v(FieldInfo{"obstacle_run_m", "an occupied vertical run this tall is an obstacle (m)", 0.0}, obstacle_run_m);
+    v(FieldInfo{"far_obstacles_need_span", "beyond free_range_m only hits spanning obstacle_run_m make an obstacle"},
+      far_obstacles_need_span);
+    v(FieldInfo{"overhangs_unknown", "a column with free space under its lowest hit and no ground is unknown"},
+      overhangs_unknown);
+    v(FieldInfo{"thin_near_rays", "clear free space near the sensor with a thinned subset of rays"}, thin_near_rays);
+    v(FieldInfo{"free_space_decimation", "free space is cleared by every D-th ray, interleaved over D scans", 1, 1e6},
+      free_space_decimation);
+    v(FieldInfo{"key_threads", "threads computing ray keys", 1, kMaxKeyThreads}, key_threads);
+    v(FieldInfo{"maintenance_every_scans", "refresh inner nodes and prune every this many scans (0 = never)", 0, 1e9},
+      maintenance_every_scans);
+    v.Section("traversability", traversability);
+  }
 };
 
 /// Occupancy of one voxel as the planners see it.

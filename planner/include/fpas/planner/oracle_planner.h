@@ -8,11 +8,12 @@
 #include <optional>
 
 #include "fpas/common/occupancy_grid2.h"
-#include "fpas/planner/baseline_planner.h"
+#include "fpas/planner/cycle_planner.h"
 
 namespace fpas::planner {
 
 struct OracleOptions {
+  SharedPlannerOptions shared;
   /// The truth's obstacles grow by this before the search. A shortest path touches the inflation
   /// at every corner, and pure pursuit cuts corners: with the 0.4 m every other planner keeps, the
   /// oracle clipped the wall world's corner. 0.7 m keeps it clear at ~1-2% extra length.
@@ -27,13 +28,32 @@ struct OracleOptions {
   double replan_deviation_m = 2.0;
   /// A vehicle standing inside the inflation starts from the nearest free cell within this.
   double start_escape_radius_m = 1.0;
+
+  template <class V>
+  void VisitFields(V& v) {
+    v.Section("shared", shared);
+    VisitOwnFields(v);
+  }
+  template <class V>
+  void VisitOwnFields(V& v) {
+    v(FieldInfo{"inflation_radius_m", "the truth's obstacles grow by this before the search (m; >= min_inflation_radius_m)",
+                0.0},
+      inflation_radius_m);
+    v(FieldInfo{"min_inflation_radius_m", "the inflation tried where the preferred one closes a passage (m)", 0.0},
+      min_inflation_radius_m);
+    v(FieldInfo{"prefer_roomy_ratio", "the tight path is taken when shorter than this fraction of the roomy one", 1e-3, 1.0},
+      prefer_roomy_ratio);
+    v(FieldInfo{"replan_deviation_m", "plan again when the vehicle is farther than this from the path (m)", 1e-3},
+      replan_deviation_m);
+    v(FieldInfo{"start_escape_radius_m", "a vehicle inside the inflation starts from a free cell within this (m)", 0.0},
+      start_escape_radius_m);
+  }
 };
 
-class OraclePlanner final : public BaselinePlanner {
+class OraclePlanner final : public CyclePlanner {
  public:
   /// ground_truth_obstacles: raw (not inflated) obstacle cells; copied and inflated here.
-  OraclePlanner(const SharedPlannerOptions& shared, const OccupancyGrid2& ground_truth_obstacles,
-                const OracleOptions& options = {});
+  explicit OraclePlanner(const OccupancyGrid2& ground_truth_obstacles, const OracleOptions& options = {});
 
   /// The truth inflated by inflation_radius_m, and by min_inflation_radius_m.
   const OccupancyGrid2& InflatedTruth() const { return inflated_; }

@@ -1,15 +1,15 @@
 #pragma once
 // The one planner interface FPAS and every baseline implement, so the episode runner, the
-// benchmarks and the renderer treat them alike. Drive it from the loop at the scan rate:
+// benchmarks and the renderer treat them alike. It names no concrete planner: registry.h owns the
+// names and builds them. Drive it from the loop at the scan rate:
 //
-//   auto planner = MakePlanner("fpas", options);
+//   auto planner = MakePlanner("fpas", config);                     // registry.h
 //   each scan (5 Hz):   planner->UpdateMap(scan, pose);            // timed: map_update_ms
 //                       PlanResult r = planner->Plan(pose, goal);    // timed: plan_ms
 //                       follow r.path (kPathFound), next goal (kGoalReached), stop (kUnreachable)
 //
 // The map, the global graph and the frontier sets persist across goals; just pass the next goal.
 
-#include <memory>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -17,11 +17,10 @@
 #include <vector>
 
 #include "fpas/common/geometry.h"
-#include "fpas/common/occupancy_grid2.h"
 #include "fpas/common/path.h"
 #include "fpas/common/scan.h"
-#include "fpas/planner/fpas_equations.h"
 #include "fpas/planner/occupancy_map.h"
+#include "fpas/planner/stage.h"
 
 namespace fpas::planner {
 
@@ -78,28 +77,5 @@ class Planner {
   virtual void SaveMap(const std::string& path) = 0;
   virtual std::string_view Name() const = 0;
 };
-
-/// What some planners need beyond their options: the oracle plans on the world's ground truth.
-/// Borrowed for the MakePlanner call only (the oracle keeps its own inflated copy).
-struct PlannerPrior {
-  /// Raw (not inflated) obstacle cells of the vehicle's height band over the world's bounds.
-  const OccupancyGrid2* ground_truth_obstacles = nullptr;
-};
-
-struct FpasOptions;
-/// A planner by name (PlannerNames, docs/baselines.md): "fpas" (adaptive sampling), "fpas-paper"
-/// (fpas with Alg. 1 as printed), "fpas-fixed"
-/// (openness ignored), "dsvp-rrt" (FPAS with DSVP's global graph), "far" (visibility graph),
-/// "grid" (D* Lite, free-space assumption), "oracle" (needs prior.ground_truth_obstacles). The
-/// baselines take the map, goal tolerance, spacing and unreachable rule from `options`, their own
-/// settings at their documented defaults. Throws InputError for an unknown name (listing the
-/// known ones) or an oracle without ground truth.
-std::unique_ptr<Planner> MakePlanner(std::string_view name, const FpasOptions& options, const PlannerPrior& prior = {});
-std::vector<std::string> PlannerNames();
-/// `options` with Alg. 1 and Alg. 3's subgoal choice exactly as the paper prints them (literal
-/// beta2, no subgoal commitment, no stage dwell): what the `fpas-paper` planner runs.
-FpasOptions WithPaperStageRules(FpasOptions options);
-/// True for the planners MakePlanner needs prior.ground_truth_obstacles for ("oracle").
-bool NeedsGroundTruth(std::string_view name);
 
 }  // namespace fpas::planner

@@ -10,6 +10,7 @@
 #include <utility>
 #include <vector>
 
+#include "fpas/common/fields.h"
 #include "fpas/common/geometry.h"
 #include "fpas/planner/tiled_grid.h"
 
@@ -40,6 +41,17 @@ struct TraversabilityOptions {
   /// Unbounded by default.
   Vec2 region_min_m = Vec2::Constant(-std::numeric_limits<double>::infinity());
   Vec2 region_max_m = Vec2::Constant(std::numeric_limits<double>::infinity());
+
+  template <class V>
+  void VisitFields(V& v) {
+    v(FieldInfo{"inflation_radius_m", "clearance every edge check keeps from obstacle cells (m)", 0.0}, inflation_radius_m);
+    v(FieldInfo{"max_step_m", "largest ground-height step between adjacent cells of an edge (m)", 0.0}, max_step_m);
+    v(FieldInfo{"max_slope_deg", "steepest average slope along an edge (deg)", 0.0, 90.0}, max_slope_deg);
+    v(FieldInfo{"region_min_x_m", "the usable region's lower x bound (m; unbounded by default)"}, region_min_m.x());
+    v(FieldInfo{"region_min_y_m", "the usable region's lower y bound (m; unbounded by default)"}, region_min_m.y());
+    v(FieldInfo{"region_max_x_m", "the usable region's upper x bound (m; unbounded by default)"}, region_max_m.x());
+    v(FieldInfo{"region_max_y_m", "the usable region's upper y bound (m; unbounded by default)"}, region_max_m.y());
+  }
 };
 
 class TraversabilityGrid {

@@ -1,8 +1,9 @@
 #pragma once
-// What the baselines (far, grid, oracle) share, so they are measured exactly like FPAS: the same
-// OccupancyMap and 2.5D view fed the same scans (map_update_ms comparable), the same goal
-// tolerance, waypoint spacing and "unreachable" rule, and one planning-cycle skeleton. Each
-// baseline supplies only its search (PlanPath) and says whether an old path may still be driven.
+// The planning cycle every planner shares (FPAS and the baselines), so they are measured exactly
+// alike: the same OccupancyMap and 2.5D view fed the same scans (map_update_ms comparable), the
+// same goal tolerance, waypoint spacing and "unreachable" rule (SharedPlannerOptions), and one
+// cycle skeleton. Each planner supplies its search (PlanPath) and says whether an old path may
+// still be driven (PathStillUsable); the hooks below are where FPAS and the baselines differ.
 
 #include <memory>
 #include <optional>
@@ -12,41 +13,23 @@
 #include "fpas/planner/obstacle_layer.h"
 #include "fpas/planner/occupancy_map.h"
 #include "fpas/planner/planner.h"
+#include "fpas/planner/planner_options.h"
 
 namespace fpas::planner {
 
-/// The settings every planner of the bench shares with FPAS (MakePlanner copies them from
-/// FpasOptions, so a baseline sees the map, tolerance and spacing FPAS sees).
-struct SharedPlannerOptions {
-  MapOptions map;
-  /// The vehicle is at the goal within this distance (FpasOptions::goal_tolerance_m).
-  double goal_tolerance_m = 1.0;
-  /// Consecutive cycles with no path (and nothing left of the previous one) before the goal is
-  /// declared unreachable (FpasOptions::unreachable_after_cycles: 3 s at 10 Hz).
-  int unreachable_after_cycles = 30;
-  /// Returned paths carry waypoints at most this far apart (FpasOptions::path_spacing_m).
-  double path_spacing_m = 1.0;
-  /// The previous cycle's path is kept while it stays usable, ends where the new one ends and is
-  /// at most this much longer (FpasOptions::path_commitment_m): the map changes a little every
-  /// cycle, and near-equal routes around an obstacle must not make the vehicle swerve between them.
-  double path_commitment_m = 2.0;
-
-  static SharedPlannerOptions From(const FpasOptions& fpas);
-};
-
-class BaselinePlanner : public Planner {
+class CyclePlanner : public Planner {
  public:
   /// free_space_view: keep an ObstacleLayer over the map (the grid and far planners), brought up
   /// to date with every scan's window at the start of each Plan (its cost counts as planning).
   /// caution_radius_m: the layer's caution zone (obstacle_layer.h), 0 for none.
-  BaselinePlanner(const SharedPlannerOptions& shared, std::string name, bool free_space_view,
-                  double caution_radius_m = 0.0);
+  CyclePlanner(const SharedPlannerOptions& shared, std::string name, bool free_space_view,
+               double caution_radius_m = 0.0);
 
   void UpdateMap(const PointScan& scan, const Pose2& pose_estimate) override;
-  /// The cycle skeleton: goal reached? -> PlanPath -> keep the previous path if it is committed
-  /// to (path_commitment_m) -> resample; when PlanPath finds nothing, the previous path is driven
-  /// on while PathStillUsable accepts it, and after unreachable_after_cycles such cycles with
-  /// nothing left the goal is unreachable.
+  /// The cycle skeleton: goal reached? -> no map yet? -> PlanPath -> FinishPath -> keep the
+  /// previous path if it is committed to (KeepsCommittedPath, path_commitment_m); when PlanPath
+  /// finds nothing, the previous path is driven on while PathStillUsable accepts it, and after
+  /// unreachable_after_cycles such cycles with nothing left the goal is unreachable.
   PlanResult Plan(const Pose2& pose_estimate, const Vec2& goal_m) final;
   const PlannerDiagnostics& Diagnostics() const override { return diagnostics_; }
   const OccupancyMap& Map() const override { return map_; }
@@ -64,12 +47,25 @@ class BaselinePlanner : public Planner {
 
  protected:
   /// One search from the vehicle toward the goal (a new goal has reset the per-goal state);
-  /// nullopt when nothing was found this cycle. Fills its own diagnostics (stage, graph, timings).
+  /// nullopt when nothing was found this cycle. Fills its own diagnostics (graph, timings).
   virtual std::optional<Path2> PlanPath(const Vec2& vehicle_m, const Vec2& goal_m, bool new_goal) = 0;
   /// May the vehicle drive on along this (the previous) path after a failed search?
   virtual bool PathStillUsable(const Path2& path) const = 0;
   /// False for planners that do not plan on the map (the oracle): they plan before any scan.
   virtual bool NeedsMap() const { return true; }
+  /// The stage of the path PlanPath just returned (FPAS's stages; the baselines have none).
+  virtual Stage PathStage() const { return Stage::kDirectToGoal; }
+  /// The stage reported while the previous path is driven on after a failed search.
+  virtual Stage ReusedPathStage() const { return Stage::kDirectToGoal; }
+  /// What a found path becomes before it is returned: resampled to path_spacing_m.
+  virtual Path2 FinishPath(const Path2& path) const;
+  /// Whether the skeleton keeps the previous path over a new one that ends at the same place and
+  /// is at most path_commitment_m shorter (the baselines). FPAS commits inside its stages instead.
+  virtual bool KeepsCommittedPath() const { return true; }
+  /// Called when the goal changes (before PlanPath sees new_goal): forget per-goal commitments.
+  virtual void OnNewGoal() {}
+  /// Called at the end of every cycle, before plan_ms is taken: copy state into diagnostics_.
+  virtual void FillDiagnostics() {}
   /// Every segment passable in the obstacle layer (the first may start inside an inflation): the
   /// free-space planners' PathStillUsable.
   bool PathPassable(const Path2& path) const;

@@ -1,52 +1,48 @@
-#include "fpas/planner/baseline_planner.h"
+#include "fpas/planner/cycle_planner.h"
 
 #include "fpas/common/error.h"
 #include "fpas/common/stopwatch.h"
-#include "fpas/planner/fpas_planner.h"
 #include "fpas/planner/path_tools.h"
 
 namespace fpas::planner {
 
-SharedPlannerOptions SharedPlannerOptions::From(const FpasOptions& fpas) {
-  SharedPlannerOptions shared;
-  shared.map = fpas.map;
-  shared.goal_tolerance_m = fpas.goal_tolerance_m;
-  shared.unreachable_after_cycles = fpas.unreachable_after_cycles;
-  shared.path_spacing_m = fpas.path_spacing_m;
-  shared.path_commitment_m = fpas.path_commitment_m;
-  return shared;
-}
-
-BaselinePlanner::BaselinePlanner(const SharedPlannerOptions& shared, std::string name, bool free_space_view,
-                                 double caution_radius_m)
+CyclePlanner::CyclePlanner(const SharedPlannerOptions& shared, std::string name, bool free_space_view,
+                           double caution_radius_m)
     : map_(shared.map), shared_(shared), name_(std::move(name)) {
   if (free_space_view) layer_ = std::make_unique<ObstacleLayer>(map_.Grid(), shared.map.free_range_m, caution_radius_m);
   if (!(shared.path_spacing_m > 0.0)) throw InputError(name_ + ": path_spacing_m must be > 0");
   if (!(shared.goal_tolerance_m > 0.0)) throw InputError(name_ + ": goal_tolerance_m must be > 0");
 }
 
-void BaselinePlanner::UpdateMap(const PointScan& scan, const Pose2& /*pose_estimate*/) {
+void CyclePlanner::UpdateMap(const PointScan& scan, const Pose2& /*pose_estimate*/) {
+  // The scan is world-frame with its own origin; the pose is not needed to insert it.
   Stopwatch watch;
   diagnostics_.last_insert = map_.InsertScan(scan);
   diagnostics_.map_update_ms = watch.ElapsedMilliseconds();
   if (layer_) scans_since_plan_.push_back(scan.origin_world.head<2>());
 }
 
-PlanResult BaselinePlanner::Plan(const Pose2& pose_estimate, const Vec2& goal_m) {
+Path2 CyclePlanner::FinishPath(const Path2& path) const { return ResamplePath(path, shared_.path_spacing_m); }
+
+PlanResult CyclePlanner::Plan(const Pose2& pose_estimate, const Vec2& goal_m) {
   Stopwatch total;
   const Vec2 vehicle = pose_estimate.position_m;
   const bool new_goal = !have_goal_ || !(goal_m - previous_goal_m_).isZero(1e-9);
-  if (new_goal) {
+  if (new_goal) {  // a new goal: forget the old commitments
     have_goal_ = true;
     previous_goal_m_ = goal_m;
     previous_path_.clear();
     cycles_without_path_ = 0;
+    OnNewGoal();
   }
+  diagnostics_.subgoal.reset();
   diagnostics_.reused_previous_path = false;
+  diagnostics_.best_objective = 0.0;
   PlanResult result;
   auto finish = [&](PlanResult r) {
     diagnostics_.stage = r.stage;
     diagnostics_.path = r.path;
+    FillDiagnostics();
     diagnostics_.plan_ms = total.ElapsedMilliseconds();
     return r;
   };
@@ -60,12 +56,14 @@ PlanResult BaselinePlanner::Plan(const Pose2& pose_estimate, const Vec2& goal_m)
     scans_since_plan_.clear();
   }
 
+  // FPAS's searches never return fewer than two waypoints, so the size test only screens the
+  // baselines' degenerate paths.
   if (std::optional<Path2> path = PlanPath(vehicle, goal_m, new_goal); path && path->size() >= 2) {
     cycles_without_path_ = 0;
     result.status = PlanStatus::kPathFound;
-    result.stage = Stage::kDirectToGoal;
-    result.path = ResamplePath(*path, shared_.path_spacing_m);
-    if (previous_path_.size() >= 2 && (previous_path_.back() - result.path.back()).norm() < 1e-9) {
+    result.stage = PathStage();
+    result.path = FinishPath(*path);
+    if (KeepsCommittedPath() && previous_path_.size() >= 2 && (previous_path_.back() - result.path.back()).norm() < 1e-9) {
       const Path2 rest = RemainingPath(previous_path_, vehicle);
       if (rest.size() >= 2 && PathLength(rest) <= PathLength(result.path) + shared_.path_commitment_m &&
           PathStillUsable(rest)) {
@@ -83,18 +81,19 @@ PlanResult BaselinePlanner::Plan(const Pose2& pose_estimate, const Vec2& goal_m)
     if (rest.size() >= 2 && PathStillUsable(rest)) {
       diagnostics_.reused_previous_path = true;
       result.status = PlanStatus::kPathFound;
-      result.stage = Stage::kDirectToGoal;
+      result.stage = ReusedPathStage();
       result.path = rest;
       previous_path_ = rest;
       return finish(result);
     }
   }
+  // Nothing left to follow either: after enough such cycles the goal is out of reach.
   result.status =
       cycles_without_path_ >= shared_.unreachable_after_cycles ? PlanStatus::kUnreachable : PlanStatus::kNoPath;
   return finish(result);
 }
 
-bool BaselinePlanner::PathPassable(const Path2& path) const {
+bool CyclePlanner::PathPassable(const Path2& path) const {
   for (std::size_t i = 1; i < path.size(); ++i) {
     if (!layer_->SegmentPassable(path[i - 1], path[i], i == 1)) return false;
   }

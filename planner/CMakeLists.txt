@@ -24,9 +24,9 @@ fpas_add_module(planner
     src/registry.cpp
   PUBLIC_DEPS fpas::common
   PRIVATE_DEPS ${OCTOMAP_LIBRARIES} Threads::Threads fpas::opencv)
-# OctoMap headers stay private: only occupancy_map.cpp includes them (the public header
-# forward-declares octomap::OcTree), except for users of OccupancyMap::Tree().
-target_include_directories(fpas_planner SYSTEM PUBLIC ${OCTOMAP_INCLUDE_DIRS})
+# OctoMap stays private: only occupancy_map.cpp includes it (the public header forward-declares
+# octomap::OcTree and exposes voxels as VoxelKey).
+target_include_directories(fpas_planner SYSTEM PRIVATE ${OCTOMAP_INCLUDE_DIRS})
 
 # Test / benchmark support (synthetic scans, ASCII maps): never linked into the product.
 if(FPAS_BUILD_TESTS OR FPAS_BUILD_BENCHMARKS)

@@ -1,10 +1,8 @@
 #include "fpas/app/frame_state.h"
 
-#include <octomap/octomap.h>
-
 #include <algorithm>
 #include <array>
-#include <bit>
+#include <iterator>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -26,50 +24,6 @@ bool IsAboveGround(std::uint64_t key, double resolution_m, const worlds::HeightG
   return c.z() >= terrain.HeightAt(c.head<2>()) + kAboveGroundM;
 }
 
-/// OcTree::search for a run of keys that lie close together: each descent starts from the
-/// deepest node the previous key's path shares with this one instead of the root (a 16-level
-/// descent is most of a lookup; neighbouring keys share all but the last few levels). Same
-/// answers as search(); valid while the tree does not change.
-class OcTreeLookup {
- public:
-  explicit OcTreeLookup(const octomap::OcTree& tree) : tree_(tree) { path_[0] = tree.getRoot(); }
-
-  bool IsOccupied(std::uint64_t packed) {
-    const octomap::OcTreeNode* node = Search(packed);
-    return node != nullptr && tree_.isNodeOccupied(node);
-  }
-
- private:
-  const octomap::OcTreeNode* Search(std::uint64_t packed) {
-    if (path_[0] == nullptr) return nullptr;
-    const octomap::OcTreeKey key(static_cast<std::uint16_t>(packed & 0xffff), static_cast<std::uint16_t>((packed >> 16) & 0xffff),
-                                 static_cast<std::uint16_t>((packed >> 32) & 0xffff));
-    const unsigned depth = tree_.getTreeDepth();
-    // The node at depth d is fixed by the keys' bits above (depth - d): shared while those agree.
-    const unsigned diff = static_cast<unsigned>((key[0] ^ last_[0]) | (key[1] ^ last_[1]) | (key[2] ^ last_[2]));
-    int d = std::min(valid_depth_, static_cast<int>(depth) - static_cast<int>(std::bit_width(diff)));
-    d = std::max(d, 0);
-    last_ = key;
-    for (; d < static_cast<int>(depth); ++d) {
-      const octomap::OcTreeNode* node = path_[static_cast<std::size_t>(d)];
-      const unsigned child = octomap::computeChildIdx(key, static_cast<int>(depth) - 1 - d);
-      if (!tree_.nodeChildExists(node, child)) {
-        valid_depth_ = d;
-        return tree_.nodeHasChildren(node) ? nullptr : node;  // a pruned leaf covers the key
-      }
-      path_[static_cast<std::size_t>(d) + 1] = tree_.getNodeChild(node, child);
-    }
-    valid_depth_ = static_cast<int>(depth);
-    return path_[depth];
-  }
-
-  const octomap::OcTree& tree_;
-  std::array<const octomap::OcTreeNode*, 17> path_{};  // path_[d]: the last key's node at depth d
-  octomap::OcTreeKey last_{0, 0, 0};
-  int valid_depth_ = 0;  // path_[0..valid_depth_] belong to last_
-};
-
-std::uint64_t Pack(const octomap::OcTreeKey& k) { return PackVoxelKey(k[0], k[1], k[2]); }
 
 }  // namespace
 
@@ -93,14 +47,11 @@ VehicleShape VehicleShape::Of(const vehicles::VehicleParams& p) {
           p.center_of_mass_height_m, p.wheel_radius_m, p.wheel_width_m};
 }
 
-std::uint64_t PackVoxelKey(std::uint16_t kx, std::uint16_t ky, std::uint16_t kz) {
-  return static_cast<std::uint64_t>(kx) | (static_cast<std::uint64_t>(ky) << 16) | (static_cast<std::uint64_t>(kz) << 32);
-}
+// The map's one voxel key packing and centre (planner::VoxelKey), for the keys the sets carry.
+std::uint64_t PackVoxelKey(std::uint16_t kx, std::uint16_t ky, std::uint16_t kz) { return planner::VoxelKey{kx, ky, kz}.Packed(); }
 
 Vec3 VoxelCenter(std::uint64_t key, double resolution_m) {
-  // OcTreeBaseImpl::keyToCoord at the finest depth; tree_max_val = 2^15 for the 16-level tree.
-  const auto coord = [&](std::uint64_t k) { return (static_cast<double>(static_cast<int>(k & 0xffff) - 32768) + 0.5) * resolution_m; };
-  return {coord(key), coord(key >> 16), coord(key >> 32)};
+  return planner::VoxelCenter(planner::VoxelKey::FromPacked(key), resolution_m);
 }
 
 Eigen::Vector3f FrameState::LidarReturnWorld(std::size_t i) const {
@@ -129,30 +80,12 @@ bool SameFrame(const FrameState& a, const FrameState& b) {
 }
 
 std::vector<std::uint64_t> OccupiedVoxelsAboveGround(const planner::OccupancyMap& map, const worlds::HeightGrid& terrain) {
-  const octomap::OcTree& tree = map.Tree();
-  const double resolution_m = tree.getResolution();
+  const double resolution_m = map.options().resolution_m;
   std::vector<std::uint64_t> keys;
-  for (auto it = tree.begin_leafs(), end = tree.end_leafs(); it != end; ++it) {
-    if (!tree.isNodeOccupied(*it)) continue;
-    if (it.getDepth() == tree.getTreeDepth()) {
-      const std::uint64_t key = Pack(it.getKey());
-      if (IsAboveGround(key, resolution_m, terrain)) keys.push_back(key);
-      continue;
-    }
-    // A pruned node (only with map maintenance on): every finest voxel under it.
-    const int n = static_cast<int>(std::lround(it.getSize() / resolution_m));
-    const octomap::point3d c = it.getCoordinate();
-    const double corner = -0.5 * it.getSize() + 0.5 * resolution_m;
-    for (int i = 0; i < n; ++i) {
-      for (int j = 0; j < n; ++j) {
-        for (int k = 0; k < n; ++k) {
-          const std::uint64_t key = Pack(tree.coordToKey(c.x() + corner + i * resolution_m, c.y() + corner + j * resolution_m,
-                                                         c.z() + corner + k * resolution_m));
-          if (IsAboveGround(key, resolution_m, terrain)) keys.push_back(key);
-        }
-      }
-    }
-  }
+  map.ForEachOccupiedVoxel([&](const planner::VoxelKey& voxel) {
+    const std::uint64_t key = voxel.Packed();
+    if (IsAboveGround(key, resolution_m, terrain)) keys.push_back(key);
+  });
   std::sort(keys.begin(), keys.end());
   keys.erase(std::unique(keys.begin(), keys.end()), keys.end());
   return keys;
@@ -164,44 +97,31 @@ void FrameStateBuilder::UpdateVoxels(const EpisodeView& view) {
   const planner::OccupancyMap& map = view.planner.Map();
   const std::size_t scans = map.ScanCount();
   if (voxels_ != nullptr && scans == scans_seen_) return;
-  const double resolution_m = map.Tree().getResolution();
+  const double resolution_m = map.options().resolution_m;
   std::vector<std::uint64_t> keys;
-  if (voxels_ == nullptr || scans != scans_seen_ + 1 || view.last_scan.size() == 0) {
+  if (voxels_ == nullptr || scans != scans_seen_ + 1) {
     // Frames slower than scans (or the first one): walk the whole tree.
     keys = OccupiedVoxelsAboveGround(map, view.world.terrain);
   } else {
-    const octomap::OcTree& tree = map.Tree();
-    OcTreeLookup lookup(tree);
-    const std::vector<std::uint64_t>& before = voxels_->keys;
-    // Freed voxels can only lie within the scan's free-space range (plus a voxel's diagonal).
-    const Vec3 origin = view.last_scan.origin_world;
-    const double reach_m = map.options().free_range_m + 2.0 * resolution_m;
-    keys.reserve(before.size() + 64);
-    for (std::uint64_t key : before) {
-      if ((VoxelCenter(key, resolution_m) - origin).squaredNorm() > reach_m * reach_m || lookup.IsOccupied(key)) keys.push_back(key);
-    }
-    // New occupied voxels can only lie at the end points of the scan's returns.
-    std::vector<std::uint64_t> candidates;
-    candidates.reserve(view.last_scan.size());
-    for (std::size_t i = 0; i < view.last_scan.size(); ++i) {
-      if (!view.last_scan.is_return[i]) continue;
-      const Eigen::Vector3f& p = view.last_scan.points_world[i];
-      octomap::OcTreeKey key;
-      if (tree.coordToKeyChecked(octomap::point3d(p.x(), p.y(), p.z()), key)) candidates.push_back(Pack(key));
-    }
-    std::sort(candidates.begin(), candidates.end());
-    candidates.erase(std::unique(candidates.begin(), candidates.end()), candidates.end());
+    // One scan since the last frame: the voxels it changed are the only difference.
+    std::vector<std::uint64_t> freed;
     std::vector<std::uint64_t> added;
-    for (std::uint64_t key : candidates) {
-      // Most returns are ground: the cheap height test first spares their lookups.
-      if (IsAboveGround(key, resolution_m, view.world.terrain) && !std::binary_search(before.begin(), before.end(), key) &&
-          lookup.IsOccupied(key)) {
+    for (const planner::VoxelChange& change : map.LastChangedVoxels()) {
+      const std::uint64_t key = change.key.Packed();
+      if (change.state != planner::VoxelState::kOccupied) {
+        freed.push_back(key);
+      } else if (IsAboveGround(key, resolution_m, view.world.terrain)) {
         added.push_back(key);
       }
     }
-    std::vector<std::uint64_t> merged(keys.size() + added.size());
-    std::merge(keys.begin(), keys.end(), added.begin(), added.end(), merged.begin());
-    keys = std::move(merged);
+    std::sort(freed.begin(), freed.end());
+    std::sort(added.begin(), added.end());
+    const std::vector<std::uint64_t>& before = voxels_->keys;
+    std::vector<std::uint64_t> kept;
+    kept.reserve(before.size());
+    std::set_difference(before.begin(), before.end(), freed.begin(), freed.end(), std::back_inserter(kept));
+    keys.reserve(kept.size() + added.size());
+    std::set_union(kept.begin(), kept.end(), added.begin(), added.end(), std::back_inserter(keys));
   }
   scans_seen_ = scans;
   if (voxels_ == nullptr || keys != voxels_->keys) voxels_ = std::make_shared<const VoxelSet>(VoxelSet{resolution_m, std::move(keys)});

@@ -4,6 +4,7 @@
 #include <bit>
 #include <cmath>
 #include <fstream>
+#include <stdexcept>
 #include <thread>
 
 #include <octomap/OcTree.h>
@@ -15,19 +16,19 @@ namespace fpas::planner {
 
 namespace {
 
-// A voxel key packed into 64 bits: x | y | z, so the upper 32 bits of (packed >> 16) name the
-// voxel column (the 2.5D cell) and the key hashes cheaply in FlatKeySet.
-std::uint64_t Pack(const octomap::OcTreeKey& k) {
-  return (static_cast<std::uint64_t>(k[0]) << 32) | (static_cast<std::uint64_t>(k[1]) << 16) | k[2];
-}
+// Keys travel packed (VoxelKey::Packed) through the key sets, which hash them cheaply.
+std::uint64_t Pack(const octomap::OcTreeKey& k) { return VoxelKey{k[0], k[1], k[2]}.Packed(); }
 octomap::OcTreeKey Unpack(std::uint64_t packed) {
-  return octomap::OcTreeKey(static_cast<octomap::key_type>(packed >> 32),
-                            static_cast<octomap::key_type>((packed >> 16) & 0xFFFF),
-                            static_cast<octomap::key_type>(packed & 0xFFFF));
+  const VoxelKey key = VoxelKey::FromPacked(packed);
+  return octomap::OcTreeKey(key.x, key.y, key.z);
 }
-std::uint32_t ColumnOf(std::uint64_t packed) { return static_cast<std::uint32_t>(packed >> 16); }
+// A voxel column (the 2.5D cell) as kx << 16 | ky: sorted, columns are re-derived x-major.
+std::uint32_t ColumnOf(std::uint64_t packed) {
+  const VoxelKey key = VoxelKey::FromPacked(packed);
+  return (static_cast<std::uint32_t>(key.x) << 16) | key.y;
+}
 
-constexpr std::int32_t kKeyOffset = 1 << 15;  // OctoMap's tree_max_val for 16 levels
+constexpr std::int32_t kKeyOffset = VoxelKey::kOffset;
 
 // Open-addressing set of packed keys, for deduplicating ~10^5 ray keys per scan: an order of
 // magnitude cheaper than sorting them or than octomap::KeySet (a node-based unordered_set).
@@ -150,6 +151,7 @@ OccupancyMap::OccupancyMap(const MapOptions& options)
       tree_(std::make_unique<octomap::OcTree>(options.resolution_m)),
       grid_(options.resolution_m, options.traversability),
       scratch_(std::make_unique<Scratch>()) {
+  if (tree_->getTreeDepth() != 16) throw std::logic_error("OccupancyMap: VoxelKey assumes OctoMap's 16-level tree");
   if (options.free_range_m <= 0.0 || options.hit_range_m <= 0.0) {
     throw InputError("MapOptions: free_range_m and hit_range_m must be > 0");
   }
@@ -285,6 +287,7 @@ InsertStats OccupancyMap::InsertScan(const PointScan& scan) {
 void OccupancyMap::ApplyUpdates(const std::vector<std::uint64_t>& free_keys,
                                 const std::vector<std::uint64_t>& occupied_keys, InsertStats& stats) {
   changed_columns_.clear();
+  changed_voxels_.clear();
   const float clamp_min = tree_->getClampingThresMinLog();
   const float clamp_max = tree_->getClampingThresMaxLog();
   auto apply = [&](const std::vector<std::uint64_t>& keys, bool occupied) {
@@ -307,6 +310,7 @@ void OccupancyMap::ApplyUpdates(const std::vector<std::uint64_t>& free_keys,
       if (new_state != old_state) {
         ++stats.changed_voxels;
         changed_columns_.push_back(ColumnOf(packed));
+        changed_voxels_.push_back({VoxelKey::FromPacked(packed), new_state});
       }
     }
   };
@@ -342,19 +346,17 @@ void OccupancyMap::UpdateVoxels(const std::vector<Vec3>& occupied_world,
 }
 
 bool OccupancyMap::IsSaturatedFree(std::uint64_t packed) const {
-  const auto kx = static_cast<std::int32_t>(packed >> 32);
-  const auto ky = static_cast<std::int32_t>((packed >> 16) & 0xFFFF);
-  const SaturatedFreeColumn* column = saturated_free_.Find({kx - kKeyOffset, ky - kKeyOffset});
+  const VoxelKey key = VoxelKey::FromPacked(packed);
+  const SaturatedFreeColumn* column = saturated_free_.Find(key.Column());
   if (column == nullptr || column->bits == 0) return false;
-  const std::int32_t bit = static_cast<std::int32_t>(packed & 0xFFFF) - column->base_kz;
+  const std::int32_t bit = std::int32_t{key.z} - column->base_kz;
   return bit >= 0 && bit < 64 && ((column->bits >> bit) & 1U) != 0;
 }
 
 void OccupancyMap::SetSaturatedFree(std::uint64_t packed, bool saturated) {
-  const auto kx = static_cast<std::int32_t>(packed >> 32);
-  const auto ky = static_cast<std::int32_t>((packed >> 16) & 0xFFFF);
-  const auto kz = static_cast<std::int32_t>(packed & 0xFFFF);
-  SaturatedFreeColumn& column = saturated_free_.Mutable({kx - kKeyOffset, ky - kKeyOffset});
+  const VoxelKey key = VoxelKey::FromPacked(packed);
+  const std::int32_t kz = key.z;
+  SaturatedFreeColumn& column = saturated_free_.Mutable(key.Column());
   if (column.bits == 0) column.base_kz = kz - 32;  // (re)centre an empty window on this voxel
   const std::int32_t bit = kz - column.base_kz;
   if (bit < 0 || bit >= 64) return;  // outside the cached window: always looked up in the tree
@@ -478,6 +480,43 @@ VoxelState OccupancyMap::Voxel(const Vec3& p_world) const {
 }
 
 std::size_t OccupancyMap::LeafCount() const { return tree_->getNumLeafNodes(); }
+
+std::size_t OccupancyMap::MemoryUsageBytes() const { return tree_->memoryUsage(); }
+
+std::optional<VoxelKey> OccupancyMap::KeyOf(const Vec3& p_world) const {
+  octomap::OcTreeKey key;
+  if (!tree_->coordToKeyChecked(octomap::point3d(static_cast<float>(p_world.x()), static_cast<float>(p_world.y()),
+                                                 static_cast<float>(p_world.z())),
+                                key)) {
+    return std::nullopt;
+  }
+  return VoxelKey{key[0], key[1], key[2]};
+}
+
+void OccupancyMap::ForEachOccupiedVoxel(const std::function<void(const VoxelKey&)>& f) const {
+  const double resolution_m = options_.resolution_m;
+  for (auto it = tree_->begin_leafs(), end = tree_->end_leafs(); it != end; ++it) {
+    if (!tree_->isNodeOccupied(*it)) continue;
+    if (it.getDepth() == tree_->getTreeDepth()) {
+      const octomap::OcTreeKey k = it.getKey();
+      f(VoxelKey{k[0], k[1], k[2]});
+      continue;
+    }
+    // A pruned node (only with map maintenance on): every finest voxel under it.
+    const int n = static_cast<int>(std::lround(it.getSize() / resolution_m));
+    const octomap::point3d c = it.getCoordinate();
+    const double corner = -0.5 * it.getSize() + 0.5 * resolution_m;
+    for (int i = 0; i < n; ++i) {
+      for (int j = 0; j < n; ++j) {
+        for (int k = 0; k < n; ++k) {
+          const octomap::OcTreeKey key = tree_->coordToKey(c.x() + corner + i * resolution_m, c.y() + corner + j * resolution_m,
+                                                           c.z() + corner + k * resolution_m);
+          f(VoxelKey{key[0], key[1], key[2]});
+        }
+      }
+    }
+  }
+}
 
 void OccupancyMap::WriteBinary(const std::string& path) {
   tree_->updateInnerOccupancy();

@@ -8,7 +8,6 @@
 #include <cstdlib>
 #include <string>
 
-#include <octomap/OcTree.h>
 
 #include "fpas/common/rng.h"
 #include "fpas/planner/fpas_planner.h"
@@ -150,7 +149,7 @@ TEST(SyntheticLoop, DISABLED_SoakLongForestRoute) {
     out.Print(("leg " + std::to_string(leg)).c_str());
   }
   std::printf("octree: %zu leaves, %.1f MB; %zu global frontiers\n", planner.Map().LeafCount(),
-              static_cast<double>(planner.Map().Tree().memoryUsage()) / 1e6,
+              static_cast<double>(planner.Map().MemoryUsageBytes()) / 1e6,
               planner.Diagnostics().global_frontiers.size());
 }
 

@@ -7,7 +7,10 @@
 // changed are re-derived into the 2.5D grid.
 
 #include <cstddef>
+#include <cstdint>
+#include <functional>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -119,6 +122,41 @@ struct MapOptions {
 /// Occupancy of one voxel as the planners see it.
 enum class VoxelState : std::uint8_t { kUnknown, kFree, kOccupied };
 
+/// A voxel of the map at its finest depth, by its index on each axis plus kVoxelKeyOffset (what
+/// OctoMap calls an OcTreeKey). The one key type of the map, filming and the episode logs.
+struct VoxelKey {
+  /// OctoMap's tree_max_val for its 16-level trees: index 0 is key 32768.
+  static constexpr std::int32_t kOffset = 1 << 15;
+
+  std::uint16_t x = 0;
+  std::uint16_t y = 0;
+  std::uint16_t z = 0;
+
+  /// The one 64-bit packing: x | y << 16 | z << 32 (sorted packed keys run layer by layer).
+  constexpr std::uint64_t Packed() const {
+    return static_cast<std::uint64_t>(x) | (static_cast<std::uint64_t>(y) << 16) | (static_cast<std::uint64_t>(z) << 32);
+  }
+  static constexpr VoxelKey FromPacked(std::uint64_t packed) {
+    return {static_cast<std::uint16_t>(packed & 0xFFFF), static_cast<std::uint16_t>((packed >> 16) & 0xFFFF),
+            static_cast<std::uint16_t>((packed >> 32) & 0xFFFF)};
+  }
+  /// The 2.5D cell of the voxel's column.
+  constexpr CellIndex Column() const { return {std::int32_t{x} - kOffset, std::int32_t{y} - kOffset}; }
+  friend constexpr bool operator==(const VoxelKey&, const VoxelKey&) = default;
+};
+
+/// Centre of a voxel in a map of this resolution (OctoMap's keyToCoord at the finest depth).
+inline Vec3 VoxelCenter(const VoxelKey& key, double resolution_m) {
+  const auto coord = [&](std::uint16_t k) { return (static_cast<double>(std::int32_t{k} - VoxelKey::kOffset) + 0.5) * resolution_m; };
+  return {coord(key.x), coord(key.y), coord(key.z)};
+}
+
+/// A voxel whose state changed, and its state now.
+struct VoxelChange {
+  VoxelKey key;
+  VoxelState state = VoxelState::kUnknown;
+};
+
 /// What one insertion did (diagnostics and benchmark counters).
 struct InsertStats {
   std::size_t rays = 0;
@@ -145,16 +183,24 @@ class OccupancyMap {
                     double ground_ref_z_m);
 
   VoxelState Voxel(const Vec3& p_world) const;
+  /// The voxel containing p, or nothing outside the map's range.
+  std::optional<VoxelKey> KeyOf(const Vec3& p_world) const;
+  /// f(key) for every occupied voxel at the finest depth (pruned nodes expanded), in tree order.
+  void ForEachOccupiedVoxel(const std::function<void(const VoxelKey&)>& f) const;
+  /// The voxels whose state (unknown / free / occupied) the last InsertScan changed, in the order
+  /// it changed them (each at most once). Direct writes (UpdateVoxels) are not recorded.
+  const std::vector<VoxelChange>& LastChangedVoxels() const { return changed_voxels_; }
   const TraversabilityGrid& Grid() const { return grid_; }
   /// For tests and baselines that write the 2.5D view directly.
   TraversabilityGrid& MutableGrid() { return grid_; }
-  const octomap::OcTree& Tree() const { return *tree_; }
   const MapOptions& options() const { return options_; }
 
   /// Reference ground height of the last inserted scan (0 before the first one).
   double ReferenceGroundZ() const { return reference_ground_z_m_; }
   std::size_t ScanCount() const { return scan_count_; }
   std::size_t LeafCount() const;
+  /// The OcTree's memory use (bytes).
+  std::size_t MemoryUsageBytes() const;
 
   /// Writes the OcTree as OctoMap binary (.bt, opens in octovis). Refreshes inner nodes first.
   /// Throws InputError when the file cannot be written.
@@ -173,6 +219,7 @@ class OccupancyMap {
   double reference_ground_z_m_ = 0.0;
   std::size_t scan_count_ = 0;
   std::vector<std::uint32_t> changed_columns_;  // scratch, reused between scans
+  std::vector<VoxelChange> changed_voxels_;     // LastChangedVoxels
   struct Scratch;
   std::unique_ptr<Scratch> scratch_;
   // Which voxels of each column are at the free clamping threshold (a free update changes

@@ -17,7 +17,7 @@
 #include "fpas/app/sweep/sweep_runner.h"
 #include "fpas/app/records/files.h"
 #include "fpas/common/error.h"
-#include "fpas/planner/planner.h"
+#include "fpas/planner/registry.h"
 #include "fpas/worlds/registry.h"
 #include "fpas/app/records/version.h"
 

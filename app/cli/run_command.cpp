@@ -16,7 +16,7 @@
 #include "fpas/app/records/files.h"
 #include "fpas/common/error.h"
 #include "fpas/planner/occupancy_map.h"
-#include "fpas/planner/planner.h"
+#include "fpas/planner/registry.h"
 #include "fpas/worlds/ground_truth.h"
 #include "fpas/worlds/registry.h"
 #include "fpas/worlds/world_fingerprint.h"
@@ -110,34 +110,34 @@ void AddSensorAndMapOptions(CLI::App& cmd, RunArguments& args) {
   cmd.add_option("--lidar-azimuth-samples", args.options.lidar.azimuth_samples, "LiDAR samples per ring")->capture_default_str();
   cmd.add_option("--lidar-rate", args.options.lidar.rate_hz, "LiDAR scan rate (Hz); the planner runs once per scan")
       ->capture_default_str();
-  cmd.add_option("--map-threads", args.options.planner_options.map.key_threads, "Threads computing OctoMap ray keys")
+  cmd.add_option("--map-threads", args.options.planner_options.shared.map.key_threads, "Threads computing OctoMap ray keys")
       ->check(CLI::Range(1, planner::kMaxKeyThreads))
       ->capture_default_str();
 }
 
 /// FPAS's stage-selection options.
 void AddStageOptions(CLI::App& cmd, RunArguments& args) {
-  cmd.add_option("--stage-margin", args.options.planner_options.stage_margin,
+  cmd.add_option("--stage-margin", args.options.planner_options.fpas.stage_margin,
                   "How FPAS applies Alg. 1's beta2 test: literal (as printed), favour-reactive (the text's intent) or cost-to-go (docs/algorithm.md)")
       ->transform(CLI::CheckedTransformer(std::map<std::string, planner::StageMargin>{
           {"literal", planner::StageMargin::kLiteral},
           {"favour-reactive", planner::StageMargin::kFavourReactive},
           {"cost-to-go", planner::StageMargin::kCostToGo}}))
       ->option_text("literal|favour-reactive|cost-to-go")
-      ->default_str(planner::ToString(args.options.planner_options.stage_margin));
-  cmd.add_option("--subgoal-switch-margin", args.options.planner_options.subgoal_switch_margin_m,
+      ->default_str(planner::ToString(args.options.planner_options.fpas.stage_margin));
+  cmd.add_option("--subgoal-switch-margin", args.options.planner_options.fpas.subgoal_switch_margin_m,
                   "FPAS keeps its replanning subgoal unless another frontier is this much closer to the goal (m; 0: re-pick every cycle)")
       ->check(CLI::NonNegativeNumber)
       ->capture_default_str();
-  cmd.add_option("--stage-dwell", args.options.planner_options.stage_dwell_m,
+  cmd.add_option("--stage-dwell", args.options.planner_options.fpas.stage_dwell_m,
                   "FPAS holds a new stage until the vehicle has moved this far (m; 0: Alg. 1's choice every cycle)")
       ->check(CLI::NonNegativeNumber)
       ->capture_default_str();
-  cmd.add_flag("--local-frontiers-until-out-of-range", args.options.planner_options.frontiers.local_until_out_of_range,
+  cmd.add_flag("--local-frontiers-until-out-of-range", args.options.planner_options.fpas.frontiers.local_until_out_of_range,
                "A thinned local frontier stays local until it leaves the sensor range (the paper's wording)");
-  cmd.add_flag("--far-obstacles-need-span", args.options.planner_options.map.far_obstacles_need_span,
+  cmd.add_flag("--far-obstacles-need-span", args.options.planner_options.shared.map.far_obstacles_need_span,
                 "Beyond the free range, only hits spanning obstacle_run_m vertically make an obstacle (ramps stay unknown)");
-  cmd.add_flag("--overhangs-unknown,!--no-overhangs-unknown", args.options.planner_options.map.overhangs_unknown,
+  cmd.add_flag("--overhangs-unknown,!--no-overhangs-unknown", args.options.planner_options.shared.map.overhangs_unknown,
                 "A column with free space seen under its lowest hit and no ground found is unknown, not an obstacle (default on)");
 }
 
@@ -192,7 +192,7 @@ Filming StartFilming(const RunArguments& args, const VideoSettings& settings, co
     header.planner = run.options.planner;
     header.seed = run.seed;
     header.vehicle = VehicleShape::Of(run.options.vehicle);
-    header.voxel_resolution_m = run.options.planner_options.map.resolution_m;
+    header.voxel_resolution_m = run.options.planner_options.shared.map.resolution_m;
     header.frame_rate_hz = args.record_fps;
     const records::RunFolder folder(args.out_dir);
     filming.log = std::make_unique<EpisodeLogWriter>(folder.File(records::RunFiles::kEpisodeLog), header);
@@ -223,7 +223,7 @@ void FinishFilming(const RunArguments& args, Filming& filming) {
 records::RunDescription DescribeRun(const RunArguments& args, worlds::WorldSpec* world) {
   records::RunDescription run;
   run.options = args.options;
-  run.options.planner_options.seed = args.seed;
+  run.options.planner_options.shared.seed = args.seed;
   run.options.lidar.noise_seed = args.seed;
   run.options.save_map_path = args.save_map;
   run.seed = args.seed;

@@ -30,6 +30,7 @@ printf '0 0\n500 0\n' > "$tmp/outside.txt"
 printf -- '-0.3 0\n6 0\n' > "$tmp/short.txt"
 
 expect "help"               0 "drive"                       -- "$fpas" --help
+expect "version"            0 "^fpas [0-9]+\.[0-9]+\.[0-9]+( \(git [0-9a-f]+(-dirty)?\))?$" -- "$fpas" --version
 expect "drive help"         0 "--path"                      -- "$fpas" drive --help
 expect "no subcommand"      2 "subcommand"                  -- "$fpas"
 expect "missing --path"     2 "--path is required"          -- "$fpas" drive

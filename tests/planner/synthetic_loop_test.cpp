@@ -8,7 +8,6 @@
 #include <cstdlib>
 #include <string>
 
-#include <octomap/OcTree.h>
 
 #include "fpas/common/rng.h"
 #include "fpas/planner/fpas_planner.h"
@@ -142,7 +141,7 @@ TEST(SyntheticLoop, DISABLED_SoakLongForestRoute) {
     if ((c - Vec2(0, 0)).norm() > 3.0 && (c - Vec2(150, 0)).norm() > 3.0) world.cylinders.push_back({c, 0.3, 6.0});
   }
   FpasOptions options;
-  if (const char* m = std::getenv("FPAS_SOAK_MAINTENANCE")) options.map.maintenance_every_scans = std::atoi(m);
+  if (const char* m = std::getenv("FPAS_SOAK_MAINTENANCE")) options.shared.map.maintenance_every_scans = std::atoi(m);
   FpasPlanner planner(options);
   Pose2 pose{Vec2(0, 0), 0.0};
   for (int leg = 0; leg < 5; ++leg) {
@@ -150,7 +149,7 @@ TEST(SyntheticLoop, DISABLED_SoakLongForestRoute) {
     out.Print(("leg " + std::to_string(leg)).c_str());
   }
   std::printf("octree: %zu leaves, %.1f MB; %zu global frontiers\n", planner.Map().LeafCount(),
-              static_cast<double>(planner.Map().Tree().memoryUsage()) / 1e6,
+              static_cast<double>(planner.Map().MemoryUsageBytes()) / 1e6,
               planner.Diagnostics().global_frontiers.size());
 }
 

@@ -50,12 +50,13 @@ void CheckEpisodeOptions(const worlds::WorldSpec& world, const EpisodeOptions& o
 
 /// The planner, with its map made to agree with the robot it serves and the world it is in.
 std::unique_ptr<planner::Planner> MakeEpisodePlanner(const worlds::WorldSpec& world, const EpisodeOptions& options) {
-  planner::FpasOptions planner_options = options.planner_options;
-  planner_options.map.sensor_height_m = options.vehicle.lidar_height_m;
-  planner_options.map.hit_range_m = std::min(planner_options.map.hit_range_m, options.lidar.max_range_m);
+  planner::PlannerConfig planner_options = options.planner_options;
+  planner::MapOptions& map = planner_options.shared.map;
+  map.sensor_height_m = options.vehicle.lidar_height_m;
+  map.hit_range_m = std::min(map.hit_range_m, options.lidar.max_range_m);
   // The world ends at its bounds (no ground beyond): the planner must not plan or explore there.
-  planner_options.map.traversability.region_min_m = world.bounds.min_m;
-  planner_options.map.traversability.region_max_m = world.bounds.max_m;
+  map.traversability.region_min_m = world.bounds.min_m;
+  map.traversability.region_max_m = world.bounds.max_m;
   // The oracle plans on the ground truth: the same rasterization as the optimum's (not inflated).
   std::optional<OccupancyGrid2> truth;
   planner::PlannerPrior prior;
@@ -185,7 +186,7 @@ EpisodeRun::EpisodeRun(SimRig& rig, const worlds::WorldSpec& world, const Episod
   budget_s_ = EpisodeBudgetS(world, options, optimal_total_m_, FollowerFor(options.follower, options.vehicle).cruise_speed_mps);
   result_.world = world.name;
   result_.planner = options.planner;
-  result_.seed = options.planner_options.seed;
+  result_.seed = options.planner_options.shared.seed;
   for (std::size_t i = 0; i < world.goals.size(); ++i) {
     GoalMetrics goal;
     goal.index = static_cast<int>(i + 1);

@@ -38,6 +38,9 @@ struct FieldInfo {
   std::string_view doc;
   double min = -std::numeric_limits<double>::infinity();
   double max = std::numeric_limits<double>::infinity();
+  /// An infinite value means something (e.g. "unbounded"); NaN is still refused. Files write it
+  /// as the string "inf" or "-inf" (JSON has no infinity).
+  bool infinity_allowed = false;
 };
 
 /// Names of an enum's values: specialize with `static constexpr std::array<std::pair<E,
@@ -84,7 +87,9 @@ void CheckFieldValue(const FieldInfo& info, std::string_view source, std::string
     text.precision(17);
     text << value;
     if constexpr (std::is_floating_point_v<T>) {
-      if (!std::isfinite(x)) FailField(source, key, text.str(), "must be a finite number");
+      if (std::isnan(x) || (!std::isfinite(x) && !info.infinity_allowed)) {
+        FailField(source, key, text.str(), "must be a finite number");
+      }
     }
     if (x < info.min || x > info.max) {
       std::ostringstream why;

@@ -7,7 +7,10 @@
 // changed are re-derived into the 2.5D grid.
 
 #include <cstddef>
+#include <cstdint>
+#include <functional>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -85,10 +88,74 @@ struct MapOptions {
   /// refreshes): ~0.13 MB per metre driven is affordable, a growing per-scan cost is not.
   int maintenance_every_scans = 0;
   TraversabilityOptions traversability;
+
+  template <class V>
+  void VisitFields(V& v) {
+    v(FieldInfo{"resolution_m", "voxel edge length (m)", 1e-3, 10.0}, resolution_m);
+    v(FieldInfo{"prob_hit", "OctoMap sensor model: occupancy probability of a hit", 0.5, 0.999}, prob_hit);
+    v(FieldInfo{"prob_miss", "OctoMap sensor model: occupancy probability of a miss", 1e-3, 0.5}, prob_miss);
+    v(FieldInfo{"clamping_min", "OctoMap lower clamping probability", 1e-3, 0.5}, clamping_min);
+    v(FieldInfo{"clamping_max", "OctoMap upper clamping probability", 0.5, 0.999}, clamping_max);
+    v(FieldInfo{"sensor_height_m", "sensor origin above the ground under the vehicle (m)", 0.0}, sensor_height_m);
+    v(FieldInfo{"free_range_m", "rays clear free space up to this range (m)", 1e-3}, free_range_m);
+    v(FieldInfo{"hit_range_m", "hits farther than this are ignored (m)", 1e-3}, hit_range_m);
+    v(FieldInfo{"min_range_m", "rays ending closer than this are dropped (m)", 0.0}, min_range_m);
+    v(FieldInfo{"ground_window_m", "ground is searched within +- this of the reference height (m)", 0.0}, ground_window_m);
+    v(FieldInfo{"clearance_height_m", "occupied within this above the ground is an obstacle (m)", 1e-3}, clearance_height_m);
+    v(FieldInfo{"band_slope_deg", "the height band widens by tan(this) per metre from the sensor (deg)", 0.0, 89.0},
+      band_slope_deg);
+    v(FieldInfo{"obstacle_run_m", "an occupied vertical run this tall is an obstacle (m)", 0.0}, obstacle_run_m);
+    v(FieldInfo{"far_obstacles_need_span", "beyond free_range_m only hits spanning obstacle_run_m make an obstacle"},
+      far_obstacles_need_span);
+    v(FieldInfo{"overhangs_unknown", "a column with free space under its lowest hit and no ground is unknown"},
+      overhangs_unknown);
+    v(FieldInfo{"thin_near_rays", "clear free space near the sensor with a thinned subset of rays"}, thin_near_rays);
+    v(FieldInfo{"free_space_decimation", "free space is cleared by every D-th ray, interleaved over D scans", 1, 1e6},
+      free_space_decimation);
+    v(FieldInfo{"key_threads", "threads computing ray keys", 1, kMaxKeyThreads}, key_threads);
+    v(FieldInfo{"maintenance_every_scans", "refresh inner nodes and prune every this many scans (0 = never)", 0, 1e9},
+      maintenance_every_scans);
+    v.Section("traversability", traversability);
+  }
 };
 
 /// Occupancy of one voxel as the planners see it.
 enum class VoxelState : std::uint8_t { kUnknown, kFree, kOccupied };
+
+/// A voxel of the map at its finest depth, by its index on each axis plus kVoxelKeyOffset (what
+/// OctoMap calls an OcTreeKey). The one key type of the map, filming and the episode logs.
+struct VoxelKey {
+  /// OctoMap's tree_max_val for its 16-level trees: index 0 is key 32768.
+  static constexpr std::int32_t kOffset = 1 << 15;
+
+  std::uint16_t x = 0;
+  std::uint16_t y = 0;
+  std::uint16_t z = 0;
+
+  /// The one 64-bit packing: x | y << 16 | z << 32 (sorted packed keys run layer by layer).
+  constexpr std::uint64_t Packed() const {
+    return static_cast<std::uint64_t>(x) | (static_cast<std::uint64_t>(y) << 16) | (static_cast<std::uint64_t>(z) << 32);
+  }
+  static constexpr VoxelKey FromPacked(std::uint64_t packed) {
+    return {static_cast<std::uint16_t>(packed & 0xFFFF), static_cast<std::uint16_t>((packed >> 16) & 0xFFFF),
+            static_cast<std::uint16_t>((packed >> 32) & 0xFFFF)};
+  }
+  /// The 2.5D cell of the voxel's column.
+  constexpr CellIndex Column() const { return {std::int32_t{x} - kOffset, std::int32_t{y} - kOffset}; }
+  friend constexpr bool operator==(const VoxelKey&, const VoxelKey&) = default;
+};
+
+/// Centre of a voxel in a map of this resolution (OctoMap's keyToCoord at the finest depth).
+inline Vec3 VoxelCenter(const VoxelKey& key, double resolution_m) {
+  const auto coord = [&](std::uint16_t k) { return (static_cast<double>(std::int32_t{k} - VoxelKey::kOffset) + 0.5) * resolution_m; };
+  return {coord(key.x), coord(key.y), coord(key.z)};
+}
+
+/// A voxel whose state changed, and its state now.
+struct VoxelChange {
+  VoxelKey key;
+  VoxelState state = VoxelState::kUnknown;
+};
 
 /// What one insertion did (diagnostics and benchmark counters).
 struct InsertStats {
@@ -116,16 +183,24 @@ class OccupancyMap {
                     double ground_ref_z_m);
 
   VoxelState Voxel(const Vec3& p_world) const;
+  /// The voxel containing p, or nothing outside the map's range.
+  std::optional<VoxelKey> KeyOf(const Vec3& p_world) const;
+  /// f(key) for every occupied voxel at the finest depth (pruned nodes expanded), in tree order.
+  void ForEachOccupiedVoxel(const std::function<void(const VoxelKey&)>& f) const;
+  /// The voxels whose state (unknown / free / occupied) the last InsertScan changed, in the order
+  /// it changed them (each at most once). Direct writes (UpdateVoxels) are not recorded.
+  const std::vector<VoxelChange>& LastChangedVoxels() const { return changed_voxels_; }
   const TraversabilityGrid& Grid() const { return grid_; }
   /// For tests and baselines that write the 2.5D view directly.
   TraversabilityGrid& MutableGrid() { return grid_; }
-  const octomap::OcTree& Tree() const { return *tree_; }
   const MapOptions& options() const { return options_; }
 
   /// Reference ground height of the last inserted scan (0 before the first one).
   double ReferenceGroundZ() const { return reference_ground_z_m_; }
   std::size_t ScanCount() const { return scan_count_; }
   std::size_t LeafCount() const;
+  /// The OcTree's memory use (bytes).
+  std::size_t MemoryUsageBytes() const;
 
   /// Writes the OcTree as OctoMap binary (.bt, opens in octovis). Refreshes inner nodes first.
   /// Throws InputError when the file cannot be written.
@@ -144,6 +219,7 @@ class OccupancyMap {
   double reference_ground_z_m_ = 0.0;
   std::size_t scan_count_ = 0;
   std::vector<std::uint32_t> changed_columns_;  // scratch, reused between scans
+  std::vector<VoxelChange> changed_voxels_;     // LastChangedVoxels
   struct Scratch;
   std::unique_ptr<Scratch> scratch_;
   // Which voxels of each column are at the free clamping threshold (a free update changes

@@ -12,14 +12,14 @@
 #include "fpas/app/harness/drive.h"
 #include "fpas/app/harness/pose_estimator.h"
 #include "fpas/app/harness/sim_rig.h"
-#include "fpas/planner/fpas_planner.h"
+#include "fpas/planner/registry.h"
 #include "fpas/worlds/world_spec.h"
 
 namespace fpas::app {
 
 struct EpisodeOptions : RigOptions {
   std::string planner = "fpas";
-  planner::FpasOptions planner_options;
+  planner::PlannerConfig planner_options;
   OdometryDriftOptions drift;
   // (The planner runs once per LiDAR scan.)
   /// Sim-time budget for the whole episode; 0 picks 4 x (optimal length / cruise speed) + 60 s per goal.
@@ -50,6 +50,7 @@ struct EpisodeOptions : RigOptions {
     v(FieldInfo{"stall_radius_m", "radius of the stall test (m)", 1e-3, 1e4}, stall_radius_m);
     RigOptions::VisitFields(v);
     v.Section("drift", drift);
+    v.Section("planner_options", planner_options);
   }
 };
 

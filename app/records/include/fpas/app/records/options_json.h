@@ -3,6 +3,7 @@
 // object is written and read by these, so every field a struct declares is recorded, and reading
 // checks each value's type and range and refuses unknown keys.
 
+#include <cmath>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <type_traits>
@@ -21,6 +22,12 @@ class Writer {
   void operator()(const FieldInfo& info, T& field) {
     if constexpr (NamedEnum<T>) {
       out_[std::string(info.key)] = std::string(EnumName(field));
+    } else if constexpr (std::is_floating_point_v<T>) {
+      if (std::isfinite(field)) {
+        out_[std::string(info.key)] = field;
+      } else {
+        out_[std::string(info.key)] = FormatFieldValue(field);  // "inf", "-inf" (JSON has no infinity)
+      }
     } else {
       out_[std::string(info.key)] = field;
     }
@@ -59,6 +66,8 @@ class Reader {
     } else if constexpr (std::is_integral_v<T>) {
       if (!value.is_number_integer()) FailField(source_, full, value.dump(), "must be a whole number");
       field = ParseFieldValue<T>(info, source_, full, value.dump());
+    } else if (value.is_string() && info.infinity_allowed) {
+      field = ParseFieldValue<T>(info, source_, full, value.get<std::string>());
     } else {
       if (!value.is_number()) FailField(source_, full, value.dump(), "must be a number");
       field = value.get<T>();

@@ -50,7 +50,8 @@ add_executable(fpas
   cli/world_options.cpp
   cli/bench_command.cpp
   cli/bench_progress.cpp
-  cli/report_command.cpp)
+  cli/report_command.cpp
+  cli/option_fields.cpp)
 target_link_libraries(fpas PRIVATE fpas::app CLI11::CLI11 nlohmann_json::nlohmann_json PkgConfig::CAIRO)
 fpas_set_warnings(fpas)
 

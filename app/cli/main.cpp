@@ -8,6 +8,7 @@
 #include "bench_command.h"
 #include "commands.h"
 #include "drive_command.h"
+#include "option_fields.h"
 #include "fpas/app/records/version.h"
 #include "plot_command.h"
 #include "render_command.h"
@@ -30,6 +31,7 @@ int main(int argc, char** argv) {
   commands.push_back(fpas::app::AddWorldCommand(app));
   commands.push_back(fpas::app::AddBenchCommand(app));
   commands.push_back(fpas::app::AddReportCommand(app));
+  commands.push_back(fpas::app::AddOptionsCommand(app));
 
   try {
     app.parse(argc, argv);
@@ -37,6 +39,9 @@ int main(int argc, char** argv) {
     // CLI11 uses exit code 0 for --help and a non-zero code for errors; bad arguments are 2.
     const int code = app.exit(e);
     return code == 0 ? 0 : 2;
+  } catch (const fpas::InputError& e) {  // an option read as it is parsed (--options FILE)
+    std::cerr << "fpas: error: " << e.what() << "\n";
+    return 2;
   }
   try {
     for (const fpas::app::Command& command : commands) {

@@ -20,6 +20,7 @@
 #include "fpas/worlds/ground_truth.h"
 #include "fpas/worlds/registry.h"
 #include "fpas/worlds/world_fingerprint.h"
+#include "option_fields.h"
 #include "world_options.h"
 
 namespace fpas::app {
@@ -43,6 +44,7 @@ struct RunArguments {
   VideoSettings video;
   int record_fps = 30;
   bool no_record = false;
+  std::vector<std::string> sets;  ///< --set KEY=VALUE, applied last
 };
 
 /// "x,y;x,y;..." -> goals. Throws InputError naming the bad item.
@@ -85,6 +87,7 @@ void PrintTable(const EpisodeResult& r) {
 
 /// The world, seeds, planner, goals, budgets and output files.
 void AddEpisodeOptions(CLI::App& cmd, RunArguments& args) {
+  AddFieldOptions(cmd, args.options, &args.sets);
   cmd.add_option("--world", args.source.world, "Built-in world name or world file")->capture_default_str();
   cmd.add_option("--world-seed", args.source.world_seed, "Seed of a procedural world")->capture_default_str();
   AddWorldFileOptions(cmd, args.source);
@@ -226,6 +229,7 @@ records::RunDescription DescribeRun(const RunArguments& args, worlds::WorldSpec*
   run.options.planner_options.shared.seed = args.seed;
   run.options.lidar.noise_seed = args.seed;
   run.options.save_map_path = args.save_map;
+  ApplyFieldSettings(args.sets, run.options);
   run.seed = args.seed;
   run.world = records::AbsoluteWorldSource(args.source);
   *world = worlds::LoadWorld(args.source);

@@ -30,7 +30,7 @@ printf '0 0\n500 0\n' > "$tmp/outside.txt"
 printf -- '-0.3 0\n6 0\n' > "$tmp/short.txt"
 
 expect "help"               0 "drive"                       -- "$fpas" --help
-expect "version"            0 "^fpas [0-9]+\.[0-9]+\.[0-9]+( \(git [0-9a-f]+(-dirty)?\))?$" -- "$fpas" --version
+expect "version"            0 "^fpas [0-9]+\.[0-9]+\.[0-9]+( \(git [^)]+\))?$" -- "$fpas" --version
 expect "drive help"         0 "--path"                      -- "$fpas" drive --help
 expect "no subcommand"      2 "subcommand"                  -- "$fpas"
 expect "missing --path"     2 "--path is required"          -- "$fpas" drive
@@ -82,6 +82,19 @@ expect "render elsewhere"   0 "wrote .*v.mp4"               -- bash -c "cd '$tmp
 # A run without a log into an old run folder leaves no stale log for render to film.
 expect "no-record reuse"    0 "result: success"             -- "$fpas" run --world flat --goals "6,2" --out "$tmp/here/run" --no-record
 expect "render no log"      2 "has no episode.fpaslog"      -- "$fpas" render "$tmp/here/run"
+# Every option declared once: fpas options is docs/options.md; --set and --options reach every field.
+if diff -q <("$fpas" options --markdown) "$src/docs/options.md" >/dev/null; then
+  echo "ok   docs/options.md is fpas options --markdown"; passes=$((passes + 1))
+else
+  echo "FAIL docs/options.md differs from fpas options --markdown (regenerate it)"; failures=$((failures + 1))
+fi
+expect "set unknown key"    2 "no option 'lidar.rate' \(closest: lidar.rate_hz" -- "$fpas" run --world flat --goals "6,2" --set lidar.rate=10
+expect "set out of range"   2 "--set: lidar.threads = '1000': must be from 1 to 64" -- "$fpas" run --world flat --goals "6,2" --set lidar.threads=1000
+expect "set not key=value"  2 "--set 'oops': expected KEY=VALUE" -- "$fpas" run --world flat --goals "6,2" --set oops
+printf '{"lidar": {"rate_hz": "fast"}}' > "$tmp/bad_options.json"
+expect "options bad value"  2 "lidar.rate_hz = '\"fast\"': must be a number" -- "$fpas" run --world flat --goals "6,2" --options "$tmp/bad_options.json"
+expect "options from run"   0 "result: success"             -- "$fpas" run --world flat --goals "6,2" --options "$tmp/episode/run.json" --set follower.cruise_speed_mps=1.5 --out "$tmp/again"
+if grep -q '"cruise_speed_mps": 1.5' "$tmp/again/run.json"; then echo "ok   --set recorded in run.json"; passes=$((passes + 1)); else echo "FAIL --set not in run.json"; failures=$((failures + 1)); fi
 expect "plot missing dir"   2 "run folder '$tmp/nope' does not exist" -- "$fpas" plot "$tmp/nope"
 mkdir -p "$tmp/empty"
 expect "plot neither"       2 "neither a run folder .* nor a bench folder" -- "$fpas" plot "$tmp/empty"

@@ -41,15 +41,15 @@ struct LidarOptions {
   template <class V>
   void VisitFields(V& v) {  // options declared once (fpas/common/fields.h)
     v(FieldInfo{"rings", "Number of beams (rings), spread evenly over [lowest, highest] elevation.", 1, 1e9}, rings);
-    v(FieldInfo{"lowest_elevation_deg", "lowest elevation deg"}, lowest_elevation_deg);
-    v(FieldInfo{"highest_elevation_deg", "highest elevation deg"}, highest_elevation_deg);
-    v(FieldInfo{"azimuth_samples", "Samples per ring over 360 deg", 1, 1e9}, azimuth_samples);
-    v(FieldInfo{"max_range_m", "max range m", 0.0}, max_range_m);
+    v(FieldInfo{"lowest_elevation_deg", "lowest beam elevation (deg)"}, lowest_elevation_deg);
+    v(FieldInfo{"highest_elevation_deg", "highest beam elevation (deg)"}, highest_elevation_deg);
+    v(FieldInfo{"azimuth_samples", "samples per ring over 360 deg", 1, 1e9}, azimuth_samples);
+    v(FieldInfo{"max_range_m", "maximum range (m)", 0.0}, max_range_m);
     v(FieldInfo{"min_range_m", "Returns closer than this are dropped (rays start here), as on the real sensor.", 0.0}, min_range_m);
-    v(FieldInfo{"rate_hz", "5 Hz, as in the paper's test environment (CMU's AEDE runs its VLP-16 at 5 Hz; see ...", 0.0}, rate_hz);
+    v(FieldInfo{"rate_hz", "scans per second (Hz; 5 as AEDE's VLP-16); the planner runs once per scan", 0.0}, rate_hz);
     v(FieldInfo{"range_noise_stddev_m", "Gaussian noise added to the range of each return (0 = exact).", 0.0}, range_noise_stddev_m);
-    v(FieldInfo{"noise_seed", "noise seed"}, noise_seed);
-    v(FieldInfo{"threads", "Ray-casting threads; each owns a copy of the collision world", 1, 64}, threads);
+    v(FieldInfo{"noise_seed", "seed of the range noise"}, noise_seed);
+    v(FieldInfo{"threads", "ray-casting threads (results do not depend on it)", 1, 64}, threads);
   }
 };
 

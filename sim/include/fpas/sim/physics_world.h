@@ -23,8 +23,8 @@ struct PhysicsOptions {
 
   template <class V>
   void VisitFields(V& v) {  // options declared once (fpas/common/fields.h)
-    v(FieldInfo{"step_s", "Fixed physics step", 0.0}, step_s);
-    v(FieldInfo{"gravity_mps2", "Gravity along -z.", 0.0}, gravity_mps2);
+    v(FieldInfo{"step_s", "fixed physics step (s; 200 Hz)", 1e-5, 0.1}, step_s);
+    v(FieldInfo{"gravity_mps2", "gravity along -z (m/s^2)", 0.0}, gravity_mps2);
     v(FieldInfo{"surface_friction", "Friction of the terrain and obstacle surfaces (chassis contacts; the wheels use their own).", 0.0}, surface_friction);
   }
 };

@@ -50,23 +50,23 @@ struct PurePursuitOptions {
   void VisitFields(V& v) {  // options declared once (fpas/common/fields.h)
     v(FieldInfo{"cruise_speed_mps", "forward speed on easy stretches (the paper's 2 m/s)", 0.0}, cruise_speed_mps);
     v(FieldInfo{"reverse_speed_mps", "speed when backing up", 0.0}, reverse_speed_mps);
-    v(FieldInfo{"lookahead_min_m", "Lookahead = clamp(min + gain * |speed|, min, max).", 0.0}, lookahead_min_m);
-    v(FieldInfo{"lookahead_gain_s", "lookahead gain s", 0.0}, lookahead_gain_s);
-    v(FieldInfo{"lookahead_max_m", "lookahead max m", 0.0}, lookahead_max_m);
+    v(FieldInfo{"lookahead_min_m", "shortest lookahead: lookahead = clamp(min + gain * |speed|, min, max) (m)", 0.0}, lookahead_min_m);
+    v(FieldInfo{"lookahead_gain_s", "lookahead growth with speed (s)", 0.0}, lookahead_gain_s);
+    v(FieldInfo{"lookahead_max_m", "longest lookahead (m)", 0.0}, lookahead_max_m);
     v(FieldInfo{"max_lateral_accel_mps2", "Slows so that speed^2 * curvature stays below this.", 0.0}, max_lateral_accel_mps2);
     v(FieldInfo{"approach_decel_mps2", "Slows so that the vehicle can stop at the path end at this deceleration.", 0.0}, approach_decel_mps2);
     v(FieldInfo{"min_speed_mps", "The slow-downs never command less than this (except the final stop).", 0.0}, min_speed_mps);
     v(FieldInfo{"goal_tolerance_m", "The end counts as reached within this distance of the last waypoint.", 0.0}, goal_tolerance_m);
-    v(FieldInfo{"reverse_enter_angle_rad", "~100 deg", 0.0}, reverse_enter_angle_rad);
-    v(FieldInfo{"reverse_exit_angle_rad", "~80 deg", 0.0}, reverse_exit_angle_rad);
-    v(FieldInfo{"allow_reverse", "allow reverse"}, allow_reverse);
-    v(FieldInfo{"stuck_timeout_s", "\"Stuck\": moved less than stuck_distance_m within the last stuck_timeout_s, end not reached.", 0.0}, stuck_timeout_s);
-    v(FieldInfo{"stuck_distance_m", "stuck distance m", 0.0}, stuck_distance_m);
-    v(FieldInfo{"recovery_distance_m", "Recovery when stuck (a corner jammed against a trunk, wheels spinning on a ledge): drive the other way ...", 0.0}, recovery_distance_m);
-    v(FieldInfo{"recovery_timeout_s", "recovery timeout s", 0.0}, recovery_timeout_s);
-    v(FieldInfo{"search_ahead_m", "The nearest path point is searched this far ahead of the last one (keeps a self-crossing path, like a ...", 0.0}, search_ahead_m);
-    v(FieldInfo{"wheelbase_m", "wheelbase m", 0.0}, wheelbase_m);
-    v(FieldInfo{"max_steering_rad", "max steering rad", 0.0}, max_steering_rad);
+    v(FieldInfo{"reverse_enter_angle_rad", "reverse when the target lies more than this behind the heading (rad; ~100 deg)", 0.0}, reverse_enter_angle_rad);
+    v(FieldInfo{"reverse_exit_angle_rad", "drive forward again below this angle (rad; ~80 deg)", 0.0}, reverse_exit_angle_rad);
+    v(FieldInfo{"allow_reverse", "may back up to reach a target behind the vehicle"}, allow_reverse);
+    v(FieldInfo{"stuck_timeout_s", "stuck: moved less than stuck_distance_m within this long, end not reached (s)", 0.0}, stuck_timeout_s);
+    v(FieldInfo{"stuck_distance_m", "distance of the stuck test (m)", 0.0}, stuck_distance_m);
+    v(FieldInfo{"recovery_distance_m", "when stuck, drive the other way this far (m)", 0.0}, recovery_distance_m);
+    v(FieldInfo{"recovery_timeout_s", "give a recovery up after this long (s)", 0.0}, recovery_timeout_s);
+    v(FieldInfo{"search_ahead_m", "the nearest path point is searched this far ahead of the last one (m)", 0.0}, search_ahead_m);
+    v(FieldInfo{"wheelbase_m", "car geometry, taken from the vehicle (m)", 0.0}, wheelbase_m);
+    v(FieldInfo{"max_steering_rad", "car geometry, taken from the vehicle (rad)", 0.0}, max_steering_rad);
   }
 };
 

@@ -60,33 +60,33 @@ struct VehicleParams {
 
   template <class V>
   void VisitFields(V& v) {  // options declared once (fpas/common/fields.h)
-    v(FieldInfo{"name", "name"}, name);
-    v(FieldInfo{"mass_kg", "mass kg", 0.0}, mass_kg);
-    v(FieldInfo{"body_length_m", "body length m", 0.0}, body_length_m);
-    v(FieldInfo{"body_width_m", "body width m", 0.0}, body_width_m);
-    v(FieldInfo{"body_height_m", "body height m", 0.0}, body_height_m);
+    v(FieldInfo{"name", "preset name"}, name);
+    v(FieldInfo{"mass_kg", "total mass (kg)", 0.0}, mass_kg);
+    v(FieldInfo{"body_length_m", "chassis box length (m)", 0.0}, body_length_m);
+    v(FieldInfo{"body_width_m", "chassis box width (m)", 0.0}, body_width_m);
+    v(FieldInfo{"body_height_m", "chassis box height (m)", 0.0}, body_height_m);
     v(FieldInfo{"ground_clearance_m", "Height of the body's underside above flat ground at rest.", 0.0}, ground_clearance_m);
     v(FieldInfo{"center_of_mass_height_m", "Height of the centre of mass above flat ground at rest (below the box centre, for stability).", 0.0}, center_of_mass_height_m);
-    v(FieldInfo{"wheelbase_m", "wheelbase m", 0.0}, wheelbase_m);
-    v(FieldInfo{"track_width_m", "track width m", 0.0}, track_width_m);
-    v(FieldInfo{"wheel_radius_m", "wheel radius m", 0.0}, wheel_radius_m);
-    v(FieldInfo{"wheel_width_m", "wheel width m", 0.0}, wheel_width_m);
-    v(FieldInfo{"suspension_rest_length_m", "suspension rest length m", 0.0}, suspension_rest_length_m);
-    v(FieldInfo{"suspension_stiffness", "suspension stiffness", 0.0}, suspension_stiffness);
-    v(FieldInfo{"suspension_damping_compression", "suspension damping compression", 0.0}, suspension_damping_compression);
-    v(FieldInfo{"suspension_damping_relaxation", "suspension damping relaxation", 0.0}, suspension_damping_relaxation);
-    v(FieldInfo{"max_suspension_travel_m", "max suspension travel m", 0.0}, max_suspension_travel_m);
+    v(FieldInfo{"wheelbase_m", "front to rear axle distance (m)", 0.0}, wheelbase_m);
+    v(FieldInfo{"track_width_m", "left to right wheel distance (m)", 0.0}, track_width_m);
+    v(FieldInfo{"wheel_radius_m", "wheel radius (m)", 0.0}, wheel_radius_m);
+    v(FieldInfo{"wheel_width_m", "wheel width (m, drawn only: wheels are rays)", 0.0}, wheel_width_m);
+    v(FieldInfo{"suspension_rest_length_m", "suspension rest length (m)", 0.0}, suspension_rest_length_m);
+    v(FieldInfo{"suspension_stiffness", "suspension stiffness (Bullet, per unit of sprung mass)", 0.0}, suspension_stiffness);
+    v(FieldInfo{"suspension_damping_compression", "damping while compressing (Bullet units)", 0.0}, suspension_damping_compression);
+    v(FieldInfo{"suspension_damping_relaxation", "damping while extending (Bullet units)", 0.0}, suspension_damping_relaxation);
+    v(FieldInfo{"max_suspension_travel_m", "maximum suspension travel (m)", 0.0}, max_suspension_travel_m);
     v(FieldInfo{"tire_friction", "Tyre friction coefficient (Bullet's frictionSlip).", 0.0}, tire_friction);
     v(FieldInfo{"roll_influence", "Scales the roll torque of side forces; < 1 keeps a small, high-grip robot from tipping.", 0.0}, roll_influence);
-    v(FieldInfo{"max_steering_rad", "30 deg", 0.0}, max_steering_rad);
-    v(FieldInfo{"steering_rate_radps", "steering servo slew rate", 0.0}, steering_rate_radps);
-    v(FieldInfo{"max_drive_force_n", "total over the four driven wheels", 0.0}, max_drive_force_n);
-    v(FieldInfo{"max_brake_force_n", "total over the four wheels", 0.0}, max_brake_force_n);
-    v(FieldInfo{"rolling_resistance_n", "Always-on rolling resistance (total), so an unpowered vehicle coasts to a stop.", 0.0}, rolling_resistance_n);
-    v(FieldInfo{"max_speed_mps", "max speed mps", 0.0}, max_speed_mps);
-    v(FieldInfo{"max_reverse_speed_mps", "max reverse speed mps", 0.0}, max_reverse_speed_mps);
-    v(FieldInfo{"lidar_height_m", "above flat ground at rest", 0.0}, lidar_height_m);
-    v(FieldInfo{"lidar_forward_m", "ahead of the centre of mass"}, lidar_forward_m);
+    v(FieldInfo{"max_steering_rad", "front wheel steering lock (rad; 30 deg)", 0.0}, max_steering_rad);
+    v(FieldInfo{"steering_rate_radps", "steering servo slew rate (rad/s)", 0.0}, steering_rate_radps);
+    v(FieldInfo{"max_drive_force_n", "drive force at full throttle, total over the four driven wheels (N)", 0.0}, max_drive_force_n);
+    v(FieldInfo{"max_brake_force_n", "brake force at full brake, total over the four wheels (N)", 0.0}, max_brake_force_n);
+    v(FieldInfo{"rolling_resistance_n", "always-on rolling resistance, total (N): an unpowered vehicle coasts to a stop", 0.0}, rolling_resistance_n);
+    v(FieldInfo{"max_speed_mps", "forward speed limit (m/s)", 0.0}, max_speed_mps);
+    v(FieldInfo{"max_reverse_speed_mps", "reverse speed limit (m/s)", 0.0}, max_reverse_speed_mps);
+    v(FieldInfo{"lidar_height_m", "LiDAR height above flat ground at rest (m)", 0.0}, lidar_height_m);
+    v(FieldInfo{"lidar_forward_m", "LiDAR position ahead of the centre of mass (m)"}, lidar_forward_m);
   }
 };
 

@@ -230,6 +230,7 @@ records::RunDescription DescribeRun(const RunArguments& args, worlds::WorldSpec*
   run.options.lidar.noise_seed = args.seed;
   run.options.save_map_path = args.save_map;
   ApplyFieldSettings(args.sets, run.options);
+  CheckAllFields(run.options, "fpas run: options");  // flags reach the same ranges as --set and run.json
   run.seed = args.seed;
   run.world = records::AbsoluteWorldSource(args.source);
   *world = worlds::LoadWorld(args.source);

@@ -95,6 +95,13 @@ printf '{"lidar": {"rate_hz": "fast"}}' > "$tmp/bad_options.json"
 expect "options bad value"  2 "lidar.rate_hz = '\"fast\"': must be a number" -- "$fpas" run --world flat --goals "6,2" --options "$tmp/bad_options.json"
 expect "options from run"   0 "result: success"             -- "$fpas" run --world flat --goals "6,2" --options "$tmp/episode/run.json" --set follower.cruise_speed_mps=1.5 --out "$tmp/again"
 if grep -q '"cruise_speed_mps": 1.5' "$tmp/again/run.json"; then echo "ok   --set recorded in run.json"; passes=$((passes + 1)); else echo "FAIL --set not in run.json"; failures=$((failures + 1)); fi
+# Hardening: every flag's value passes its field's range check; nothing is silently clamped;
+# options a call does not use are still checked.
+expect "nan drift"          2 "drift.scale_error = 'nan': must be a finite number" -- "$fpas" run --world flat --goals "6,2" --odometry-scale-error nan
+expect "nan stage dwell"    2 "stage_dwell_m = 'nan': must be a finite number" -- "$fpas" run --world flat --goals "6,2" --stage-dwell nan
+expect "speed too high"     2 "cruise 1e\+09 m/s, --speed.*exceed vehicle 'rover' limits" -- "$fpas" run --world flat --goals "6,2" --speed 1e9
+expect "camera unused"      2 "camera"                      -- "$fpas" run --world flat --goals "6,2" --camera bogus --out "$tmp/never"
+if [ -e "$tmp/never" ]; then echo "FAIL a rejected run created its --out folder"; failures=$((failures + 1)); else echo "ok   a rejected run creates nothing"; passes=$((passes + 1)); fi
 expect "plot missing dir"   2 "run folder '$tmp/nope' does not exist" -- "$fpas" plot "$tmp/nope"
 mkdir -p "$tmp/empty"
 expect "plot neither"       2 "neither a run folder .* nor a bench folder" -- "$fpas" plot "$tmp/empty"

@@ -1,8 +1,20 @@
 #include "fpas/app/harness/sim_rig.h"
 
+#include <sstream>
+
+#include "fpas/common/error.h"
+
 namespace fpas::app {
 
 vehicles::PurePursuitOptions FollowerFor(const vehicles::PurePursuitOptions& follower, const vehicles::VehicleParams& vehicle) {
+  // A faster command than the vehicle can go would be clamped without a word; refuse it.
+  if (follower.cruise_speed_mps > vehicle.max_speed_mps || follower.reverse_speed_mps > vehicle.max_reverse_speed_mps) {
+    std::ostringstream message;
+    message << "follower speeds (cruise " << follower.cruise_speed_mps << " m/s, --speed; reverse " << follower.reverse_speed_mps
+            << " m/s) exceed vehicle '" << vehicle.name << "' limits (" << vehicle.max_speed_mps << " m/s forward, "
+            << vehicle.max_reverse_speed_mps << " m/s reverse)";
+    throw InputError(message.str());
+  }
   vehicles::PurePursuitOptions options = follower;
   options.wheelbase_m = vehicle.wheelbase_m;
   options.max_steering_rad = vehicle.max_steering_rad;

@@ -205,6 +205,14 @@ void ForEachField(Options& options, F&& f) {
   options.VisitFields(visitor);
 }
 
+/// Checks every field's value against its declared range (finite, within [min, max]): the one
+/// check of values that arrived by any path (command-line flags, files, code). Throws InputError
+/// naming `source`, the dotted key and the value.
+template <class Options>
+void CheckAllFields(Options options, std::string_view source) {
+  ForEachField(options, [&](const std::string& key, const FieldInfo& info, auto& field) { CheckFieldValue(info, source, key, field); });
+}
+
 /// Sets one field by its dotted key from text, with the range check. Returns false when no field
 /// has that key (the caller names the known keys).
 template <class Options>

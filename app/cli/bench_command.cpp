@@ -100,102 +100,144 @@ std::filesystem::path RecordFile(const BenchArguments& a, const sweep::Shard& sh
          ("bench.shard-" + std::to_string(shard.index) + "-of-" + std::to_string(shard.count) + ".json");
 }
 
+/// The options and their defaults, as `fpas bench --help` lists them.
+void AddBenchOptions(CLI::App& cmd, BenchArguments& args) {
+  cmd.add_option("--worlds", args.worlds, "Comma-separated built-in worlds")->capture_default_str();
+  cmd.add_option("--planners", args.planners, "Comma-separated planners")->capture_default_str();
+  cmd.add_option("--seeds", args.seeds, "Seeds 1..N per world and planner")->capture_default_str();
+  cmd.add_option("--world-seed", args.world_seed, "Seed of the procedural worlds (the same for every episode)")
+      ->capture_default_str();
+  cmd.add_option("--jobs", args.jobs, "Episodes run in parallel (default: hardware cores)")->capture_default_str();
+  cmd.add_option("--shard", args.shard,
+                 "Run only slice i of N (0-based): the episodes at positions k with k % N == i");
+  cmd.add_option("--timeout", args.timeout_s,
+                 "Wall-clock limit per episode in seconds; the episode is killed and recorded failed (0: none)")
+      ->capture_default_str();
+  cmd.add_option("--max-sim-time", args.max_sim_time_s,
+                 "Sim-time budget per episode, passed to run (0: run's default)")
+      ->capture_default_str();
+  cmd.add_option("--run-args", args.run_args,
+                 "Extra fpas run options for every episode, e.g. '--stage-margin favour-reactive' (an A/B of a parameter)");
+  cmd.add_option("--out", args.out_dir, "Sweep folder: <world>/<planner>/seed-<S>/ per episode, bench.json")
+      ->required();
+}
+
+/// What the arguments ask for, fully checked: the episodes of this shard and how to run them.
+struct BenchPlan {
+  std::vector<std::string> worlds;
+  std::vector<std::string> planners;
+  sweep::Shard shard;
+  std::size_t episodes_in_sweep = 0;  ///< before the shard is cut out
+  std::vector<sweep::SweepEpisode> episodes;
+  sweep::SweepOptions options;
+};
+
+/// Every input check, in the order the user meets them; throws InputError before anything is
+/// written, so a bad command line never leaves a half-made sweep folder.
+BenchPlan PlanBench(const BenchArguments& args) {
+  BenchPlan plan;
+  std::vector<std::string> world_names;
+  for (const worlds::BuiltinWorldInfo& w : worlds::BuiltinWorlds()) world_names.push_back(w.name);
+  plan.worlds = sweep::ParseNameList("--worlds", args.worlds, world_names);
+  plan.planners = sweep::ParseNameList("--planners", args.planners, planner::PlannerNames());
+  plan.shard = args.shard.empty() ? sweep::Shard{} : sweep::ParseShard(args.shard);
+  const std::vector<sweep::SweepEpisode> all = sweep::MakeEpisodeList(plan.worlds, plan.planners, args.seeds);
+  plan.episodes_in_sweep = all.size();
+  plan.episodes = sweep::SelectShard(all, plan.shard);
+
+  plan.options.sweep_dir = args.out_dir;
+  plan.options.world_seed = args.world_seed;
+  plan.options.jobs = args.jobs;
+  plan.options.timeout_s = args.timeout_s;
+  plan.options.max_sim_time_s = args.max_sim_time_s;
+  plan.options.extra_run_args = ParseRunArgs(args.run_args);
+  sweep::PlanSweep(plan.episodes, plan.options);
+  return plan;
+}
+
+/// The record's "arguments": every option as it took effect, the lists parsed.
+nlohmann::ordered_json ArgumentsRecord(const BenchArguments& args, const BenchPlan& plan) {
+  return {{"worlds", plan.worlds},
+          {"planners", plan.planners},
+          {"seeds", args.seeds},
+          {"world_seed", args.world_seed},
+          {"jobs", args.jobs},
+          {"shard", args.shard.empty() ? nlohmann::ordered_json(nullptr) : nlohmann::ordered_json(args.shard)},
+          {"timeout_s", args.timeout_s},
+          {"max_sim_time_s", args.max_sim_time_s},
+          {"run_args", plan.options.extra_run_args},
+          {"out", args.out_dir}};
+}
+
+/// bench.json as written before the first episode: how the sweep was asked for and where it ran.
+nlohmann::ordered_json StartRecord(const BenchArguments& args, const BenchPlan& plan) {
+  return {{"schema", "fpas.bench/1"},
+          {"command", CommandLine(args, plan.worlds, plan.planners)},
+          {"arguments", ArgumentsRecord(args, plan)},
+          {"episodes", plan.episodes.size()},
+          {"episodes_in_sweep", plan.episodes_in_sweep},
+          {"machine", {{"cpu_model", CpuModel()}, {"cores", HardwareCores()}}},
+          {"fpas_version", records::FpasVersion()},
+          {"date_utc", sweep::UtcTimestamp()}};
+}
+
+/// The record's "result", added once the sweep has ended or been interrupted.
+nlohmann::ordered_json ResultRecord(const sweep::SweepSummary& summary) {
+  const sweep::SweepProgress& p = summary.progress;
+  return {{"completed", p.completed},
+          {"failed", p.failed},
+          {"skipped", p.skipped},
+          {"interrupted_by",
+           summary.interrupt_signal == 0
+               ? nlohmann::ordered_json(nullptr)
+               : nlohmann::ordered_json(std::string("SIG") + sigabbrev_np(summary.interrupt_signal))},
+          {"wall_time_s", summary.wall_time_s},
+          {"finished_utc", sweep::UtcTimestamp()}};
+}
+
+/// The closing lines and the exit code: 128 + the signal when interrupted (the shell's
+/// convention), else 1 when any episode failed.
+int FinishBench(const sweep::SweepSummary& summary, const std::filesystem::path& record_file,
+                const std::string& out_dir) {
+  const sweep::SweepProgress& p = summary.progress;
+  std::printf("fpas bench: %zu episodes: %zu skipped (already complete), %zu completed, %zu failed; wall time %s\n",
+              p.total, p.skipped, p.completed, p.failed, FormatDuration(summary.wall_time_s).c_str());
+  if (summary.interrupt_signal != 0) {
+    std::printf("fpas bench: stopped by SIG%s; rerun the same command to resume\n",
+                sigabbrev_np(summary.interrupt_signal));
+    return 128 + summary.interrupt_signal;
+  }
+  std::printf("fpas bench: wrote %s; tables: fpas report %s\n", record_file.c_str(), out_dir.c_str());
+  return p.failed > 0 ? 1 : 0;
+}
+
+/// The record is written twice: before the run (so an interrupted sweep still says what it was)
+/// and after it, with the result.
+int RunBench(const BenchArguments& args) {
+  const BenchPlan plan = PlanBench(args);  // every input error before anything is written
+  PrepareOutputDirectory(plan.options.sweep_dir);
+  nlohmann::ordered_json record = StartRecord(args, plan);
+  const std::filesystem::path record_file = RecordFile(args, plan.shard);
+  WriteFileAtomically(record_file, record.dump(2) + "\n");
+
+  const bool terminal = isatty(STDERR_FILENO) == 1;
+  std::unique_ptr<sweep::SweepObserver> observer = terminal ? MakeProgressBar(stderr) : MakeProgressLog(stdout);
+  const sweep::SweepSummary summary = sweep::RunSweep(plan.episodes, plan.options, observer.get());
+  observer.reset();  // ends the progress line
+
+  record["result"] = ResultRecord(summary);
+  WriteFileAtomically(record_file, record.dump(2) + "\n");
+  return FinishBench(summary, record_file, args.out_dir);
+}
+
 }  // namespace
 
 Command AddBenchCommand(CLI::App& app) {
   auto args = std::make_shared<BenchArguments>();
   CLI::App* cmd =
       app.add_subcommand("bench", "Run every (world, planner, seed) episode as its own process: the paper's benchmark");
-  cmd->add_option("--worlds", args->worlds, "Comma-separated built-in worlds")->capture_default_str();
-  cmd->add_option("--planners", args->planners, "Comma-separated planners")->capture_default_str();
-  cmd->add_option("--seeds", args->seeds, "Seeds 1..N per world and planner")->capture_default_str();
-  cmd->add_option("--world-seed", args->world_seed, "Seed of the procedural worlds (the same for every episode)")
-      ->capture_default_str();
-  cmd->add_option("--jobs", args->jobs, "Episodes run in parallel (default: hardware cores)")->capture_default_str();
-  cmd->add_option("--shard", args->shard,
-                  "Run only slice i of N (0-based): the episodes at positions k with k % N == i");
-  cmd->add_option("--timeout", args->timeout_s,
-                  "Wall-clock limit per episode in seconds; the episode is killed and recorded failed (0: none)")
-      ->capture_default_str();
-  cmd->add_option("--max-sim-time", args->max_sim_time_s,
-                  "Sim-time budget per episode, passed to run (0: run's default)")
-      ->capture_default_str();
-  cmd->add_option("--run-args", args->run_args,
-                  "Extra fpas run options for every episode, e.g. '--stage-margin favour-reactive' (an A/B of a parameter)");
-  cmd->add_option("--out", args->out_dir, "Sweep folder: <world>/<planner>/seed-<S>/ per episode, bench.json")
-      ->required();
-
-  return {
-      cmd, [args]() {
-        std::vector<std::string> world_names;
-        for (const worlds::BuiltinWorldInfo& w : worlds::BuiltinWorlds()) world_names.push_back(w.name);
-        const std::vector<std::string> worlds = sweep::ParseNameList("--worlds", args->worlds, world_names);
-        const std::vector<std::string> planners =
-            sweep::ParseNameList("--planners", args->planners, planner::PlannerNames());
-        const sweep::Shard shard = args->shard.empty() ? sweep::Shard{} : sweep::ParseShard(args->shard);
-        const std::vector<sweep::SweepEpisode> all = sweep::MakeEpisodeList(worlds, planners, args->seeds);
-        const std::vector<sweep::SweepEpisode> episodes = sweep::SelectShard(all, shard);
-
-        sweep::SweepOptions options;
-        options.sweep_dir = args->out_dir;
-        options.world_seed = args->world_seed;
-        options.jobs = args->jobs;
-        options.timeout_s = args->timeout_s;
-        options.max_sim_time_s = args->max_sim_time_s;
-        options.extra_run_args = ParseRunArgs(args->run_args);
-        sweep::PlanSweep(episodes, options);  // every input error before anything is written
-        PrepareOutputDirectory(options.sweep_dir);
-
-        nlohmann::ordered_json record = {
-            {"schema", "fpas.bench/1"},
-            {"command", CommandLine(*args, worlds, planners)},
-            {"arguments",
-             {{"worlds", worlds},
-              {"planners", planners},
-              {"seeds", args->seeds},
-              {"world_seed", args->world_seed},
-              {"jobs", args->jobs},
-              {"shard", args->shard.empty() ? nlohmann::ordered_json(nullptr) : nlohmann::ordered_json(args->shard)},
-              {"timeout_s", args->timeout_s},
-              {"max_sim_time_s", args->max_sim_time_s},
-              {"run_args", options.extra_run_args},
-              {"out", args->out_dir}}},
-            {"episodes", episodes.size()},
-            {"episodes_in_sweep", all.size()},
-            {"machine", {{"cpu_model", CpuModel()}, {"cores", HardwareCores()}}},
-            {"fpas_version", records::FpasVersion()},
-            {"date_utc", sweep::UtcTimestamp()}};
-        const std::filesystem::path record_file = RecordFile(*args, shard);
-        WriteFileAtomically(record_file, record.dump(2) + "\n");
-
-        const bool terminal = isatty(STDERR_FILENO) == 1;
-        std::unique_ptr<sweep::SweepObserver> observer = terminal ? MakeProgressBar(stderr) : MakeProgressLog(stdout);
-        const sweep::SweepSummary summary = sweep::RunSweep(episodes, options, observer.get());
-        observer.reset();  // ends the progress line
-
-        const sweep::SweepProgress& p = summary.progress;
-        record["result"] = {{"completed", p.completed},
-                            {"failed", p.failed},
-                            {"skipped", p.skipped},
-                            {"interrupted_by",
-                             summary.interrupt_signal == 0
-                                 ? nlohmann::ordered_json(nullptr)
-                                 : nlohmann::ordered_json(std::string("SIG") + sigabbrev_np(summary.interrupt_signal))},
-                            {"wall_time_s", summary.wall_time_s},
-                            {"finished_utc", sweep::UtcTimestamp()}};
-        WriteFileAtomically(record_file, record.dump(2) + "\n");
-
-        std::printf(
-            "fpas bench: %zu episodes: %zu skipped (already complete), %zu completed, %zu failed; wall time %s\n",
-            p.total, p.skipped, p.completed, p.failed, FormatDuration(summary.wall_time_s).c_str());
-        if (summary.interrupt_signal != 0) {
-          std::printf("fpas bench: stopped by SIG%s; rerun the same command to resume\n",
-                      sigabbrev_np(summary.interrupt_signal));
-          return 128 + summary.interrupt_signal;
-        }
-        std::printf("fpas bench: wrote %s; tables: fpas report %s\n", record_file.c_str(), args->out_dir.c_str());
-        return p.failed > 0 ? 1 : 0;
-      }};
+  AddBenchOptions(*cmd, *args);
+  return {cmd, [args]() { return RunBench(*args); }};
 }
 
 }  // namespace fpas::app

@@ -103,34 +103,17 @@ int Show(const WorldArgs& args) {
   return ReportUnreachable(truth);
 }
 
-int Export(const WorldArgs& args) {
-  if (args.png.empty()) throw InputError("world export: --png FILE is required");
-  if (args.png_size_px < 16 || args.png_size_px > 16384) throw InputError("--size must be within 16 .. 16384 pixels");
-  const worlds::GroundTruthOptions options = Truth(args);
-  const worlds::WorldSpec world = worlds::LoadWorld(args.source);
-  const worlds::GroundTruth truth = worlds::ComputeGroundTruth(world, options);
+using SurfacePtr = std::unique_ptr<cairo_surface_t, void (*)(cairo_surface_t*)>;
+
+/// The ground-truth grid, drawn in the world frame. Free space the vehicle cannot reach from the
+/// start (e.g. inside tunnel rock) is tinted, so the picture reads like a map: dark = obstacle,
+/// grey = inflation, tan = unreachable.
+void DrawGrid(cairo_t* c, const worlds::GroundTruth& truth, const Vec2& start_m) {
   const worlds::OccupancyGrid2& raw = truth.obstacles;
   const worlds::OccupancyGrid2& inflated = truth.inflated;
-
-  const double scale = args.png_size_px / std::max(world.bounds.Size().x(), world.bounds.Size().y());
-  const int width = std::max(1, static_cast<int>(std::ceil(world.bounds.Size().x() * scale)));
-  const int height = std::max(1, static_cast<int>(std::ceil(world.bounds.Size().y() * scale)));
-  std::unique_ptr<cairo_surface_t, void (*)(cairo_surface_t*)> surface(
-      cairo_image_surface_create(CAIRO_FORMAT_RGB24, width, height), cairo_surface_destroy);
-  std::unique_ptr<cairo_t, void (*)(cairo_t*)> cr(cairo_create(surface.get()), cairo_destroy);
-  cairo_t* c = cr.get();
-  // World frame: x right, y up.
-  cairo_translate(c, 0, height);
-  cairo_scale(c, scale, -scale);
-  cairo_translate(c, -world.bounds.min_m.x(), -world.bounds.min_m.y());
-  cairo_set_source_rgb(c, 1, 1, 1);
-  cairo_paint(c);
-  // Free space the vehicle cannot reach from the start (e.g. inside tunnel rock) is tinted, so
-  // the picture reads like a map: dark = obstacle, grey = inflation, tan = unreachable.
-  const std::vector<std::uint8_t> reachable = worlds::ReachableCells(inflated, world.start.position_m);
+  const std::vector<std::uint8_t> reachable = worlds::ReachableCells(inflated, start_m);
   // One pixel per grid cell, scaled up with nearest filtering: crisp cells, no seams.
-  std::unique_ptr<cairo_surface_t, void (*)(cairo_surface_t*)> cells(
-      cairo_image_surface_create(CAIRO_FORMAT_RGB24, raw.cols, raw.rows), cairo_surface_destroy);
+  SurfacePtr cells(cairo_image_surface_create(CAIRO_FORMAT_RGB24, raw.cols, raw.rows), cairo_surface_destroy);
   cairo_surface_flush(cells.get());
   unsigned char* data = cairo_image_surface_get_data(cells.get());
   const int stride = cairo_image_surface_get_stride(cells.get());
@@ -149,6 +132,10 @@ int Export(const WorldArgs& args) {
   cairo_pattern_set_filter(cairo_get_source(c), CAIRO_FILTER_NEAREST);
   cairo_paint(c);
   cairo_restore(c);
+}
+
+/// The optimal path of each reachable leg, in the world frame.
+void DrawOptimalPaths(cairo_t* c, const worlds::GroundTruth& truth, double scale) {
   const double line_m = 2.0 / scale;
   cairo_set_line_width(c, std::max(line_m, 0.05));
   cairo_set_source_rgb(c, 0.1, 0.4, 0.9);
@@ -158,6 +145,11 @@ int Export(const WorldArgs& args) {
     for (const Vec2& p : leg.optimum.path) cairo_line_to(c, p.x(), p.y());
     cairo_stroke(c);
   }
+}
+
+/// The start (a green dot with a heading tick) and the numbered goals, in the world frame; the
+/// markers keep a readable size in pixels whatever the world's size.
+void DrawStartAndGoals(cairo_t* c, const worlds::WorldSpec& world, double scale) {
   const double marker_m = std::max(6.0 / scale, 0.3);
   cairo_set_source_rgb(c, 0.1, 0.7, 0.2);
   cairo_arc(c, world.start.position_m.x(), world.start.position_m.y(), marker_m, 0, 2 * kPi);
@@ -180,8 +172,10 @@ int Export(const WorldArgs& args) {
     cairo_show_text(c, std::to_string(k + 1).c_str());
     cairo_restore(c);
   }
-  // Caption and a scale bar, in pixels (identity transform).
-  cairo_identity_matrix(c);
+}
+
+/// The caption, top left, in pixels (identity transform).
+void DrawCaption(cairo_t* c, const WorldArgs& args, const worlds::WorldSpec& world, const worlds::GroundTruth& truth) {
   std::ostringstream caption;
   caption << world.name << " (seed " << args.source.world_seed << "), " << std::fixed << std::setprecision(0) << world.bounds.Size().x()
           << " x " << world.bounds.Size().y() << " m, optimum " << std::setprecision(1) << truth.total_length_m << " m";
@@ -194,6 +188,10 @@ int Export(const WorldArgs& args) {
   cairo_set_source_rgb(c, 0, 0, 0);
   cairo_move_to(c, 8, 19);
   cairo_show_text(c, caption.str().c_str());
+}
+
+/// A scale bar, bottom left, in pixels (identity transform; the caption's font size).
+void DrawScaleBar(cairo_t* c, double scale, int width, int height) {
   // The largest 1-2-5 length that fits a fifth of the picture.
   double bar_m = 1.0;
   for (double step : {1.0, 2.0, 5.0, 10.0, 20.0, 50.0, 100.0, 200.0, 500.0, 1000.0}) {
@@ -210,6 +208,34 @@ int Export(const WorldArgs& args) {
   cairo_stroke(c);
   cairo_move_to(c, 14 + bar_px, height - 8);
   cairo_show_text(c, (std::to_string(static_cast<int>(bar_m)) + " m").c_str());
+}
+
+int Export(const WorldArgs& args) {
+  if (args.png.empty()) throw InputError("world export: --png FILE is required");
+  if (args.png_size_px < 16 || args.png_size_px > 16384) throw InputError("--size must be within 16 .. 16384 pixels");
+  const worlds::GroundTruthOptions options = Truth(args);
+  const worlds::WorldSpec world = worlds::LoadWorld(args.source);
+  const worlds::GroundTruth truth = worlds::ComputeGroundTruth(world, options);
+
+  const double scale = args.png_size_px / std::max(world.bounds.Size().x(), world.bounds.Size().y());
+  const int width = std::max(1, static_cast<int>(std::ceil(world.bounds.Size().x() * scale)));
+  const int height = std::max(1, static_cast<int>(std::ceil(world.bounds.Size().y() * scale)));
+  SurfacePtr surface(cairo_image_surface_create(CAIRO_FORMAT_RGB24, width, height), cairo_surface_destroy);
+  std::unique_ptr<cairo_t, void (*)(cairo_t*)> cr(cairo_create(surface.get()), cairo_destroy);
+  cairo_t* c = cr.get();
+  // World frame: x right, y up.
+  cairo_translate(c, 0, height);
+  cairo_scale(c, scale, -scale);
+  cairo_translate(c, -world.bounds.min_m.x(), -world.bounds.min_m.y());
+  cairo_set_source_rgb(c, 1, 1, 1);
+  cairo_paint(c);
+  DrawGrid(c, truth, world.start.position_m);
+  DrawOptimalPaths(c, truth, scale);
+  DrawStartAndGoals(c, world, scale);
+  // Caption and a scale bar, in pixels (identity transform).
+  cairo_identity_matrix(c);
+  DrawCaption(c, args, world, truth);
+  DrawScaleBar(c, scale, width, height);
   cairo_surface_flush(surface.get());
   if (cairo_surface_write_to_png(surface.get(), args.png.c_str()) != CAIRO_STATUS_SUCCESS) {
     throw InputError("cannot write '" + args.png + "'");

@@ -196,110 +196,133 @@ Summary Summarize(const std::vector<double>& values) {
   return s;
 }
 
+namespace {
+
+/// One world's episodes, and its planners in the report's order.
+struct WorldEpisodes {
+  std::string world;
+  std::vector<const EpisodeEntry*> entries;
+  std::set<std::string> planner_names;
+  std::vector<std::string> planners;
+  std::size_t goal_count = 0;  ///< the most goals any episode recorded
+};
+
+WorldEpisodes CollectWorld(const BenchFolder& folder, const std::string& world) {
+  WorldEpisodes w;
+  w.world = world;
+  for (const EpisodeEntry& e : folder.episodes) {
+    if (e.world != world) continue;
+    w.entries.push_back(&e);
+    w.planner_names.insert(e.planner);
+    if (e.metrics) w.goal_count = std::max(w.goal_count, e.metrics->goals.size());
+  }
+  std::vector<std::string> preferred = DefaultSweepPlanners();
+  preferred.push_back("oracle");
+  w.planners = InPreferredOrder(w.planner_names, preferred);
+  return w;
+}
+
+/// The paper's tables: per goal, then goal 0 (the whole episode) last.
+void AddPaperRows(const WorldEpisodes& w, Report* report) {
+  for (std::size_t goal = 1; goal <= w.goal_count + 1; ++goal) {
+    const int goal_number = goal <= w.goal_count ? static_cast<int>(goal) : 0;
+    for (const std::string& planner : w.planners) {
+      std::vector<double> times_ms, travels_m;
+      for (const EpisodeEntry* e : w.entries) {
+        if (e->planner != planner || !e->metrics) continue;
+        const MetricsRecord& m = *e->metrics;
+        if (goal_number > 0 && static_cast<std::size_t>(goal_number) <= m.goals.size() && m.goals[goal - 1].reached) {
+          times_ms.push_back(m.goals[goal - 1].planner_time_ms_mean);
+          travels_m.push_back(m.goals[goal - 1].travel_distance_m);
+        } else if (goal_number == 0 && m.success) {
+          times_ms.push_back(EpisodePlannerTimeMs(m));
+          travels_m.push_back(m.travel_distance_m);
+        }
+      }
+      const std::optional<PaperResult> paper = FindPaperResult(w.world, planner, goal_number);
+      report->paper_rows.push_back({w.world, goal_number, planner, Summarize(times_ms), Summarize(travels_m),
+                                    PaperTime(paper), PaperTravel(paper)});
+    }
+  }
+}
+
+/// What the paper lacks, for one planner; also counts the report's totals and lists the
+/// episodes that did not reach every goal.
+OutcomeRow Outcome(const WorldEpisodes& w, const std::string& planner, Report* report) {
+  OutcomeRow row;
+  row.world = w.world;
+  row.planner = planner;
+  std::vector<double> collisions, suboptimality, map_ms, wall_s;
+  for (const EpisodeEntry* e : w.entries) {
+    if (e->planner != planner) continue;
+    ++row.episodes;
+    if (!e->metrics) {
+      ++row.failed_runs;
+      report->unsuccessful.push_back({w.world, planner, e->seed, "run failed: " + e->status->reason});
+      ++report->failed_runs;
+      continue;
+    }
+    ++report->episodes_with_metrics;
+    const MetricsRecord& m = *e->metrics;
+    collisions.push_back(m.collisions);
+    map_ms.push_back(EpisodeMapUpdateMs(m));
+    wall_s.push_back(m.wall_time_s);
+    if (m.success) {
+      ++row.successes;
+      if (m.optimal_distance_m > 0.0) suboptimality.push_back(m.travel_distance_m / m.optimal_distance_m);
+    } else {
+      report->unsuccessful.push_back({w.world, planner, e->seed, m.end_reason});
+    }
+  }
+  row.collisions = Summarize(collisions);
+  row.suboptimality = Summarize(suboptimality);
+  row.map_update_ms = Summarize(map_ms);
+  row.wall_time_s = Summarize(wall_s);
+  return row;
+}
+
+/// The ablation, where both variants ran: fpas-fixed against fpas over successful episodes.
+void AddAblationRows(const WorldEpisodes& w, Report* report) {
+  if (w.planner_names.count("fpas") == 0 || w.planner_names.count("fpas-fixed") == 0) return;
+  std::map<std::string, std::vector<double>> nodes, times, travels;
+  for (const EpisodeEntry* e : w.entries) {
+    if (!e->metrics || !e->metrics->success) continue;
+    nodes[e->planner].push_back(e->metrics->goals.back().graph_nodes);
+    times[e->planner].push_back(EpisodePlannerTimeMs(*e->metrics));
+    travels[e->planner].push_back(e->metrics->travel_distance_m);
+  }
+  // The paper's ablation has all three numbers for both variants (garage only).
+  const std::optional<PaperResult> paper_fixed = FindPaperResult(w.world, "fpas-fixed", 0);
+  const std::optional<PaperResult> paper_adaptive = FindPaperResult(w.world, "fpas", 0);
+  const bool in_paper_ablation =
+      paper_fixed && paper_adaptive && paper_fixed->graph_nodes && paper_adaptive->graph_nodes;
+  auto paper = [&](const std::optional<PaperResult>& r, double PaperResult::*field) -> std::optional<double> {
+    return in_paper_ablation ? std::optional<double>((*r).*field) : std::nullopt;
+  };
+  report->ablation_rows.push_back({w.world, "graph_nodes", Summarize(nodes["fpas-fixed"]), Summarize(nodes["fpas"]),
+                                   in_paper_ablation ? paper_fixed->graph_nodes : std::nullopt,
+                                   in_paper_ablation ? paper_adaptive->graph_nodes : std::nullopt});
+  report->ablation_rows.push_back({w.world, "planner_time_ms", Summarize(times["fpas-fixed"]),
+                                   Summarize(times["fpas"]), paper(paper_fixed, &PaperResult::planner_time_ms),
+                                   paper(paper_adaptive, &PaperResult::planner_time_ms)});
+  report->ablation_rows.push_back({w.world, "travel_distance_m", Summarize(travels["fpas-fixed"]),
+                                   Summarize(travels["fpas"]), paper(paper_fixed, &PaperResult::travel_distance_m),
+                                   paper(paper_adaptive, &PaperResult::travel_distance_m)});
+}
+
+}  // namespace
+
 Report BuildReport(const BenchFolder& folder) {
   Report report;
   report.sweeps = folder.sweeps;
   report.problems = folder.problems;
-
   std::set<std::string> world_names;
   for (const EpisodeEntry& e : folder.episodes) world_names.insert(e.world);
   for (const std::string& world : InPreferredOrder(world_names, DefaultSweepWorlds())) {
-    std::vector<const EpisodeEntry*> entries;
-    std::set<std::string> planner_names;
-    std::size_t goal_count = 0;
-    for (const EpisodeEntry& e : folder.episodes) {
-      if (e.world != world) continue;
-      entries.push_back(&e);
-      planner_names.insert(e.planner);
-      if (e.metrics) goal_count = std::max(goal_count, e.metrics->goals.size());
-    }
-    std::vector<std::string> preferred = DefaultSweepPlanners();
-    preferred.push_back("oracle");
-    const std::vector<std::string> planners = InPreferredOrder(planner_names, preferred);
-
-    // The paper's tables: per goal (goal 0, the whole episode, last).
-    for (std::size_t goal = 1; goal <= goal_count + 1; ++goal) {
-      const int goal_number = goal <= goal_count ? static_cast<int>(goal) : 0;
-      for (const std::string& planner : planners) {
-        std::vector<double> times_ms, travels_m;
-        for (const EpisodeEntry* e : entries) {
-          if (e->planner != planner || !e->metrics) continue;
-          const MetricsRecord& m = *e->metrics;
-          if (goal_number > 0 && static_cast<std::size_t>(goal_number) <= m.goals.size() && m.goals[goal - 1].reached) {
-            times_ms.push_back(m.goals[goal - 1].planner_time_ms_mean);
-            travels_m.push_back(m.goals[goal - 1].travel_distance_m);
-          } else if (goal_number == 0 && m.success) {
-            times_ms.push_back(EpisodePlannerTimeMs(m));
-            travels_m.push_back(m.travel_distance_m);
-          }
-        }
-        const std::optional<PaperResult> paper = FindPaperResult(world, planner, goal_number);
-        report.paper_rows.push_back({world, goal_number, planner, Summarize(times_ms), Summarize(travels_m),
-                                     PaperTime(paper), PaperTravel(paper)});
-      }
-    }
-
-    // What the paper lacks.
-    for (const std::string& planner : planners) {
-      OutcomeRow row;
-      row.world = world;
-      row.planner = planner;
-      std::vector<double> collisions, suboptimality, map_ms, wall_s;
-      for (const EpisodeEntry* e : entries) {
-        if (e->planner != planner) continue;
-        ++row.episodes;
-        if (!e->metrics) {
-          ++row.failed_runs;
-          report.unsuccessful.push_back({world, planner, e->seed, "run failed: " + e->status->reason});
-          ++report.failed_runs;
-          continue;
-        }
-        ++report.episodes_with_metrics;
-        const MetricsRecord& m = *e->metrics;
-        collisions.push_back(m.collisions);
-        map_ms.push_back(EpisodeMapUpdateMs(m));
-        wall_s.push_back(m.wall_time_s);
-        if (m.success) {
-          ++row.successes;
-          if (m.optimal_distance_m > 0.0) suboptimality.push_back(m.travel_distance_m / m.optimal_distance_m);
-        } else {
-          report.unsuccessful.push_back({world, planner, e->seed, m.end_reason});
-        }
-      }
-      row.collisions = Summarize(collisions);
-      row.suboptimality = Summarize(suboptimality);
-      row.map_update_ms = Summarize(map_ms);
-      row.wall_time_s = Summarize(wall_s);
-      report.outcome_rows.push_back(row);
-    }
-
-    // The ablation, where both variants ran.
-    if (planner_names.count("fpas") > 0 && planner_names.count("fpas-fixed") > 0) {
-      std::map<std::string, std::vector<double>> nodes, times, travels;
-      for (const EpisodeEntry* e : entries) {
-        if (!e->metrics || !e->metrics->success) continue;
-        nodes[e->planner].push_back(e->metrics->goals.back().graph_nodes);
-        times[e->planner].push_back(EpisodePlannerTimeMs(*e->metrics));
-        travels[e->planner].push_back(e->metrics->travel_distance_m);
-      }
-      // The paper's ablation has all three numbers for both variants (garage only).
-      const std::optional<PaperResult> paper_fixed = FindPaperResult(world, "fpas-fixed", 0);
-      const std::optional<PaperResult> paper_adaptive = FindPaperResult(world, "fpas", 0);
-      const bool in_paper_ablation =
-          paper_fixed && paper_adaptive && paper_fixed->graph_nodes && paper_adaptive->graph_nodes;
-      auto paper = [&](const std::optional<PaperResult>& r, double PaperResult::*field) -> std::optional<double> {
-        return in_paper_ablation ? std::optional<double>((*r).*field) : std::nullopt;
-      };
-      report.ablation_rows.push_back({world, "graph_nodes", Summarize(nodes["fpas-fixed"]), Summarize(nodes["fpas"]),
-                                      in_paper_ablation ? paper_fixed->graph_nodes : std::nullopt,
-                                      in_paper_ablation ? paper_adaptive->graph_nodes : std::nullopt});
-      report.ablation_rows.push_back({world, "planner_time_ms", Summarize(times["fpas-fixed"]),
-                                      Summarize(times["fpas"]), paper(paper_fixed, &PaperResult::planner_time_ms),
-                                      paper(paper_adaptive, &PaperResult::planner_time_ms)});
-      report.ablation_rows.push_back({world, "travel_distance_m", Summarize(travels["fpas-fixed"]),
-                                      Summarize(travels["fpas"]), paper(paper_fixed, &PaperResult::travel_distance_m),
-                                      paper(paper_adaptive, &PaperResult::travel_distance_m)});
-    }
+    const WorldEpisodes w = CollectWorld(folder, world);
+    AddPaperRows(w, &report);
+    for (const std::string& planner : w.planners) report.outcome_rows.push_back(Outcome(w, planner, &report));
+    AddAblationRows(w, &report);
   }
   return report;
 }

@@ -63,6 +63,8 @@ std::vector<std::string> ParseRunArgs(const std::string& text) {
     parser.parse(argv);
   } catch (const CLI::ParseError& e) {
     throw InputError("--run-args '" + text + "': " + e.what());
+  } catch (const InputError& e) {  // a value refused by its option field's check
+    throw InputError("--run-args '" + text + "': " + e.what());
   }
   return tokens;
 }

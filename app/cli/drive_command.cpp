@@ -74,7 +74,8 @@ Command AddDriveCommand(CLI::App& app) {
             // Check everything the user gave before any work starts.
             const Path2 path = ReadPathFile(args->path_file);
             const worlds::WorldSpec world = worlds::LoadWorld(args->source);
-            if (!args->out_dir.empty()) PrepareOutputDirectory(args->out_dir);
+            // A folder reused from an earlier run: its files go, so none is plotted as this drive's.
+            if (!args->out_dir.empty()) records::RunFolder(args->out_dir).PrepareForRun();
 
             const DriveResult result = RunDrive(world, path, options);
             PrintSummary(result, world.name);

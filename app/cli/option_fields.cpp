@@ -1,6 +1,10 @@
 #include "option_fields.h"
 
 #include <algorithm>
+#include <cctype>
+#include <cstdint>
+#include <optional>
+#include <stdexcept>
 #include <cstdio>
 #include <limits>
 #include <memory>
@@ -10,6 +14,7 @@
 
 #include "fpas/app/records/json_file.h"
 #include "fpas/app/records/options_json.h"
+#include "fpas/app/records/run_folder.h"
 #include "fpas/common/error.h"
 
 namespace fpas::app {
@@ -57,9 +62,14 @@ void LoadOptionsFile(const std::string& file, EpisodeOptions& options) {
   std::string problem;
   const std::optional<nlohmann::json> json = records::ParseJsonFile(file, &problem);
   if (!json) throw InputError("--options " + records::Quoted(file) + " " + problem);
-  // A run.json holds its options under "options"; any other file is the options object itself.
-  const bool run_json = json->is_object() && json->contains("schema") && json->contains("options");
-  records::OptionsFromJson(run_json ? (*json)["options"] : *json, options, "--options " + records::Quoted(file));
+  // A run.json holds its options under "options"; a file without a schema is the options object.
+  const bool has_schema = json->is_object() && json->contains("schema");
+  if (has_schema && (*json)["schema"] != records::kRunSchema) {
+    throw InputError("--options " + records::Quoted(file) + ": schema " + (*json)["schema"].dump() + " is not " +
+                     records::kRunSchema + " (give a run.json or a JSON object of options)");
+  }
+  if (has_schema && !json->contains("options")) throw InputError("--options " + records::Quoted(file) + ": has no 'options'");
+  records::OptionsFromJson(has_schema ? (*json)["options"] : *json, options, "--options " + records::Quoted(file));
 }
 
 template <class T>
@@ -109,7 +119,51 @@ int PrintOptions(bool markdown) {
   return 0;
 }
 
+/// The field's doc, type, range and current value, for --help.
+struct FieldHelp {
+  std::string doc;
+  std::string value;
+  std::string type;
+  bool is_bool = false;
+};
+
+FieldHelp HelpOf(EpisodeOptions& options, const std::string& key) {
+  std::optional<FieldHelp> help;
+  ForEachField(options, [&](const std::string& k, const FieldInfo& info, auto& field) {
+    if (k != key) return;
+    using T = std::remove_reference_t<decltype(field)>;
+    const std::string range = Range(info);
+    std::string doc(info.doc);
+    if constexpr (NamedEnum<T>) doc += " (" + EnumChoices<T>() + ")";
+    if (!range.empty()) doc += " [" + range + "]";
+    std::string type = TypeName<T>();
+    if constexpr (NamedEnum<T>) type = EnumChoices<T>();
+    for (char& c : type) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
+    help = FieldHelp{doc + " (" + key + ")", FormatFieldValue(field), type, std::is_same_v<T, bool>};
+  });
+  if (!help) throw std::logic_error("no option field '" + key + "'");
+  return *help;
+}
+
 }  // namespace
+
+CLI::Option* AddFieldFlag(CLI::App& cmd, const std::string& flag, EpisodeOptions& options, const std::string& key) {
+  const FieldHelp help = HelpOf(options, key);
+  return cmd
+      .add_option_function<std::string>(
+          flag, [&options, flag, key](const std::string& text) { SetFieldFromText(options, flag, key, text); }, help.doc)
+      ->type_name(help.type)
+      ->default_str(help.value);
+}
+
+void AddFieldSwitch(CLI::App& cmd, const std::string& on, const std::string& off, EpisodeOptions& options, const std::string& key) {
+  const FieldHelp help = HelpOf(options, key);
+  if (!help.is_bool) throw std::logic_error("option field '" + key + "' is not a switch");
+  const std::string names = off.empty() ? on : on + ",!" + off;
+  cmd.add_flag_function(names, [&options, on, key](std::int64_t count) {
+    SetFieldFromText(options, on, key, count > 0 ? "true" : "false");
+  }, help.doc + (help.value == "true" ? " (default on)" : ""));
+}
 
 void AddFieldOptions(CLI::App& cmd, EpisodeOptions& options, std::vector<std::string>* sets) {
   cmd.add_option_function<std::string>(

@@ -33,7 +33,6 @@ struct RunArguments {
     s.world = "forest-small";
     return s;
   }();
-  std::uint64_t seed = 1;
   std::string goals;
   std::string out_dir;
   std::string save_map;
@@ -91,70 +90,57 @@ void AddEpisodeOptions(CLI::App& cmd, RunArguments& args) {
   cmd.add_option("--world", args.source.world, "Built-in world name or world file")->capture_default_str();
   cmd.add_option("--world-seed", args.source.world_seed, "Seed of a procedural world")->capture_default_str();
   AddWorldFileOptions(cmd, args.source);
-  cmd.add_option("--seed", args.seed, "Seed of the planner and the sensor noise")->capture_default_str();
+  // Sets both seed fields as it is parsed (after --options, before --set), so a run.json given to
+  // --options keeps its seeds unless --seed is given.
+  cmd.add_option_function<std::string>(
+         "--seed",
+         [&args](const std::string& text) {
+           const std::uint64_t seed = ParseFieldValue<std::uint64_t>(FieldInfo{"seed", ""}, "--seed", "seed", text);
+           args.options.planner_options.shared.seed = seed;
+           args.options.lidar.noise_seed = seed;
+         },
+         "Seed of the planner and the sensor noise (planner_options.shared.seed and lidar.noise_seed)")
+      ->type_name("INTEGER")
+      ->default_str("1");
   cmd.add_option("--planner", args.options.planner, "Planner: " + [] {
     std::string names;
     for (const std::string& n : planner::PlannerNames()) names += (names.empty() ? "" : ", ") + n;
     return names;
   }())->capture_default_str();
   cmd.add_option("--goals", args.goals, "Goal sequence 'x,y;x,y;...' (default: the world's own)");
-  cmd.add_option("--max-sim-time", args.options.max_sim_time_s, "Sim-time budget in seconds (0: 4 x optimal time + 60 s per goal)")
-      ->capture_default_str();
-  cmd.add_option("--stall-timeout", args.options.stall_timeout_s,
-                  "End the episode as stalled after this long within 3 m of one spot (0: never)")
-      ->capture_default_str();
+  AddFieldFlag(cmd, "--max-sim-time", args.options, "max_sim_time_s");
+  AddFieldFlag(cmd, "--stall-timeout", args.options, "stall_timeout_s");
   cmd.add_option("--out", args.out_dir, "Write metrics.json and trajectory.csv into this directory");
   cmd.add_option("--save-map", args.save_map, "Write the final OctoMap (.bt, opens in octovis)");
 }
 
 /// Speed, LiDAR and map.
 void AddSensorAndMapOptions(CLI::App& cmd, RunArguments& args) {
-  cmd.add_option("--speed", args.options.follower.cruise_speed_mps, "Cruise speed (m/s)")->capture_default_str();
-  cmd.add_option("--lidar-azimuth-samples", args.options.lidar.azimuth_samples, "LiDAR samples per ring")->capture_default_str();
-  cmd.add_option("--lidar-rate", args.options.lidar.rate_hz, "LiDAR scan rate (Hz); the planner runs once per scan")
-      ->capture_default_str();
-  cmd.add_option("--map-threads", args.options.planner_options.shared.map.key_threads, "Threads computing OctoMap ray keys")
-      ->check(CLI::Range(1, planner::kMaxKeyThreads))
-      ->capture_default_str();
+  AddFieldFlag(cmd, "--speed", args.options, "follower.cruise_speed_mps");
+  AddFieldFlag(cmd, "--lidar-azimuth-samples", args.options, "lidar.azimuth_samples");
+  AddFieldFlag(cmd, "--lidar-rate", args.options, "lidar.rate_hz");
+  AddFieldFlag(cmd, "--map-threads", args.options, "planner_options.shared.map.key_threads");
 }
 
 /// FPAS's stage-selection options.
 void AddStageOptions(CLI::App& cmd, RunArguments& args) {
-  cmd.add_option("--stage-margin", args.options.planner_options.fpas.stage_margin,
-                  "How FPAS applies Alg. 1's beta2 test: literal (as printed), favour-reactive (the text's intent) or cost-to-go (docs/algorithm.md)")
-      ->transform(CLI::CheckedTransformer(std::map<std::string, planner::StageMargin>{
-          {"literal", planner::StageMargin::kLiteral},
-          {"favour-reactive", planner::StageMargin::kFavourReactive},
-          {"cost-to-go", planner::StageMargin::kCostToGo}}))
-      ->option_text("literal|favour-reactive|cost-to-go")
-      ->default_str(planner::ToString(args.options.planner_options.fpas.stage_margin));
-  cmd.add_option("--subgoal-switch-margin", args.options.planner_options.fpas.subgoal_switch_margin_m,
-                  "FPAS keeps its replanning subgoal unless another frontier is this much closer to the goal (m; 0: re-pick every cycle)")
-      ->check(CLI::NonNegativeNumber)
-      ->capture_default_str();
-  cmd.add_option("--stage-dwell", args.options.planner_options.fpas.stage_dwell_m,
-                  "FPAS holds a new stage until the vehicle has moved this far (m; 0: Alg. 1's choice every cycle)")
-      ->check(CLI::NonNegativeNumber)
-      ->capture_default_str();
-  cmd.add_flag("--local-frontiers-until-out-of-range", args.options.planner_options.fpas.frontiers.local_until_out_of_range,
-               "A thinned local frontier stays local until it leaves the sensor range (the paper's wording)");
-  cmd.add_flag("--far-obstacles-need-span", args.options.planner_options.shared.map.far_obstacles_need_span,
-                "Beyond the free range, only hits spanning obstacle_run_m vertically make an obstacle (ramps stay unknown)");
-  cmd.add_flag("--overhangs-unknown,!--no-overhangs-unknown", args.options.planner_options.shared.map.overhangs_unknown,
-                "A column with free space seen under its lowest hit and no ground found is unknown, not an obstacle (default on)");
+  AddFieldFlag(cmd, "--stage-margin", args.options, "planner_options.fpas.stage_margin");
+  AddFieldFlag(cmd, "--subgoal-switch-margin", args.options, "planner_options.fpas.subgoal_switch_margin_m");
+  AddFieldFlag(cmd, "--stage-dwell", args.options, "planner_options.fpas.stage_dwell_m");
+  AddFieldSwitch(cmd, "--local-frontiers-until-out-of-range", "", args.options, "planner_options.fpas.frontiers.local_until_out_of_range");
+  AddFieldSwitch(cmd, "--far-obstacles-need-span", "", args.options, "planner_options.shared.map.far_obstacles_need_span");
+  AddFieldSwitch(cmd, "--overhangs-unknown", "--no-overhangs-unknown", args.options, "planner_options.shared.map.overhangs_unknown");
 }
 
 /// Injected odometry drift, the video and the episode log.
 void AddDriftAndFilmingOptions(CLI::App& cmd, RunArguments& args) {
-  cmd.add_option("--lidar-noise", args.options.lidar.range_noise_stddev_m, "LiDAR range noise std dev (m)")->capture_default_str();
-  cmd.add_option("--odometry-scale-error", args.options.drift.scale_error, "Injected odometry scale error (fraction)")
-      ->capture_default_str();
+  AddFieldFlag(cmd, "--lidar-noise", args.options, "lidar.range_noise_stddev_m");
+  AddFieldFlag(cmd, "--odometry-scale-error", args.options, "drift.scale_error");
   cmd.add_option("--video", args.video_file, "Film the run to this .mp4 (H.264, yuv420p)");
   cmd.add_option("--video-fps", args.video.fps, "Video frames per second of sim time")->capture_default_str();
   cmd.add_option("--resolution", args.resolution, "Video size WIDTHxHEIGHT (even)")->capture_default_str();
   cmd.add_option("--camera", args.camera, "Video camera: chase, top, overview")->capture_default_str();
-  cmd.add_option("--odometry-yaw-drift", args.options.drift.yaw_drift_rad_per_m, "Injected heading drift (rad per m)")
-      ->capture_default_str();
+  AddFieldFlag(cmd, "--odometry-yaw-drift", args.options, "drift.yaw_drift_rad_per_m");
   cmd.add_option("--record-fps", args.record_fps, "Episode-log frames per second of sim time (with --out; fpas render films it)")
       ->capture_default_str();
   cmd.add_flag("--no-record", args.no_record, "Do not write OUT/episode.fpaslog");
@@ -226,12 +212,10 @@ void FinishFilming(const RunArguments& args, Filming& filming) {
 records::RunDescription DescribeRun(const RunArguments& args, worlds::WorldSpec* world) {
   records::RunDescription run;
   run.options = args.options;
-  run.options.planner_options.shared.seed = args.seed;
-  run.options.lidar.noise_seed = args.seed;
   run.options.save_map_path = args.save_map;
   ApplyFieldSettings(args.sets, run.options);
   CheckAllFields(run.options, "fpas run: options");  // flags reach the same ranges as --set and run.json
-  run.seed = args.seed;
+  run.seed = run.options.planner_options.shared.seed;
   run.world = records::AbsoluteWorldSource(args.source);
   *world = worlds::LoadWorld(args.source);
   if (!args.goals.empty()) {
@@ -240,6 +224,7 @@ records::RunDescription DescribeRun(const RunArguments& args, worlds::WorldSpec*
     worlds::CheckStartAndGoalsFree(*world, worlds::GroundTruthOptions{});
   }
   run.goals = world->goals;
+  CheckEpisodeInputs(*world, run.options);
   return run;
 }
 
@@ -249,8 +234,8 @@ int Run(const RunArguments& args) {
   const VideoSettings video_settings = CheckFilmingArguments(args);
   const std::optional<records::RunFolder> folder =
       args.out_dir.empty() ? std::nullopt : std::optional<records::RunFolder>(args.out_dir);
-  if (folder) folder->PrepareForRun();
   if (!args.save_map.empty()) PrepareOutputDirectory(std::filesystem::absolute(args.save_map).parent_path());
+  if (folder) folder->PrepareForRun();  // after every input check: a refused run leaves the folder as it was
   if (folder) folder->WriteDescription(run);
 
   const worlds::GroundTruth truth = worlds::ComputeGroundTruth(world, worlds::GroundTruthOptions{});
@@ -268,9 +253,9 @@ int Run(const RunArguments& args) {
   FinishFilming(args, filming);
   if (folder) {
     folder->WriteResult(result);
-    std::printf("wrote %s, %s, %s and %s\n", folder->File(records::RunFiles::kRun).c_str(),
+    std::printf("wrote %s, %s, %s, %s and %s\n", folder->File(records::RunFiles::kRun).c_str(),
                 folder->File(records::RunFiles::kMetrics).c_str(), folder->File(records::RunFiles::kTrajectory).c_str(),
-                folder->File(records::RunFiles::kPlanTrace).c_str());
+                folder->File(records::RunFiles::kGraph).c_str(), folder->File(records::RunFiles::kPlanTrace).c_str());
   }
   return result.success ? 0 : 1;
 }

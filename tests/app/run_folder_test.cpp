@@ -41,8 +41,6 @@ TEST(OptionsJson, EveryOptionRoundTripsExactly) {
   options.drift.yaw_drift_rad_per_m = 0.001;
   const nlohmann::ordered_json json = records::OptionsToJson(options);
   EXPECT_EQ(json["planner_options"]["fpas"]["stage_margin"], "favour-reactive");
-  // Unbounded region bounds (infinite) are written as strings, as JSON has no infinity.
-  EXPECT_EQ(json["planner_options"]["shared"]["map"]["traversability"]["region_min_x_m"], "-inf");
   EpisodeOptions back;
   records::OptionsFromJson(nlohmann::json::parse(json.dump()), back, "test");
   EXPECT_EQ(records::OptionsToJson(back).dump(), json.dump());

@@ -79,6 +79,10 @@ printf 'bounds: {min: [-5, -5], max: [15, 15]}\nboxes:\n  - {pose: [5, 4, 0.5], 
 (cd "$tmp/here" && "$fpas" run --world worlds/small.yaml --out run --record-fps 5 >/dev/null 2>&1)
 expect "plot elsewhere"     0 "wrote .*trajectory.png"      -- bash -c "cd '$tmp/elsewhere' && '$fpas' plot '$tmp/here/run' --width 300"
 expect "render elsewhere"   0 "wrote .*v.mp4"               -- bash -c "cd '$tmp/elsewhere' && '$fpas' render '$tmp/here/run' --camera top --resolution 320x240 --video '$tmp/elsewhere/v.mp4'"
+# A refused run leaves an earlier run's folder as it was.
+expect "refused keeps folder" 2 "lidar.rate_hz \\(--lidar-rate\\)" -- "$fpas" run --world flat --goals "6,2" --out "$tmp/episode" --lidar-rate 7
+if [ -s "$tmp/episode/metrics.json" ]; then echo "ok   refused run kept the old metrics.json"; passes=$((passes + 1)); else echo "FAIL refused run removed the old run"; failures=$((failures + 1)); fi
+expect "negative seed"      2 "--seed: seed = '-5': must be an integer in range" -- "$fpas" run --world flat --goals "6,2" --seed -5
 # A run without a log into an old run folder leaves no stale log for render to film.
 expect "no-record reuse"    0 "result: success"             -- "$fpas" run --world flat --goals "6,2" --out "$tmp/here/run" --no-record
 expect "render no log"      2 "has no episode.fpaslog"      -- "$fpas" render "$tmp/here/run"
@@ -99,7 +103,7 @@ if grep -q '"cruise_speed_mps": 1.5' "$tmp/again/run.json"; then echo "ok   --se
 # options a call does not use are still checked.
 expect "nan drift"          2 "drift.scale_error = 'nan': must be a finite number" -- "$fpas" run --world flat --goals "6,2" --odometry-scale-error nan
 expect "nan stage dwell"    2 "stage_dwell_m = 'nan': must be a finite number" -- "$fpas" run --world flat --goals "6,2" --stage-dwell nan
-expect "speed too high"     2 "cruise 1e\+09 m/s, --speed.*exceed vehicle 'rover' limits" -- "$fpas" run --world flat --goals "6,2" --speed 1e9
+expect "speed too high"     2 "follower.cruise_speed_mps \(--speed\) 1e\+09 m/s .*must not exceed vehicle 'rover': max_speed_mps 3" -- "$fpas" run --world flat --goals "6,2" --speed 1e9
 expect "camera unused"      2 "camera"                      -- "$fpas" run --world flat --goals "6,2" --camera bogus --out "$tmp/never"
 if [ -e "$tmp/never" ]; then echo "FAIL a rejected run created its --out folder"; failures=$((failures + 1)); else echo "ok   a rejected run creates nothing"; passes=$((passes + 1)); fi
 expect "plot missing dir"   2 "run folder '$tmp/nope' does not exist" -- "$fpas" plot "$tmp/nope"
@@ -177,7 +181,7 @@ expect "bench bad run args"     2 "--run-args '--stage-margin sideways'" -- "$fp
 expect "bench run args reserved" 2 "--seed is set by fpas bench itself" -- "$fpas" bench --planners fpas --run-args "--seed 4" --out "$tmp/b"
 # Hardening: a thread count far beyond the hardware is refused (it aborted in std::thread), and
 # run options given through --run-args parse into storage that lives (it was a use-after-free).
-expect "map threads too many"   2 "--map-threads.*100000.*not in range" -- "$fpas" run --map-threads 100000 --out "$tmp/t"
+expect "map threads too many"   2 "--map-threads: planner_options.shared.map.key_threads = .100000.: must be from 1 to 64" -- "$fpas" run --map-threads 100000 --out "$tmp/t"
 expect "bench good run args"    0 "fpas bench: 1 episodes" -- "$fpas" bench --worlds flat --planners grid --seeds 1 --max-sim-time 1 --run-args "--goals 5,0 --stage-margin cost-to-go --map-threads 2" --out "$tmp/bra"
 if [ ! -e "$tmp/b" ]; then echo "ok   bad bench input wrote nothing"; passes=$((passes + 1)); else echo "FAIL bad bench input created $tmp/b"; failures=$((failures + 1)); fi
 

@@ -100,7 +100,7 @@ DriveResult RunDrive(const worlds::WorldSpec& world, const Path2& path, const Dr
     throw InputError("max_sim_time_s = " + std::to_string(options.max_sim_time_s) + ": must be >= 0 (0 picks a budget)");
   }
   const int control_steps = StepsPerPeriod(options.physics.step_s, options.control_rate_hz, "control_rate_hz");
-  const int lidar_steps = options.lidar_enabled ? StepsPerPeriod(options.physics.step_s, options.lidar.rate_hz, "lidar rate_hz") : 0;
+  const int lidar_steps = options.lidar_enabled ? StepsPerPeriod(options.physics.step_s, options.lidar.rate_hz, "lidar.rate_hz") : 0;
 
   SimRigOptions rig_options{options.physics, options.vehicle, std::nullopt};
   if (options.lidar_enabled) rig_options.lidar = options.lidar;

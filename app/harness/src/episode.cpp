@@ -37,7 +37,7 @@ std::optional<GoalStatus> ParseGoalStatus(std::string_view name) {
 
 namespace {
 
-void CheckEpisodeOptions(const worlds::WorldSpec& world, const EpisodeOptions& options) {
+void CheckEpisodeOptionValues(const worlds::WorldSpec& world, const EpisodeOptions& options) {
   if (world.goals.empty()) throw InputError("world '" + world.name + "' has no goals to reach (give --goals)");
   if (!(options.max_sim_time_s >= 0.0) || !std::isfinite(options.max_sim_time_s)) {
     throw InputError("max_sim_time_s = " + std::to_string(options.max_sim_time_s) + ": must be >= 0 (0 picks a budget)");
@@ -329,11 +329,16 @@ EpisodeResult EpisodeRun::Finish(double wall_time_s) {
 
 }  // namespace
 
+std::pair<int, int> CheckEpisodeInputs(const worlds::WorldSpec& world, const EpisodeOptions& options) {
+  CheckEpisodeOptionValues(world, options);
+  FollowerFor(options.follower, options.vehicle);  // the follower's speeds within the vehicle's
+  return {StepsPerPeriod(options.physics.step_s, options.control_rate_hz, "control_rate_hz"),
+          StepsPerPeriod(options.physics.step_s, options.lidar.rate_hz, "lidar.rate_hz (--lidar-rate)")};
+}
+
 EpisodeResult RunEpisode(const worlds::WorldSpec& world, const EpisodeOptions& options,
                          const std::vector<double>& optimal_leg_lengths_m, EpisodeObserver* observer) {
-  CheckEpisodeOptions(world, options);
-  const int control_steps = StepsPerPeriod(options.physics.step_s, options.control_rate_hz, "control_rate_hz");
-  const int scan_steps = StepsPerPeriod(options.physics.step_s, options.lidar.rate_hz, "lidar rate_hz");
+  const auto [control_steps, scan_steps] = CheckEpisodeInputs(world, options);
   SimRig rig(world, {options.physics, options.vehicle, options.lidar});
   EpisodeRun run(rig, world, options, optimal_leg_lengths_m, observer);
   const Stopwatch wall;

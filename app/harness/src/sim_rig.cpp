@@ -10,9 +10,9 @@ vehicles::PurePursuitOptions FollowerFor(const vehicles::PurePursuitOptions& fol
   // A faster command than the vehicle can go would be clamped without a word; refuse it.
   if (follower.cruise_speed_mps > vehicle.max_speed_mps || follower.reverse_speed_mps > vehicle.max_reverse_speed_mps) {
     std::ostringstream message;
-    message << "follower speeds (cruise " << follower.cruise_speed_mps << " m/s, --speed; reverse " << follower.reverse_speed_mps
-            << " m/s) exceed vehicle '" << vehicle.name << "' limits (" << vehicle.max_speed_mps << " m/s forward, "
-            << vehicle.max_reverse_speed_mps << " m/s reverse)";
+    message << "follower.cruise_speed_mps (--speed) " << follower.cruise_speed_mps << " m/s and follower.reverse_speed_mps "
+            << follower.reverse_speed_mps << " m/s must not exceed vehicle '" << vehicle.name << "': max_speed_mps "
+            << vehicle.max_speed_mps << " m/s and max_reverse_speed_mps " << vehicle.max_reverse_speed_mps << " m/s";
     throw InputError(message.str());
   }
   vehicles::PurePursuitOptions options = follower;

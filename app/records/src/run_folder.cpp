@@ -79,7 +79,7 @@ std::vector<std::string> Strings(const JsonFields& f, const std::string& name) {
   return out;
 }
 
-RunDescription ParseDescription(const json& top_json, const std::string& source) {
+RunDescription ParseDescription(const json& top_json, const std::string& source, bool with_options) {
   const JsonFields top(top_json, "");
   top.CheckSchema(kRunSchema);
   RunDescription run;
@@ -98,13 +98,13 @@ RunDescription ParseDescription(const json& top_json, const std::string& source)
     if (!g.is_array() || g.size() != 2 || !g[0].is_number() || !g[1].is_number()) throw FieldError("field 'goals' holds a goal that is not [x, y]");
     run.goals.emplace_back(g[0].get<double>(), g[1].get<double>());
   }
-  OptionsFromJson(top.Get("options"), run.options, source + ": options");
+  if (with_options) OptionsFromJson(top.Get("options"), run.options, source + ": options");
   return run;
 }
 
 }  // namespace
 
-std::optional<RunDescription> RunFolder::ReadDescription() const {
+std::optional<RunDescription> RunFolder::ReadDescription(bool with_options) const {
   const fs::path file = File(RunFiles::kRun);
   std::error_code error;
   if (!fs::exists(file, error)) return std::nullopt;
@@ -112,7 +112,7 @@ std::optional<RunDescription> RunFolder::ReadDescription() const {
   const std::optional<json> parsed = ParseJsonFile(file, &problem);
   if (!parsed) throw InputError(Quoted(file) + " " + problem);
   try {
-    return ParseDescription(*parsed, Quoted(file));
+    return ParseDescription(*parsed, Quoted(file), with_options);
   } catch (const FieldError& e) {
     throw InputError(Quoted(file) + ": " + e.what());
   }
@@ -128,7 +128,8 @@ MetricsRecord RunFolder::ReadMetrics() const {
 std::vector<TrajectorySample> RunFolder::ReadTrajectory() const { return ReadTrajectoryCsv(File(RunFiles::kTrajectory)); }
 
 worlds::WorldSpec LoadWorldOfRun(const RunFolder& folder, std::string* note) {
-  if (const std::optional<RunDescription> run = folder.ReadDescription()) {
+  // The world and goals only: a run.json from an fpas with other option keys still plots.
+  if (const std::optional<RunDescription> run = folder.ReadDescription(false)) {
     worlds::WorldSpec world = worlds::LoadWorld(run->world);
     world.goals = run->goals;
     return world;

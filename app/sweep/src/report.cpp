@@ -141,7 +141,7 @@ BenchFolder LoadBenchFolder(const fs::path& dir) {
                            std::nullopt};
         const std::string where = entry.world + "/" + entry.planner + "/seed-" + std::to_string(seed);
         const fs::path metrics_file = seed_dir / records::RunFiles::kMetrics;
-        const fs::path status_file = seed_dir / "status.json";
+        const fs::path status_file = seed_dir / kStatusFile;
         std::string problem;
         if (fs::exists(metrics_file)) {
           if (std::optional<MetricsRecord> m = ReadMetricsFile(metrics_file, &problem)) {

@@ -25,8 +25,7 @@ namespace fpas::app::sweep {
 namespace {
 
 constexpr const char* kMetricsFile = records::RunFiles::kMetrics;
-constexpr const char* kStatusFile = "status.json";
-constexpr const char* kLogFile = "run.log";
+constexpr const char* kLogFile = kRunLogFile;
 /// How often the loop wakes without a signal: redraws the progress line, checks timeouts.
 constexpr long kTickNanoseconds = 250'000'000;
 

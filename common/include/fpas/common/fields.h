@@ -7,7 +7,8 @@
 //   }
 //
 // and that one list drives everything that names a field: the command line (`--set
-// map.resolution_m=0.2`), run.json (written and read back), YAML option files and the docs table,
+// lidar.rate_hz=10`, and named flags bound to a key), run.json (written and read back) and the
+// docs table (`fpas options --markdown`),
 // so a new field cannot be forgotten in one of them (the model: Drake's Serialize/DRAKE_NVP and
 // MuJoCo's X-macro field lists). Each field carries its valid range, checked wherever a value
 // enters (SetFieldFromText below, the JSON reader): a nonsense value is refused, never clamped.

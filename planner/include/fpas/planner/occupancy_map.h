@@ -96,7 +96,7 @@ struct MapOptions {
     v(FieldInfo{"prob_miss", "OctoMap sensor model: occupancy probability of a miss", 1e-3, 0.5}, prob_miss);
     v(FieldInfo{"clamping_min", "OctoMap lower clamping probability", 1e-3, 0.5}, clamping_min);
     v(FieldInfo{"clamping_max", "OctoMap upper clamping probability", 0.5, 0.999}, clamping_max);
-    v(FieldInfo{"sensor_height_m", "sensor origin above the ground under the vehicle (m)", 0.0}, sensor_height_m);
+    // sensor_height_m is not listed: the closed loop sets it from the vehicle's LiDAR mount.
     v(FieldInfo{"free_range_m", "rays clear free space up to this range (m)", 1e-3}, free_range_m);
     v(FieldInfo{"hit_range_m", "hits farther than this are ignored (m)", 1e-3}, hit_range_m);
     v(FieldInfo{"min_range_m", "rays ending closer than this are dropped (m)", 0.0}, min_range_m);

@@ -47,10 +47,7 @@ struct TraversabilityOptions {
     v(FieldInfo{"inflation_radius_m", "clearance every edge check keeps from obstacle cells (m)", 0.0}, inflation_radius_m);
     v(FieldInfo{"max_step_m", "largest ground-height step between adjacent cells of an edge (m)", 0.0}, max_step_m);
     v(FieldInfo{"max_slope_deg", "steepest average slope along an edge (deg)", 0.0, 90.0}, max_slope_deg);
-    v(FieldInfo{"region_min_x_m", "the usable region's lower x bound (m; unbounded by default)", -std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity(), true}, region_min_m.x());
-    v(FieldInfo{"region_min_y_m", "the usable region's lower y bound (m; unbounded by default)", -std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity(), true}, region_min_m.y());
-    v(FieldInfo{"region_max_x_m", "the usable region's upper x bound (m; unbounded by default)", -std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity(), true}, region_max_m.x());
-    v(FieldInfo{"region_max_y_m", "the usable region's upper y bound (m; unbounded by default)", -std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity(), true}, region_max_m.y());
+    // region_min_m / region_max_m are not listed: the closed loop sets them from the world's bounds.
   }
 };
 

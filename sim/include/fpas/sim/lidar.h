@@ -40,10 +40,10 @@ struct LidarOptions {
   int RaysPerScan() const { return rings * azimuth_samples; }
   template <class V>
   void VisitFields(V& v) {  // options declared once (fpas/common/fields.h)
-    v(FieldInfo{"rings", "Number of beams (rings), spread evenly over [lowest, highest] elevation.", 1, 1e9}, rings);
+    v(FieldInfo{"rings", "number of beams (rings), spread evenly over [lowest, highest] elevation", 1, 1024}, rings);
     v(FieldInfo{"lowest_elevation_deg", "lowest beam elevation (deg)"}, lowest_elevation_deg);
     v(FieldInfo{"highest_elevation_deg", "highest beam elevation (deg)"}, highest_elevation_deg);
-    v(FieldInfo{"azimuth_samples", "samples per ring over 360 deg", 1, 1e9}, azimuth_samples);
+    v(FieldInfo{"azimuth_samples", "samples per ring over 360 deg", 1, 36000}, azimuth_samples);
     v(FieldInfo{"max_range_m", "maximum range (m)", 0.0}, max_range_m);
     v(FieldInfo{"min_range_m", "Returns closer than this are dropped (rays start here), as on the real sensor.", 0.0}, min_range_m);
     v(FieldInfo{"rate_hz", "scans per second (Hz; 5 as AEDE's VLP-16); the planner runs once per scan", 0.0}, rate_hz);

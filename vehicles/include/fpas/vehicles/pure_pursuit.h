@@ -65,8 +65,7 @@ struct PurePursuitOptions {
     v(FieldInfo{"recovery_distance_m", "when stuck, drive the other way this far (m)", 0.0}, recovery_distance_m);
     v(FieldInfo{"recovery_timeout_s", "give a recovery up after this long (s)", 0.0}, recovery_timeout_s);
     v(FieldInfo{"search_ahead_m", "the nearest path point is searched this far ahead of the last one (m)", 0.0}, search_ahead_m);
-    v(FieldInfo{"wheelbase_m", "car geometry, taken from the vehicle (m)", 0.0}, wheelbase_m);
-    v(FieldInfo{"max_steering_rad", "car geometry, taken from the vehicle (rad)", 0.0}, max_steering_rad);
+    // wheelbase_m and max_steering_rad are not listed: they are the vehicle's (FollowerFor).
   }
 };
 

@@ -7,6 +7,7 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 #include "fpas/app/harness/drive.h"
@@ -151,6 +152,11 @@ class EpisodeObserver {
   virtual double frame_rate_hz() const = 0;
   virtual void OnFrame(const EpisodeView& view) = 0;
 };
+
+/// Every check RunEpisode makes of its inputs (goals, budgets, rates, follower speeds), for a
+/// caller that must refuse bad input before it writes anything. Returns the physics steps per
+/// control period and per scan.
+std::pair<int, int> CheckEpisodeInputs(const worlds::WorldSpec& world, const EpisodeOptions& options);
 
 /// Runs the episode. `optimal_leg_lengths_m` (one per goal, may be empty) fills optimal_distance_m.
 /// The observer, if any, is called at its frame rate of simulated time.

@@ -64,8 +64,9 @@ class RunFolder {
   void WriteResult(const EpisodeResult& result) const;
 
   /// run.json; nullopt for a folder written before run.json existed. InputError naming the file
-  /// and field for a malformed one.
-  std::optional<RunDescription> ReadDescription() const;
+  /// and field for a malformed one. Without `with_options` the options are left at their
+  /// defaults (and not checked): enough to find the world, from any fpas version.
+  std::optional<RunDescription> ReadDescription(bool with_options = true) const;
   /// metrics.json; InputError naming the file and field on any problem.
   MetricsRecord ReadMetrics() const;
   std::vector<TrajectorySample> ReadTrajectory() const;

@@ -13,6 +13,10 @@
 
 namespace fpas::app::sweep {
 
+/// The files a sweep adds to an episode folder.
+inline constexpr const char* kStatusFile = "status.json";
+inline constexpr const char* kRunLogFile = "run.log";
+
 using records::GoalRecord;
 using records::MetricsRecord;
 using records::ReadMetricsFile;

@@ -15,11 +15,7 @@ namespace fpas::app {
 namespace {
 
 struct DriveArguments {
-  worlds::WorldSource source = [] {
-    worlds::WorldSource s;
-    s.world = "flat";
-    return s;
-  }();
+  worlds::WorldSource source = worlds::WorldSource::Named("flat");
   std::string path_file;
   std::string out_dir;
   std::string vehicle = "rover";

@@ -28,11 +28,7 @@ namespace fpas::app {
 namespace {
 
 struct RunArguments {
-  worlds::WorldSource source = [] {
-    worlds::WorldSource s;
-    s.world = "forest-small";
-    return s;
-  }();
+  worlds::WorldSource source = worlds::WorldSource::Named("forest-small");
   std::string goals;
   std::string out_dir;
   std::string save_map;

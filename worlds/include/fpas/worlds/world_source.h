@@ -5,6 +5,7 @@
 
 #include <cstdint>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "fpas/worlds/importers.h"
@@ -19,6 +20,13 @@ struct WorldSource {
   double map_cell_m = MovingAiOptions{}.cell_size_m;                 ///< MovingAI cell size
   std::vector<std::string> mesh_dirs;  ///< extra folders for SDF mesh URIs
   std::string scenario;             ///< MovingAI .scen (default <map>.scen)
+
+  /// A source naming this world with every other field at its default.
+  static WorldSource Named(std::string world_name) {
+    WorldSource source;
+    source.world = std::move(world_name);
+    return source;
+  }
 };
 
 /// LoadWorld with the source's options; throws InputError for bad input.

@@ -12,6 +12,7 @@
 #include <thread>
 
 #include "bench_progress.h"
+#include "world_options.h"
 #include "run_command.h"
 #include "fpas/app/sweep/sweep.h"
 #include "fpas/app/sweep/sweep_runner.h"
@@ -107,8 +108,7 @@ void AddBenchOptions(CLI::App& cmd, BenchArguments& args) {
   cmd.add_option("--worlds", args.worlds, "Comma-separated built-in worlds")->capture_default_str();
   cmd.add_option("--planners", args.planners, "Comma-separated planners")->capture_default_str();
   cmd.add_option("--seeds", args.seeds, "Seeds 1..N per world and planner")->capture_default_str();
-  cmd.add_option("--world-seed", args.world_seed, "Seed of the procedural worlds (the same for every episode)")
-      ->capture_default_str();
+  AddSeedOption(cmd, "--world-seed", args.world_seed, "Seed of the procedural worlds (the same for every episode)");
   cmd.add_option("--jobs", args.jobs, "Episodes run in parallel (default: hardware cores)")->capture_default_str();
   cmd.add_option("--shard", args.shard,
                  "Run only slice i of N (0-based): the episodes at positions k with k % N == i");

@@ -50,7 +50,7 @@ Command AddDriveCommand(CLI::App& app) {
   auto args = std::make_shared<DriveArguments>();
   CLI::App* cmd = app.add_subcommand("drive", "Drive the vehicle along a waypoint file (pure pursuit, no planner)");
   cmd->add_option("--world", args->source.world, "Built-in world name or world file")->capture_default_str();
-  cmd->add_option("--world-seed", args->source.world_seed, "Seed of a procedural world")->capture_default_str();
+  AddSeedOption(*cmd, "--world-seed", args->source.world_seed, "Seed of a procedural world");
   AddWorldFileOptions(*cmd, args->source);
   cmd->add_option("--path", args->path_file, "Waypoint file: one 'x y' per line (metres, world frame)")->required();
   cmd->add_option("--out", args->out_dir, "Write trajectory.csv into this directory");
@@ -62,7 +62,7 @@ Command AddDriveCommand(CLI::App& app) {
   cmd->add_option("--lidar-azimuth-samples", args->options.lidar.azimuth_samples, "LiDAR samples per ring")->capture_default_str();
   cmd->add_option("--lidar-threads", args->options.lidar.threads, "LiDAR ray-casting threads")->capture_default_str();
   cmd->add_option("--lidar-noise", args->options.lidar.range_noise_stddev_m, "LiDAR range noise std dev (m)")->capture_default_str();
-  cmd->add_option("--seed", args->options.lidar.noise_seed, "Seed of the sensor noise")->capture_default_str();
+  AddSeedOption(*cmd, "--seed", args->options.lidar.noise_seed, "Seed of the sensor noise");
 
   return {cmd, [args]() {
             DriveOptions options = args->options;

@@ -84,7 +84,7 @@ void PrintTable(const EpisodeResult& r) {
 void AddEpisodeOptions(CLI::App& cmd, RunArguments& args) {
   AddFieldOptions(cmd, args.options, &args.sets);
   cmd.add_option("--world", args.source.world, "Built-in world name or world file")->capture_default_str();
-  cmd.add_option("--world-seed", args.source.world_seed, "Seed of a procedural world")->capture_default_str();
+  AddSeedOption(cmd, "--world-seed", args.source.world_seed, "Seed of a procedural world");
   AddWorldFileOptions(cmd, args.source);
   // Sets both seed fields as it is parsed (after --options, before --set), so a run.json given to
   // --options keeps its seeds unless --seed is given.

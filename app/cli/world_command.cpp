@@ -31,7 +31,7 @@ struct WorldArgs {
 /// The options `show` and `export` share: which world, and how to judge it.
 void AddWorldOptions(CLI::App& cmd, WorldArgs& args) {
   cmd.add_option("world", args.source.world, "Built-in world name or world file (.yaml .world .sdf .dae .obj .ply .stl .map)")->required();
-  cmd.add_option("--world-seed", args.source.world_seed, "Seed of a procedural world")->capture_default_str();
+  AddSeedOption(cmd, "--world-seed", args.source.world_seed, "Seed of a procedural world");
   cmd.add_option("--vehicle-radius", args.vehicle_radius_m, "Obstacle inflation for the optimal paths [m]")->capture_default_str();
   cmd.add_option("--grid-cell", args.grid_cell_m, "Ground-truth grid cell [m]")->capture_default_str();
   AddWorldFileOptions(cmd, args.source);

@@ -83,6 +83,8 @@ expect "render elsewhere"   0 "wrote .*v.mp4"               -- bash -c "cd '$tmp
 expect "refused keeps folder" 2 "lidar.rate_hz \\(--lidar-rate\\)" -- "$fpas" run --world flat --goals "6,2" --out "$tmp/episode" --lidar-rate 7
 if [ -s "$tmp/episode/metrics.json" ]; then echo "ok   refused run kept the old metrics.json"; passes=$((passes + 1)); else echo "FAIL refused run removed the old run"; failures=$((failures + 1)); fi
 expect "negative seed"      2 "--seed: seed = '-5': must be an integer in range" -- "$fpas" run --world flat --goals "6,2" --seed -5
+expect "negative world seed" 2 "--world-seed: seed = '-5': must be an integer in range" -- "$fpas" world show forest --world-seed -5
+expect "negative bench seed" 2 "--world-seed: seed = '-5'" -- "$fpas" bench --worlds flat --world-seed -5 --out "$tmp/neverbench"
 # A run without a log into an old run folder leaves no stale log for render to film.
 expect "no-record reuse"    0 "result: success"             -- "$fpas" run --world flat --goals "6,2" --out "$tmp/here/run" --no-record
 expect "render no log"      2 "has no episode.fpaslog"      -- "$fpas" render "$tmp/here/run"

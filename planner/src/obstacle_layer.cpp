@@ -11,16 +11,8 @@ ObstacleLayer::ObstacleLayer(const TraversabilityGrid& grid, double trust_range_
     : grid_(grid), trust_range_m_(trust_range_m) {
   if (!(trust_range_m > 0.0)) throw InputError("ObstacleLayer: trust_range_m must be > 0");
   if (!(caution_radius_m >= 0.0)) throw InputError("ObstacleLayer: caution_radius_m must be >= 0");
-  if (caution_radius_m > 0.0) {
-    // The same disc rule as the grid's inflation: centres within the radius + half a cell.
-    const double reach_cells = caution_radius_m / grid.resolution_m() + 0.5;
-    const int r = static_cast<int>(std::floor(reach_cells));
-    for (int dy = -r; dy <= r; ++dy) {
-      for (int dx = -r; dx <= r; ++dx) {
-        if (dx * dx + dy * dy <= reach_cells * reach_cells) caution_offsets_.push_back({dx, dy});
-      }
-    }
-  }
+  // The same disc rule as the grid's inflation: centres within the radius + half a cell.
+  if (caution_radius_m > 0.0) caution_offsets_ = DiscOffsets(caution_radius_m, grid.resolution_m());
 }
 
 void ObstacleLayer::SetConfirmed(const CellIndex& index, bool confirmed) {
@@ -32,6 +24,10 @@ void ObstacleLayer::SetConfirmed(const CellIndex& index, bool confirmed) {
   for (const CellIndex& offset : caution_offsets_) {
     Cell& near = cells_.Mutable({index.x + offset.x, index.y + offset.y});
     near.confirmed_caution = static_cast<std::uint16_t>(near.confirmed_caution + (confirmed ? 1 : -1));
+  }
+  for (const CellIndex& offset : grid_.FootprintOffsets()) {
+    Cell& near = cells_.Mutable({index.x + offset.x, index.y + offset.y});
+    near.confirmed_near_footprint = static_cast<std::uint16_t>(near.confirmed_near_footprint + (confirmed ? 1 : -1));
   }
 }
 
@@ -79,10 +75,23 @@ std::optional<double> ObstacleLayer::KnownGroundZ(const CellIndex& index) const 
 
 bool ObstacleLayer::SegmentPassable(const Vec2& a_m, const Vec2& b_m, bool escape_from_start,
                                     bool avoid_caution) const {
-  return SegmentWalk(
+  bool near_obstacle = false;  // some cell within the footprint's circumscribed radius of one
+  const bool cells_pass = SegmentWalk(
       a_m, b_m, escape_from_start,
-      [&](const CellIndex& c) { return IsPassable(c) && !(avoid_caution && InCaution(c)); },
+      [&](const CellIndex& c) {
+        const Cell* cell = cells_.Find(c);
+        near_obstacle = near_obstacle || (cell != nullptr && cell->confirmed_near_footprint > 0);
+        return IsPassable(c) && !(avoid_caution && InCaution(c));
+      },
       [&](const CellIndex& c) { return !IsConfirmedObstacle(c) && grid_.InRegion(c); });
+  if (!cells_pass || !near_obstacle) return cells_pass;
+  return SweptFootprintClear(grid_.options().footprint, a_m, b_m, grid_.resolution_m(), escape_from_start,
+                             [&](const CellIndex& c) { return IsConfirmedObstacle(c); });
+}
+
+bool ObstacleLayer::FootprintClear(const Vec2& centre_m, double yaw_rad) const {
+  return ForEachFootprintCell(grid_.options().footprint, centre_m, yaw_rad, grid_.resolution_m(),
+                              [&](const CellIndex& c) { return !IsConfirmedObstacle(c); });
 }
 
 }  // namespace fpas::planner

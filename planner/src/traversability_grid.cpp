@@ -12,17 +12,23 @@ namespace {
 const GridCell kUnknownCell{};
 }  // namespace
 
+std::vector<CellIndex> DiscOffsets(double radius_m, double resolution_m) {
+  const double reach_cells = radius_m / resolution_m + 0.5;
+  const int r = static_cast<int>(std::floor(reach_cells));
+  std::vector<CellIndex> offsets;
+  for (int dy = -r; dy <= r; ++dy) {
+    for (int dx = -r; dx <= r; ++dx) {
+      if (dx * dx + dy * dy <= reach_cells * reach_cells) offsets.push_back({dx, dy});
+    }
+  }
+  return offsets;
+}
+
 TraversabilityGrid::TraversabilityGrid(double resolution_m, TraversabilityOptions options)
     : resolution_m_(resolution_m), inv_resolution_(1.0 / resolution_m), options_(options) {
   if (!(resolution_m > 0.0)) throw InputError("TraversabilityGrid: resolution_m must be > 0");
-  // Cells whose centre is within inflation radius + half a cell of the obstacle cell's centre.
-  const double reach_cells = options_.inflation_radius_m * inv_resolution_ + 0.5;
-  const int r = static_cast<int>(std::floor(reach_cells));
-  for (int dy = -r; dy <= r; ++dy) {
-    for (int dx = -r; dx <= r; ++dx) {
-      if (dx * dx + dy * dy <= reach_cells * reach_cells) inflation_offsets_.push_back({dx, dy});
-    }
-  }
+  inflation_offsets_ = DiscOffsets(options_.inflation_radius_m, resolution_m);
+  footprint_offsets_ = DiscOffsets(options_.footprint.CircumscribedRadius(), resolution_m);
 }
 
 CellIndex TraversabilityGrid::IndexOf(const Vec2& p_world) const {
@@ -49,14 +55,20 @@ void TraversabilityGrid::SetCell(const CellIndex& index, CellState state, double
   const bool was_obstacle = previous == CellState::kObstacle;
   const bool is_obstacle = state == CellState::kObstacle;
   if (was_obstacle == is_obstacle) return;
+  const int delta = is_obstacle ? 1 : -1;
   for (const CellIndex& offset : inflation_offsets_) {
     GridCell& near = cells_.Mutable({index.x + offset.x, index.y + offset.y});
-    if (is_obstacle) {
-      ++near.obstacles_near;
-    } else {
-      --near.obstacles_near;
-    }
+    near.obstacles_near = static_cast<std::uint16_t>(near.obstacles_near + delta);
   }
+  for (const CellIndex& offset : footprint_offsets_) {
+    GridCell& near = cells_.Mutable({index.x + offset.x, index.y + offset.y});
+    near.obstacles_near_footprint = static_cast<std::uint16_t>(near.obstacles_near_footprint + delta);
+  }
+}
+
+bool TraversabilityGrid::FootprintClear(const Vec2& centre_m, double yaw_rad, const Footprint& footprint) const {
+  return ForEachFootprintCell(footprint, centre_m, yaw_rad, resolution_m_,
+                              [&](const CellIndex& c) { return State(c) != CellState::kObstacle; });
 }
 
 bool TraversabilityGrid::InRegion(const CellIndex& index) const {
@@ -78,9 +90,11 @@ bool TraversabilityGrid::SegmentTraversable(const Vec2& a_world, const Vec2& b_w
   // inflation already covers).
   const int steps = std::max(1, static_cast<int>(std::ceil(length_m * inv_resolution_ * 2.0)));
   bool escaping = escape_from_start;
+  bool near_obstacle = false;  // some cell within the footprint's circumscribed radius of one
   auto passable = [&](const CellIndex& index) {
     if (IsTraversable(index)) {
       escaping = false;
+      near_obstacle = near_obstacle || Cell(index).obstacles_near_footprint > 0;
       return true;
     }
     return escaping && Cell(index).state != CellState::kObstacle;
@@ -115,7 +129,10 @@ bool TraversabilityGrid::SegmentTraversable(const Vec2& a_world, const Vec2& b_w
   if (length_m > resolution_m_ && first_z) {
     if (std::abs(*last_z - *first_z) > slope * length_m) return false;
   }
-  return true;
+  if (!near_obstacle) return true;
+  return SweptFootprintClear(
+      options_.footprint, a_world, b_world, resolution_m_, escape_from_start,
+      [&](const CellIndex& c) { return State(c) == CellState::kObstacle; });
 }
 
 bool TraversabilityGrid::IsFrontierCell(const CellIndex& index) const {

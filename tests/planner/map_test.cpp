@@ -270,5 +270,51 @@ TEST(TraversabilityGrid, StepsAndUnknownBlockEdgesAndTheVehicleCanEscapeAWall) {
   EXPECT_TRUE(grid.SegmentTraversable(Vec2(0.45, 0.45), Vec2(2.5, 0.45), true));
 }
 
+// The footprint check (Nav2's footprint-checked band between the inscribed and the circumscribed
+// radius). A rectangle sliding along its own heading sweeps a band of its half-width, which the
+// inflation already keeps clear; what the cells alone miss are the ends: the nose of a vehicle
+// that stops heading into a corner, and a body turned across a wall.
+TEST(TraversabilityGrid, AnEdgeWhoseRectangleClipsACornerIsRejected) {
+  TraversabilityGrid grid(0.3);
+  testing::FillRect(grid, Vec2(-3, -3), Vec2(6, 6), CellState::kFree);
+  const Vec2 corner(1.65, 1.65);  // one obstacle cell, [1.5, 1.8]^2
+  grid.SetCell(grid.IndexOf(corner), CellState::kObstacle, 0.0, true);
+  // 0.6 m short of the cell's centre: outside the inflation (0.4 m + half a cell = 0.55 m)...
+  const Vec2 short_of_corner = corner - Vec2(0.0, 0.6);
+  EXPECT_TRUE(grid.IsTraversableAt(short_of_corner));
+  // ...but an edge ending there heading at the cell leaves the padded nose (0.5 m ahead) in it.
+  EXPECT_FALSE(grid.SegmentTraversable(short_of_corner - Vec2(0.0, 2.0), short_of_corner));
+  // Passing by at the same distance keeps it clear: the side is 0.4 m from the centre line.
+  EXPECT_TRUE(grid.SegmentTraversable(short_of_corner - Vec2(2.0, 0.0), short_of_corner + Vec2(2.0, 0.0)));
+  // Stopping 0.9 m short keeps the nose clear.
+  EXPECT_TRUE(grid.SegmentTraversable(corner - Vec2(0.0, 2.9), corner - Vec2(0.0, 0.9)));
+  // The pose check the follower's guard uses: along the wall it fits, across it not.
+  EXPECT_TRUE(grid.FootprintClear(short_of_corner, 0.0));
+  EXPECT_FALSE(grid.FootprintClear(short_of_corner, kPi / 2.0));
+  // A bare 0.8 x 0.6 m body (the guard's, unpadded) fits there (its nose 0.4 m ahead stops
+  // short of the cell's edge 0.45 m ahead), not 0.1 m nearer.
+  EXPECT_TRUE(grid.FootprintClear(short_of_corner, kPi / 2.0, Footprint{0.8, 0.6, 0.0}));
+  EXPECT_FALSE(grid.FootprintClear(corner - Vec2(0.0, 0.5), kPi / 2.0, Footprint{0.8, 0.6, 0.0}));
+}
+
+TEST(TraversabilityGrid, TheFootprintCheckLetsAVehicleBesideAWallLeave) {
+  TraversabilityGrid grid(0.3);
+  testing::FillRect(grid, Vec2(-3, -3), Vec2(6, 6), CellState::kFree);
+  for (double x = -3.0; x < 6.0; x += 0.3) grid.SetCell(grid.IndexOf(Vec2(x + 0.15, 0.15)), CellState::kObstacle, 0.0, true);
+  // 0.6 m from the wall row's centre, traversable. Heading straight away: the rear behind the
+  // start is not checked (the vehicle came from there), so the edge passes either way.
+  const Vec2 start(1.65, 0.75);
+  EXPECT_TRUE(grid.IsTraversableAt(start));
+  EXPECT_TRUE(grid.SegmentTraversable(start, Vec2(1.65, 3.5)));
+  // Leaving at a shallow angle, the side of the rectangle at the start covers the wall row
+  // (0.4 m padded half-width at 0.6 m from the row's centre, half a cell inside): only the escape
+  // rule lets it go; further along it must be clear.
+  const Vec2 shallow = start + 4.0 * HeadingVector(DegToRad(15.0));
+  EXPECT_FALSE(grid.SegmentTraversable(start - Vec2(0.0, 0.15), shallow));
+  EXPECT_TRUE(grid.SegmentTraversable(start - Vec2(0.0, 0.15), shallow, /*escape_from_start=*/true));
+  // Parallel to the wall, 0.15 m nearer: clear of the cells, not of the padded rectangle.
+  EXPECT_FALSE(grid.SegmentTraversable(start - Vec2(0.0, 0.15), start + Vec2(3.0, -0.15), true));
+}
+
 }  // namespace
 }  // namespace fpas::planner

@@ -57,6 +57,9 @@ std::unique_ptr<planner::Planner> MakeEpisodePlanner(const worlds::WorldSpec& wo
   // The world ends at its bounds (no ground beyond): the planner must not plan or explore there.
   map.traversability.region_min_m = world.bounds.min_m;
   map.traversability.region_max_m = world.bounds.max_m;
+  // Edges near obstacles are checked with this robot's own rectangle.
+  map.traversability.footprint.length_m = options.vehicle.body_length_m;
+  map.traversability.footprint.width_m = options.vehicle.body_width_m;
   // The oracle plans on the ground truth: the same rasterization as the optimum's (not inflated).
   std::optional<OccupancyGrid2> truth;
   planner::PlannerPrior prior;

@@ -43,7 +43,8 @@ class ObstacleLayer {
   /// Ground height where the map observed it (free cells whose ground was hit), else nothing.
   std::optional<double> KnownGroundZ(const CellIndex& index) const;
 
-  /// Edge check: every cell under the segment passable, known ground heights of consecutive known
+  /// Edge check: every cell under the segment passable, the padded footprint clear of confirmed
+  /// obstacles at every pose along it (TraversabilityGrid::SegmentTraversable's rule), known ground heights of consecutive known
   /// cells within the map's max_step_m and the rise between the first and last known within
   /// max_slope_deg. With escape_from_start, leading blocked cells that are not confirmed obstacles
   /// pass until the first passable one (a vehicle next to a wall must be able to leave). With
@@ -59,6 +60,9 @@ class ObstacleLayer {
   bool SegmentWalk(const Vec2& a_m, const Vec2& b_m, bool escape_from_start, Passes&& passes,
                    Escapable&& escapable) const;
 
+  /// The padded footprint at (centre, heading) covers no confirmed obstacle.
+  bool FootprintClear(const Vec2& centre_m, double yaw_rad) const;
+
   const TraversabilityGrid& grid() const { return grid_; }
   double trust_range_m() const { return trust_range_m_; }
 
@@ -67,6 +71,7 @@ class ObstacleLayer {
     bool confirmed = false;
     std::uint16_t confirmed_near = 0;     ///< confirmed obstacles within the inflation radius (incl. itself)
     std::uint16_t confirmed_caution = 0;  ///< confirmed obstacles within the caution radius
+    std::uint16_t confirmed_near_footprint = 0;  ///< within the footprint's circumscribed radius
   };
   void SetConfirmed(const CellIndex& index, bool confirmed);
 

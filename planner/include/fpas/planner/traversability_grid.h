@@ -12,6 +12,7 @@
 
 #include "fpas/common/fields.h"
 #include "fpas/common/geometry.h"
+#include "fpas/planner/footprint.h"
 #include "fpas/planner/tiled_grid.h"
 
 namespace fpas::planner {
@@ -23,12 +24,16 @@ struct GridCell {
   CellState state = CellState::kUnknown;
   bool ground_observed = false;     ///< true when the ground itself was hit by the LiDAR
   std::uint16_t obstacles_near = 0; ///< obstacle cells within the inflation radius (incl. itself)
+  /// Obstacle cells within the padded footprint's circumscribed radius: where edges need the
+  /// footprint check.
+  std::uint16_t obstacles_near_footprint = 0;
 };
 
 struct TraversabilityOptions {
-  /// Clearance kept from obstacle cells by every edge check: half the 0.8 x 0.6 m footprint's
-  /// length. Cells whose centres lie within this radius (+ half a cell) of an obstacle cell are
-  /// not traversable.
+  /// Clearance kept from obstacle cells by every edge check: the padded footprint's inscribed
+  /// radius (half the rover's 0.6 m width + 0.1 m padding), within which every heading collides.
+  /// Cells whose centres lie within this radius (+ half a cell) of an obstacle cell are not
+  /// traversable; out to the circumscribed radius, edges are checked with the footprint itself.
   double inflation_radius_m = 0.4;
   /// Largest ground-height difference between two adjacent cells on an edge. One voxel at 0.3 m
   /// (the ground height is quantised to voxels), i.e. about what the wheels climb.
@@ -41,6 +46,8 @@ struct TraversabilityOptions {
   /// Unbounded by default.
   Vec2 region_min_m = Vec2::Constant(-std::numeric_limits<double>::infinity());
   Vec2 region_max_m = Vec2::Constant(std::numeric_limits<double>::infinity());
+  /// The vehicle's rectangle: edges near obstacles must keep it clear at their heading.
+  Footprint footprint;
 
   template <class V>
   void VisitFields(V& v) {
@@ -48,8 +55,13 @@ struct TraversabilityOptions {
     v(FieldInfo{"max_step_m", "largest ground-height step between adjacent cells of an edge (m)", 0.0}, max_step_m);
     v(FieldInfo{"max_slope_deg", "steepest average slope along an edge (deg)", 0.0, 90.0}, max_slope_deg);
     // region_min_m / region_max_m are not listed: the closed loop sets them from the world's bounds.
+    v.Section("footprint", footprint);
   }
 };
+
+/// Cells (relative offsets) whose centres lie within radius_m + half a cell of a cell's centre:
+/// the disc an obstacle cell inflates.
+std::vector<CellIndex> DiscOffsets(double radius_m, double resolution_m);
 
 class TraversabilityGrid {
  public:
@@ -73,8 +85,10 @@ class TraversabilityGrid {
   bool IsTraversable(const CellIndex& index) const;
   bool IsTraversableAt(const Vec2& p_world) const { return IsTraversable(IndexOf(p_world)); }
 
-  /// Edge check for the planners: every cell under the segment traversable, adjacent ground
-  /// heights within max_step_m and the average slope within max_slope_deg. With
+  /// Edge check for the planners: every cell under the segment traversable, the padded footprint
+  /// clear of obstacle cells at every pose along it (heading along the segment; only where an
+  /// obstacle is within the circumscribed radius), adjacent ground heights within max_step_m and
+  /// the average slope within max_slope_deg. With
   /// escape_from_start, the leading cells may be inflated or unknown (never obstacle)
   /// until the first traversable cell: the vehicle itself may stand close to a wall and must be
   /// able to drive away from it.
@@ -98,12 +112,19 @@ class TraversabilityGrid {
   bool InRegion(const CellIndex& index) const;
   /// The cells (relative offsets) an obstacle cell inflates: its inflation disc.
   const std::vector<CellIndex>& InflationOffsets() const { return inflation_offsets_; }
+  /// The cells (relative offsets) within the padded footprint's circumscribed radius (+ half a
+  /// cell) of an obstacle cell.
+  const std::vector<CellIndex>& FootprintOffsets() const { return footprint_offsets_; }
+  /// The padded footprint at (centre, heading) covers no obstacle cell.
+  bool FootprintClear(const Vec2& centre_m, double yaw_rad) const { return FootprintClear(centre_m, yaw_rad, options_.footprint); }
+  bool FootprintClear(const Vec2& centre_m, double yaw_rad, const Footprint& footprint) const;
 
  private:
   double resolution_m_;
   double inv_resolution_;
   TraversabilityOptions options_;
   std::vector<CellIndex> inflation_offsets_;
+  std::vector<CellIndex> footprint_offsets_;
   TiledGrid<GridCell> cells_;
 };
 

@@ -9,6 +9,7 @@ fpas_add_module(worlds
     src/mesh_import.cpp
     src/sdf_import.cpp
     src/occupancy_import.cpp
+    src/scenario_files.cpp
     src/yaml_util.cpp
     src/yaml_world.cpp
     src/procedural_common.cpp

@@ -17,7 +17,18 @@ void AddWorldFileOptions(CLI::App& cmd, worlds::WorldSource& source) {
   cmd.add_option("--wall-height", source.wall_height_m, "Wall height for ROS / MovingAI maps [m]")->capture_default_str();
   cmd.add_option("--map-cell", source.map_cell_m, "Cell size of a MovingAI map [m]")->capture_default_str();
   cmd.add_option("--mesh-dir", source.mesh_dirs, "Extra folder to search for SDF mesh URIs (repeatable)");
-  cmd.add_option("--scen", source.scenario, "MovingAI scenario file (default: <map>.scen if present)");
+  cmd.add_option("--scen", source.scenario,
+                 "Scenario file of a map: MovingAI .scen (default: <map>.scen if present), MRPB config.txt for a ROS map "
+                 "(default: config.txt beside its YAML if present)");
+  cmd.add_option_function<std::string>(
+         "--scenario-index",
+         [&source](const std::string& text) {
+           source.scenario_index = static_cast<std::int64_t>(
+               ParseFieldValue<std::uint64_t>(FieldInfo{"scenario index", ""}, "--scenario-index", "scenario_index", text));
+         },
+         "Take scenario N (0-based) of the map's scenario file alone, its start and goal as a one-goal task "
+         "(default: the first scenario's start, then the goals of the first 4)")
+      ->type_name("INTEGER");
 }
 
 }  // namespace fpas::app

@@ -16,7 +16,7 @@ namespace fpas::app {
 /// alone would wrap "-5" to 2^64 - 5).
 CLI::Option* AddSeedOption(CLI::App& cmd, const std::string& flag, std::uint64_t& seed, const std::string& help);
 
-/// Adds --wall-height, --map-cell, --mesh-dir and --scen. The world itself and --world-seed stay
+/// Adds --wall-height, --map-cell, --mesh-dir, --scen and --scenario-index. The world itself and --world-seed stay
 /// with the command (its positional / option may already exist).
 void AddWorldFileOptions(CLI::App& cmd, worlds::WorldSource& source);
 

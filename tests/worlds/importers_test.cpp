@@ -2,6 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <filesystem>
+#include <fstream>
+
 #include "fpas/common/error.h"
 #include "fpas/worlds/ground_truth.h"
 #include "fpas/worlds/importers.h"
@@ -238,8 +241,99 @@ TEST(MovingAi, MapAndScenario) {
 
 TEST(MovingAi, ScenarioGoalsCanBeCapped) {
   MovingAiOptions options;
-  options.max_scenario_goals = 1;
+  options.scenarios.max_goals = 1;
   EXPECT_EQ(LoadMovingAiMap(DataFile("tiny.map"), options).goals.size(), 1u);
+}
+
+/// The InputError message of f(), or "" when it does not throw.
+template <class F>
+std::string ErrorOf(F f) {
+  try {
+    f();
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(MovingAi, ScenarioIndexIsAOneGoalTask) {
+  MovingAiOptions options;
+  options.scenarios.index = 1;  // line 2: start (5, 1) -> goal (1, 3)
+  const WorldSpec w = LoadMovingAiMap(DataFile("tiny.map"), options);
+  EXPECT_EQ(w.start.position_m, Vec2(5.5, 3.5));
+  ASSERT_EQ(w.goals.size(), 1u);
+  EXPECT_EQ(w.goals[0], Vec2(1.5, 1.5));
+  options.scenarios.index = 2;
+  const std::string error = ErrorOf([&] { LoadMovingAiMap(DataFile("tiny.map"), options); });
+  EXPECT_NE(error.find("scenario index 2 is out of range"), std::string::npos) << error;
+  EXPECT_NE(error.find("tiny.map.scen' has 2 scenarios (indices 0..1)"), std::string::npos) << error;
+}
+
+TEST(RosMap, ReadsMrpbConfigBesideTheMap) {
+  const std::vector<Scenario> tests = ReadMrpbConfig(DataFile("mrpb_room/config.txt"));
+  ASSERT_EQ(tests.size(), 2u);
+  EXPECT_EQ(tests[1].start.position_m, Vec2(2.75, -0.5));
+  EXPECT_DOUBLE_EQ(tests[1].start.yaw_rad, 3.142);
+  EXPECT_EQ(tests[1].goal, Vec2(0.5, -0.5));
+  // By default, as a .scen: the first test's start, then every test's goal in sequence.
+  const WorldSpec w = LoadWorld(DataFile("mrpb_room/map.yaml"), 1);
+  EXPECT_EQ(w.start.position_m, Vec2(0.5, 0.5));
+  EXPECT_DOUBLE_EQ(w.start.yaw_rad, 1.571);
+  ASSERT_EQ(w.goals.size(), 2u);
+  EXPECT_EQ(w.goals[0], Vec2(2.75, 0.5));
+  EXPECT_EQ(w.goals[1], Vec2(0.5, -0.5));
+  const ScenarioFileInfo info = FindScenarios(DataFile("mrpb_room/map.yaml"));
+  EXPECT_EQ(info.count, 2u);
+  EXPECT_EQ(info.file.filename(), "config.txt");
+  EXPECT_EQ(FindScenarios(DataFile("room.yaml")).count, 0u);  // no config.txt beside it
+  EXPECT_TRUE(FindScenarios(DataFile("room.yaml")).file.empty());
+  EXPECT_EQ(FindScenarios(DataFile("tiny.map")).count, 2u);
+}
+
+TEST(RosMap, ScaleMultipliesResolutionOriginAndScenarios) {
+  RosMapOptions options;
+  options.scale = 2.0;
+  options.scenarios.index = 1;
+  const WorldSpec w = LoadRosMap(DataFile("mrpb_room/map.yaml"), options);
+  EXPECT_EQ(w.bounds.min_m, Vec2(-2, -4));
+  EXPECT_EQ(w.bounds.max_m, Vec2(8, 4));
+  EXPECT_EQ(w.start.position_m, Vec2(5.5, -1));
+  ASSERT_EQ(w.goals.size(), 1u);
+  EXPECT_EQ(w.goals[0], Vec2(1, -1));
+  // The same through a world file's base_options.
+  const WorldSpec f = LoadWorld(DataFile("mrpb_room_scaled.yaml"), 1);
+  EXPECT_EQ(f.name, "scaled room");
+  EXPECT_EQ(f.bounds.max_m, Vec2(8, 4));
+  EXPECT_EQ(f.start.position_m, Vec2(5.5, -1));
+  ASSERT_EQ(f.goals.size(), 1u);
+  options.scale = 0.0;
+  EXPECT_NE(ErrorOf([&] { LoadRosMap(DataFile("mrpb_room/map.yaml"), options); }).find("scale must be a positive number"),
+            std::string::npos);
+}
+
+TEST(RosMap, ScenarioIndexOutOfRangeNamesTheFileAndTheCount) {
+  RosMapOptions options;
+  options.scenarios.index = 5;
+  const std::string error = ErrorOf([&] { LoadRosMap(DataFile("mrpb_room/map.yaml"), options); });
+  EXPECT_NE(error.find("scenario index 5 is out of range"), std::string::npos) << error;
+  EXPECT_NE(error.find("config.txt' has 2 scenarios (indices 0..1)"), std::string::npos) << error;
+  const std::string none = ErrorOf([&] { LoadRosMap(DataFile("room.yaml"), options); });
+  EXPECT_NE(none.find("has no scenario file"), std::string::npos) << none;
+}
+
+TEST(RosMap, BadMrpbConfigNamesTheLine) {
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() / "fpas_mrpb_config_test";
+  std::filesystem::create_directories(dir);
+  const auto write = [&](const std::string& text) {
+    std::ofstream(dir / "config.txt") << text;
+    return ErrorOf([&] { ReadMrpbConfig(dir / "config.txt"); });
+  };
+  EXPECT_NE(write("<arg name=\"initial_pose_x\" default=\"1\"/>\n<arg name=\"initial_pose_y\" default=\"x\"/>\n")
+                .find("config.txt':2: 'initial_pose_y' has the value 'x', not a finite number"),
+            std::string::npos);
+  EXPECT_NE(write("<arg name=\"speed\" default=\"1\"/>\n").find(":1: unknown pose 'speed'"), std::string::npos);
+  EXPECT_NE(write("<arg name=\"goal_pose_x\" default=\"1\"/>\n").find("the last test is incomplete"), std::string::npos);
+  std::filesystem::remove_all(dir);
 }
 
 }  // namespace

@@ -1,5 +1,6 @@
 // 2D occupancy maps (ROS map_server, MovingAI) extruded into wall boxes.
 
+#include <cmath>
 #include <fstream>
 #include <sstream>
 
@@ -77,7 +78,23 @@ WorldSpec ExtrudedWorld(const std::string& name, const std::string& description,
 
 }  // namespace
 
-WorldSpec LoadRosMap(const std::filesystem::path& yaml_path, const OccupancyExtrusionOptions& options) {
+std::filesystem::path RosMapScenarioFile(const std::filesystem::path& yaml_path, const std::filesystem::path& scenario_file) {
+  if (!scenario_file.empty()) return scenario_file;
+  const std::filesystem::path beside = yaml_path.parent_path() / "config.txt";
+  std::error_code error;
+  return std::filesystem::is_regular_file(beside, error) ? beside : std::filesystem::path();
+}
+
+WorldSpec LoadRosMap(const std::filesystem::path& yaml_path, const OccupancyExtrusionOptions& extrusion) {
+  RosMapOptions options;
+  options.extrusion = extrusion;
+  return LoadRosMap(yaml_path, options);
+}
+
+WorldSpec LoadRosMap(const std::filesystem::path& yaml_path, const RosMapOptions& options) {
+  if (!(options.scale > 0.0) || !std::isfinite(options.scale)) {
+    throw InputError("ROS map '" + yaml_path.string() + "': scale must be a positive number");
+  }
   const YamlFile file(yaml_path);
   const YAML::Node& root = file.root();
   const std::string ctx = "ROS map";
@@ -110,9 +127,26 @@ WorldSpec LoadRosMap(const std::filesystem::path& yaml_path, const OccupancyExtr
       mask[static_cast<std::size_t>(row) * image.width + x] = free ? 0 : 1;
     }
   }
+  // Scaling resolution and origin scales every map coordinate about the map frame's origin.
+  const double s = options.scale;
   WorldSpec world = ExtrudedWorld(yaml_path.stem().string(), "ROS map " + yaml_path.filename().string(), mask,
-                                  image.width, image.height, Vec2(origin[0], origin[1]), resolution_m, origin[2], options);
+                                  image.width, image.height, s * Vec2(origin[0], origin[1]), s * resolution_m, origin[2],
+                                  options.extrusion);
   world.start.position_m = NearestFreePoint(world, 0.5 * (world.bounds.min_m + world.bounds.max_m));
+  const std::filesystem::path scenario_file = RosMapScenarioFile(yaml_path, options.scenario_file);
+  if (scenario_file.empty()) {
+    if (options.scenarios.index) {
+      throw InputError("ROS map '" + yaml_path.string() + "': scenario index " + std::to_string(*options.scenarios.index) +
+                       " given, but the map has no scenario file (no config.txt beside it)");
+    }
+    return world;
+  }
+  std::vector<Scenario> scenarios = ReadMrpbConfig(scenario_file);
+  for (Scenario& sc : scenarios) {
+    sc.start.position_m *= s;
+    sc.goal *= s;
+  }
+  ApplyScenarios(scenarios, scenario_file.string(), options.scenarios, world);
   return world;
 }
 
@@ -160,33 +194,22 @@ WorldSpec LoadMovingAiMap(const std::filesystem::path& map_path, const MovingAiO
   world.start.position_m = NearestFreePoint(world, 0.5 * (world.bounds.min_m + world.bounds.max_m));
 
   const std::filesystem::path scen = scen_path.empty() ? std::filesystem::path(map_path.string() + ".scen") : scen_path;
-  if (!scen_path.empty() && !std::filesystem::is_regular_file(scen)) {
-    throw InputError("MovingAI scenario '" + scen.string() + "' does not exist");
-  }
-  std::ifstream sin(scen);
-  if (!sin) return world;
-  int scen_line = 0;
-  bool first = true;
-  while (std::getline(sin, line) && world.goals.size() < options.max_scenario_goals) {
-    ++scen_line;
-    std::istringstream ls(line);
-    std::string head;
-    if (!(ls >> head) || head == "version") continue;
-    // bucket map width height start_x start_y goal_x goal_y optimal_length
-    std::string map_name;
-    int w = 0, h = 0;
-    double sx, sy, gx, gy, optimal;
-    if (!(ls >> map_name >> w >> h >> sx >> sy >> gx >> gy >> optimal)) {
-      throw InputError(scen.string() + ":" + std::to_string(scen_line) + ": expected 'bucket map width height start_x start_y goal_x goal_y optimal_length'");
+  std::error_code error;
+  if (!std::filesystem::is_regular_file(scen, error)) {
+    if (!scen_path.empty()) throw InputError("MovingAI scenario '" + scen.string() + "' does not exist");
+    if (options.scenarios.index) {
+      throw InputError("MovingAI map '" + map_path.string() + "': scenario index " +
+                       std::to_string(*options.scenarios.index) + " given, but there is no scenario file '" +
+                       scen.string() + "'");
     }
-    if (w != width || h != height) {
-      throw InputError(scen.string() + ":" + std::to_string(scen_line) + ": scenario is for a " + std::to_string(w) + " x " +
-                       std::to_string(h) + " map, the map is " + std::to_string(width) + " x " + std::to_string(height));
-    }
-    if (first) world.start = Pose2{cell_center(sx, sy), 0.0};
-    first = false;
-    world.goals.push_back(cell_center(gx, gy));
+    return world;
   }
+  std::vector<Scenario> scenarios = ReadMovingAiScenarios(scen, width, height);
+  for (Scenario& sc : scenarios) {
+    sc.start.position_m = cell_center(sc.start.position_m.x(), sc.start.position_m.y());
+    sc.goal = cell_center(sc.goal.x(), sc.goal.y());
+  }
+  ApplyScenarios(scenarios, scen.string(), options.scenarios, world);
   return world;
 }
 

@@ -43,7 +43,8 @@ std::string Lower(std::string s) {
   return s;
 }
 
-/// A ROS map_server YAML has image + resolution + origin at its top level.
+}  // namespace
+
 bool IsRosMapYaml(const std::filesystem::path& path) {
   try {
     const YAML::Node root = YAML::LoadFile(path.string());
@@ -53,7 +54,41 @@ bool IsRosMapYaml(const std::filesystem::path& path) {
   }
 }
 
-}  // namespace
+RosMapOptions RosMapOptionsOf(const WorldFileOptions& options) {
+  RosMapOptions ros;
+  ros.extrusion = options.extrusion;
+  ros.scale = options.ros_map_scale;
+  ros.scenario_file = options.scenario_file;
+  ros.scenarios = options.scenarios;
+  return ros;
+}
+
+MovingAiOptions MovingAiOptionsOf(const WorldFileOptions& options) {
+  MovingAiOptions movingai;
+  movingai.cell_size_m = options.map_cell_m;
+  movingai.extrusion = options.extrusion;
+  movingai.scenarios = options.scenarios;
+  return movingai;
+}
+
+ScenarioFileInfo FindScenarios(const std::string& name_or_path, const WorldFileOptions& options) {
+  const std::filesystem::path path(name_or_path);
+  const std::string ext = Lower(path.extension().string());
+  std::error_code error;
+  ScenarioFileInfo info;
+  if (!std::filesystem::is_regular_file(path, error)) return info;
+  if (ext == ".map") {
+    const std::filesystem::path scen =
+        options.scenario_file.empty() ? std::filesystem::path(name_or_path + ".scen") : options.scenario_file;
+    if (!std::filesystem::is_regular_file(scen, error)) return info;
+    info.file = scen;
+    info.count = ReadMovingAiScenarios(scen).size();
+  } else if ((ext == ".yaml" || ext == ".yml") && IsRosMapYaml(path)) {
+    info.file = RosMapScenarioFile(path, options.scenario_file);
+    if (!info.file.empty()) info.count = ReadMrpbConfig(info.file).size();
+  }
+  return info;
+}
 
 std::vector<BuiltinWorldInfo> BuiltinWorlds() {
   std::vector<BuiltinWorldInfo> infos;
@@ -87,13 +122,13 @@ WorldSpec LoadWorldUnchecked(const std::string& name_or_path, std::uint64_t worl
   } else if (!std::filesystem::is_regular_file(path)) {
     throw InputError("world file '" + name_or_path + "' does not exist");
   } else if (ext == ".yaml" || ext == ".yml") {
-    world = IsRosMapYaml(path) ? LoadRosMap(path, options.extrusion) : LoadYamlWorld(path, world_seed);
+    world = IsRosMapYaml(path) ? LoadRosMap(path, RosMapOptionsOf(options)) : LoadYamlWorld(path, world_seed);
   } else if (ext == ".world" || ext == ".sdf") {
     world = LoadSdfWorld(path, options.sdf);
   } else if (ext == ".dae" || ext == ".obj" || ext == ".ply" || ext == ".stl") {
     world = LoadMeshWorld(path);
   } else if (ext == ".map") {
-    world = LoadMovingAiMap(path, options.movingai, options.movingai_scen);
+    world = LoadMovingAiMap(path, MovingAiOptionsOf(options), options.scenario_file);
   } else {
     throw InputError("world file '" + name_or_path + "': unknown extension '" + ext +
                      "' (expected .yaml, .yml, .world, .sdf, .dae, .obj, .ply, .stl or .map)");

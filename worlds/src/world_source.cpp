@@ -10,9 +10,9 @@ WorldSpec LoadWorld(const WorldSource& source) {
   if (!(source.map_cell_m > 0.0)) throw InputError("--map-cell must be positive");
   WorldFileOptions options;
   options.extrusion.wall_height_m = source.wall_height_m;
-  options.movingai.extrusion = options.extrusion;
-  options.movingai.cell_size_m = source.map_cell_m;
-  options.movingai_scen = source.scenario;
+  options.map_cell_m = source.map_cell_m;
+  options.scenario_file = source.scenario;
+  if (source.scenario_index >= 0) options.scenarios.index = static_cast<std::size_t>(source.scenario_index);
   for (const std::string& d : source.mesh_dirs) options.sdf.mesh_dirs.emplace_back(d);
   return LoadWorld(source.world, source.world_seed, options);
 }

@@ -67,12 +67,14 @@ class WorldFileReader {
     const std::string base = file_.Require<std::string>(root, "base", "world");
     WorldFileOptions options;
     if (const YAML::Node o = root["base_options"]) {
-      file_.CheckKeys(o, {"wall_height", "cell_size", "mesh_dirs", "scenario", "max_scenario_goals"}, "base_options");
-      options.extrusion.wall_height_m = file_.Get<double>(o, "wall_height", options.extrusion.wall_height_m, "base_options");
-      options.movingai.extrusion = options.extrusion;
-      options.movingai.cell_size_m = file_.Get<double>(o, "cell_size", options.movingai.cell_size_m, "base_options");
-      options.movingai.max_scenario_goals = file_.Get<std::size_t>(o, "max_scenario_goals", options.movingai.max_scenario_goals, "base_options");
-      if (o["scenario"]) options.movingai_scen = file_.PathField(o, "scenario", "base_options");
+      file_.CheckKeys(o, {"wall_height", "cell_size", "scale", "mesh_dirs", "scenario", "scenario_index", "max_scenario_goals"},
+                      "base_options");
+      options.extrusion.wall_height_m = PositiveOr(o, "wall_height", options.extrusion.wall_height_m, "base_options");
+      options.map_cell_m = PositiveOr(o, "cell_size", options.map_cell_m, "base_options");
+      options.ros_map_scale = PositiveOr(o, "scale", options.ros_map_scale, "base_options");
+      options.scenarios.max_goals = file_.Get<std::size_t>(o, "max_scenario_goals", options.scenarios.max_goals, "base_options");
+      if (o["scenario_index"]) options.scenarios.index = file_.As<std::size_t>(o["scenario_index"], "base_options.scenario_index");
+      if (o["scenario"]) options.scenario_file = file_.PathField(o, "scenario", "base_options");
       for (const std::string& d : file_.Get<std::vector<std::string>>(o, "mesh_dirs", {}, "base_options")) {
         options.sdf.mesh_dirs.push_back(std::filesystem::path(d).is_absolute() ? std::filesystem::path(d) : file_.path().parent_path() / d);
       }

@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -45,21 +46,70 @@ struct OccupancyExtrusionOptions {
   double wall_height_m = 2.0;  ///< height of the boxes occupied cells become
 };
 
+/// One start/goal pair of a map's scenario file: a MovingAI .scen row, an MRPB config.txt test.
+struct Scenario {
+  Pose2 start;
+  Vec2 goal = Vec2::Zero();
+  int line = 0;  ///< 1-based line of the file where the pair is complete (for messages)
+};
+
+/// What a map's scenario file gives the world.
+struct ScenarioSelection {
+  /// Default (no index): the start of the first scenario, then the goal of each of the first
+  /// `max_goals` scenarios, reached in sequence.
+  std::size_t max_goals = 4;
+  /// Set: scenario `index` (0-based) alone, its start and its goal: a one-goal task. An index
+  /// the file does not have throws InputError naming the file and its count of scenarios.
+  std::optional<std::size_t> index;
+};
+
+/// Applies the selection to the world (start and goals); `file` names the scenario file in
+/// messages. Throws InputError for an index out of range or for an empty file.
+void ApplyScenarios(const std::vector<Scenario>& scenarios, const std::string& file, const ScenarioSelection& selection,
+                    WorldSpec& world);
+
+/// MRPB's config.txt: `<arg name="initial_pose_x" default="8.671"/>` lines, six per test
+/// (initial_pose_x/y/a, goal_pose_x/y/a, metres and radians in the map frame), in file order.
+/// Other lines (comments, blank) are skipped. Throws InputError naming file:line for a number that
+/// does not parse, an unknown pose key, a key repeated before its test is complete, or a test
+/// left incomplete at the end.
+std::vector<Scenario> ReadMrpbConfig(const std::filesystem::path& path);
+
+/// A MovingAI .scen file (`version 1`, then `bucket map width height start_x start_y goal_x
+/// goal_y optimal_length` rows) in map cells; positions are cell indices (x right, y down),
+/// start yaw 0. When width > 0, every row must be for a width x height map.
+std::vector<Scenario> ReadMovingAiScenarios(const std::filesystem::path& path, int width = 0, int height = 0);
+
+struct RosMapOptions {
+  OccupancyExtrusionOptions extrusion;
+  /// Multiplies the map's resolution and origin (and so every map coordinate, scenarios
+  /// included): a map drawn for a small robot made wide enough for a car. Must be positive.
+  double scale = 1.0;
+  /// The MRPB-style config.txt of start/goal pairs; default: config.txt beside the map's YAML,
+  /// if present (none: start at the free point nearest the map's centre, no goals).
+  std::filesystem::path scenario_file;
+  ScenarioSelection scenarios;
+};
+
 /// A ROS map_server map: the YAML (image, resolution, origin, negate, occupied_thresh,
 /// free_thresh, mode) and its PGM/PNG image. Occupied cells become boxes; unknown cells are
 /// treated as occupied (the vehicle must not drive into them).
-WorldSpec LoadRosMap(const std::filesystem::path& yaml_path, const OccupancyExtrusionOptions& options = {});
+WorldSpec LoadRosMap(const std::filesystem::path& yaml_path, const RosMapOptions& options = {});
+WorldSpec LoadRosMap(const std::filesystem::path& yaml_path, const OccupancyExtrusionOptions& extrusion);
+
+/// The scenario file LoadRosMap reads for a map (options.scenario_file, or config.txt beside it
+/// when that exists); empty when there is none.
+std::filesystem::path RosMapScenarioFile(const std::filesystem::path& yaml_path, const std::filesystem::path& scenario_file);
 
 struct MovingAiOptions {
   double cell_size_m = 1.0;  ///< edge of one map cell
   OccupancyExtrusionOptions extrusion;
-  /// Scenario lines used as goals: start of the first line is the start, then the goal of each.
-  std::size_t max_scenario_goals = 4;
+  ScenarioSelection scenarios;  ///< which .scen rows give the start and the goals
 };
 
 /// A MovingAI benchmark map (.map: type octile, height, width, map). '.', 'G', 'S' are free,
 /// everything else ('@', 'O', 'T', 'W') blocked. If `scen_path` names an existing .scen file
-/// (default: the .map path + ".scen"), its first lines give the start and goal sequence.
+/// (default: the .map path + ".scen"), its rows give the start and goals (options.scenarios).
 /// Map row 0 is the top (largest y) row; cell (x, y) of the file has its centre at
 /// ((x + 0.5) * cell, (height - y - 0.5) * cell).
 WorldSpec LoadMovingAiMap(const std::filesystem::path& map_path, const MovingAiOptions& options = {},

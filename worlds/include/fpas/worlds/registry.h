@@ -24,10 +24,31 @@ WorldSpec MakeBuiltinWorld(const std::string& name, std::uint64_t world_seed);
 /// Options for the file importers LoadWorld routes to (ignored by the others).
 struct WorldFileOptions {
   SdfImportOptions sdf;                  ///< .world / .sdf
-  OccupancyExtrusionOptions extrusion;   ///< ROS map YAML
-  MovingAiOptions movingai;              ///< .map
-  std::filesystem::path movingai_scen;   ///< .scen for a .map (default: <map>.scen if present)
+  OccupancyExtrusionOptions extrusion;   ///< ROS map and MovingAI walls
+  double map_cell_m = MovingAiOptions{}.cell_size_m;  ///< MovingAI cell size
+  double ros_map_scale = RosMapOptions{}.scale;       ///< ROS map: multiplies resolution and origin
+  /// The map's scenario file: a .scen for a .map (default: <map>.scen if present), an MRPB
+  /// config.txt for a ROS map (default: config.txt beside its YAML if present).
+  std::filesystem::path scenario_file;
+  ScenarioSelection scenarios;           ///< which scenarios give the start and goals
 };
+
+/// The importer options of each map importer, from the file options.
+RosMapOptions RosMapOptionsOf(const WorldFileOptions& options);
+MovingAiOptions MovingAiOptionsOf(const WorldFileOptions& options);
+
+/// A world file's scenario file and how many scenarios it holds (ROS maps: MRPB config.txt;
+/// MovingAI maps: .scen), without loading the map. `file` is empty for a world with none (a
+/// built-in, an fpas world file, SDF, a mesh, a map without a scenario file). Throws InputError
+/// for a scenario file that does not parse.
+struct ScenarioFileInfo {
+  std::filesystem::path file;
+  std::size_t count = 0;
+};
+ScenarioFileInfo FindScenarios(const std::string& name_or_path, const WorldFileOptions& options = {});
+
+/// Whether a .yaml / .yml file is a ROS map_server map (top-level image, resolution, origin).
+bool IsRosMapYaml(const std::filesystem::path& path);
 
 /// A built-in name or the path of a world file, by extension: .yaml/.yml (fpas world file, or a
 /// ROS map_server map when its keys are image/resolution/origin), .world/.sdf (Gazebo),

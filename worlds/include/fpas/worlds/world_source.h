@@ -19,7 +19,10 @@ struct WorldSource {
   double wall_height_m = OccupancyExtrusionOptions{}.wall_height_m;  ///< ROS / MovingAI wall height
   double map_cell_m = MovingAiOptions{}.cell_size_m;                 ///< MovingAI cell size
   std::vector<std::string> mesh_dirs;  ///< extra folders for SDF mesh URIs
-  std::string scenario;             ///< MovingAI .scen (default <map>.scen)
+  std::string scenario;             ///< scenario file: MovingAI .scen (default <map>.scen), MRPB config.txt
+  /// Scenario (0-based) of the map's scenario file taken alone as a one-goal task; -1: the
+  /// default (the first scenario's start, the goals of the first few in sequence).
+  std::int64_t scenario_index = -1;
 
   /// A source naming this world with every other field at its default.
   static WorldSource Named(std::string world_name) {

@@ -1,0 +1,7 @@
+# An MRPB-style map folder: room.pgm as a ROS map with a config.txt of two start/goal tests beside it.
+image: ../room.pgm
+resolution: 0.5
+origin: [-1.0, -2.0, 0.0]
+negate: 0
+occupied_thresh: 0.65
+free_thresh: 0.196

@@ -30,9 +30,9 @@ fpas_add_room(film
   PRIVATE_DEPS ZLIB::ZLIB)
 fpas_add_room(sweep
   SOURCES sweep/src/sweep.cpp sweep/src/child_process.cpp sweep/src/sweep_runner.cpp sweep/src/episode_status.cpp
-          sweep/src/paper_numbers.cpp sweep/src/report.cpp sweep/src/report_format.cpp
+          sweep/src/paper_numbers.cpp sweep/src/report.cpp sweep/src/report_format.cpp sweep/src/suite.cpp
   PUBLIC_DEPS fpas::records
-  PRIVATE_DEPS nlohmann_json::nlohmann_json)
+  PRIVATE_DEPS nlohmann_json::nlohmann_json yaml-cpp)
 
 # Every room, for the tests that drive the app as a whole.
 add_library(fpas_app INTERFACE)

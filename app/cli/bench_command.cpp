@@ -15,6 +15,7 @@
 #include "world_options.h"
 #include "run_command.h"
 #include "fpas/app/sweep/sweep.h"
+#include "fpas/app/sweep/suite.h"
 #include "fpas/app/sweep/sweep_runner.h"
 #include "fpas/app/records/files.h"
 #include "fpas/common/error.h"
@@ -30,6 +31,7 @@ int HardwareCores() { return std::max(1, static_cast<int>(std::thread::hardware_
 
 struct BenchArguments {
   std::string worlds = sweep::JoinNames(sweep::DefaultSweepWorlds(), ",");
+  std::string suite;  ///< a suite file instead of --worlds
   std::string planners = sweep::JoinNames(sweep::DefaultSweepPlanners(), ",");
   int seeds = 10;
   std::uint64_t world_seed = 1;
@@ -85,7 +87,8 @@ std::string CpuModel() {
 /// The sweep as one reproducible command line (every option explicit).
 std::string CommandLine(const BenchArguments& a, const std::vector<std::string>& worlds,
                         const std::vector<std::string>& planners) {
-  std::string command = "fpas bench --worlds " + sweep::JoinNames(worlds, ",") + " --planners " +
+  const std::string world_option = a.suite.empty() ? "--worlds " + sweep::JoinNames(worlds, ",") : "--suite " + a.suite;
+  std::string command = "fpas bench " + world_option + " --planners " +
                         sweep::JoinNames(planners, ",") + " --seeds " + std::to_string(a.seeds) + " --world-seed " +
                         std::to_string(a.world_seed) + " --jobs " + std::to_string(a.jobs);
   if (!a.shard.empty()) command += " --shard " + a.shard;
@@ -105,7 +108,11 @@ std::filesystem::path RecordFile(const BenchArguments& a, const sweep::Shard& sh
 
 /// The options and their defaults, as `fpas bench --help` lists them.
 void AddBenchOptions(CLI::App& cmd, BenchArguments& args) {
-  cmd.add_option("--worlds", args.worlds, "Comma-separated built-in worlds")->capture_default_str();
+  CLI::Option* worlds =
+      cmd.add_option("--worlds", args.worlds, "Comma-separated built-in worlds and world files")->capture_default_str();
+  cmd.add_option("--suite", args.suite,
+                 "A suite file (YAML: world files, importer options, scenario indices) instead of --worlds")
+      ->excludes(worlds);
   cmd.add_option("--planners", args.planners, "Comma-separated planners")->capture_default_str();
   cmd.add_option("--seeds", args.seeds, "Seeds 1..N per world and planner")->capture_default_str();
   AddSeedOption(cmd, "--world-seed", args.world_seed, "Seed of the procedural worlds (the same for every episode)");
@@ -126,7 +133,8 @@ void AddBenchOptions(CLI::App& cmd, BenchArguments& args) {
 
 /// What the arguments ask for, fully checked: the episodes of this shard and how to run them.
 struct BenchPlan {
-  std::vector<std::string> worlds;
+  std::vector<sweep::SweepWorld> sweep_worlds;  ///< labels and the world files to write
+  std::vector<std::string> worlds;              ///< the labels
   std::vector<std::string> planners;
   sweep::Shard shard;
   std::size_t episodes_in_sweep = 0;  ///< before the shard is cut out
@@ -140,7 +148,9 @@ BenchPlan PlanBench(const BenchArguments& args) {
   BenchPlan plan;
   std::vector<std::string> world_names;
   for (const worlds::BuiltinWorldInfo& w : worlds::BuiltinWorlds()) world_names.push_back(w.name);
-  plan.worlds = sweep::ParseNameList("--worlds", args.worlds, world_names);
+  plan.sweep_worlds = args.suite.empty() ? sweep::ParseWorldList(args.worlds, world_names)
+                                         : sweep::LoadSuite(args.suite, world_names);
+  plan.worlds = sweep::Labels(plan.sweep_worlds);
   plan.planners = sweep::ParseNameList("--planners", args.planners, planner::PlannerNames());
   plan.shard = args.shard.empty() ? sweep::Shard{} : sweep::ParseShard(args.shard);
   const std::vector<sweep::SweepEpisode> all = sweep::MakeEpisodeList(plan.worlds, plan.planners, args.seeds);
@@ -153,13 +163,22 @@ BenchPlan PlanBench(const BenchArguments& args) {
   plan.options.timeout_s = args.timeout_s;
   plan.options.max_sim_time_s = args.max_sim_time_s;
   plan.options.extra_run_args = ParseRunArgs(args.run_args);
+  for (const sweep::SweepWorld& w : plan.sweep_worlds) {
+    if (!w.base.empty()) plan.options.world_files[w.label] = sweep::WorldArgument(args.out_dir, w);
+  }
   sweep::PlanSweep(plan.episodes, plan.options);
   return plan;
 }
 
 /// The record's "arguments": every option as it took effect, the lists parsed.
 nlohmann::ordered_json ArgumentsRecord(const BenchArguments& args, const BenchPlan& plan) {
+  nlohmann::ordered_json world_files = nlohmann::ordered_json::object();
+  for (const sweep::SweepWorld& w : plan.sweep_worlds) {
+    if (!w.base.empty()) world_files[w.label] = plan.options.world_files.at(w.label);
+  }
   return {{"worlds", plan.worlds},
+          {"suite", args.suite.empty() ? nlohmann::ordered_json(nullptr) : nlohmann::ordered_json(args.suite)},
+          {"world_files", world_files},
           {"planners", plan.planners},
           {"seeds", args.seeds},
           {"world_seed", args.world_seed},
@@ -213,11 +232,22 @@ int FinishBench(const sweep::SweepSummary& summary, const std::filesystem::path&
   return p.failed > 0 ? 1 : 0;
 }
 
+/// DIR/worlds/<label>.yaml for every file world (the same text on every resume and shard).
+void WriteWorldFiles(const BenchArguments& args, const BenchPlan& plan) {
+  for (const sweep::SweepWorld& w : plan.sweep_worlds) {
+    if (w.base.empty()) continue;
+    const std::filesystem::path file = sweep::WorldArgument(args.out_dir, w);
+    PrepareOutputDirectory(file.parent_path());
+    WriteFileAtomically(file, sweep::SweepWorldFileText(w));
+  }
+}
+
 /// The record is written twice: before the run (so an interrupted sweep still says what it was)
 /// and after it, with the result.
 int RunBench(const BenchArguments& args) {
   const BenchPlan plan = PlanBench(args);  // every input error before anything is written
   PrepareOutputDirectory(plan.options.sweep_dir);
+  WriteWorldFiles(args, plan);
   nlohmann::ordered_json record = StartRecord(args, plan);
   const std::filesystem::path record_file = RecordFile(args, plan.shard);
   WriteFileAtomically(record_file, record.dump(2) + "\n");

@@ -5,8 +5,12 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
 #include <map>
 
+#include "fpas/app/sweep/suite.h"
 #include "fpas/app/sweep/sweep_runner.h"
 #include "fpas/common/error.h"
 
@@ -15,6 +19,7 @@ namespace {
 
 using ::testing::ElementsAre;
 using ::testing::HasSubstr;
+using ::testing::Not;
 
 std::string ErrorOf(const std::function<void()>& f) {
   try {
@@ -107,6 +112,109 @@ TEST(EpisodeCommand, RunsTheSameBinaryIntoTheFixedLayout) {
   const std::vector<std::string> with_extras = EpisodeCommand(e, options);
   EXPECT_THAT(std::vector<std::string>(with_extras.end() - 4, with_extras.end()),
               ElementsAre("--max-sim-time", "90.5", "--stage-margin", "favour-reactive"));
+}
+
+
+// ---- world files and suites (fpas/app/sweep/suite.h) ----
+
+const std::vector<std::string> kBuiltins = {"forest", "forest-small", "tunnel", "garage", "flat"};
+
+std::string WorldData(const std::string& name) { return std::string(FPAS_SOURCE_DIR) + "/tests/worlds/data/" + name; }
+
+/// A suite file in a fresh temporary folder beside a copy-free reference to the test data.
+std::filesystem::path WriteSuite(const std::string& name, const std::string& text) {
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() / "fpas_suite_test";
+  std::filesystem::create_directories(dir);
+  const std::filesystem::path file = dir / name;
+  std::ofstream(file) << text;
+  return file;
+}
+
+TEST(WorldList, TakesBuiltinNamesAndWorldFiles) {
+  const std::vector<SweepWorld> w =
+      ParseWorldList("forest," + WorldData("tiny.yaml") + "," + WorldData("mrpb_room/map.yaml"), kBuiltins);
+  ASSERT_EQ(w.size(), 3u);
+  EXPECT_EQ(w[0].label, "forest");
+  EXPECT_TRUE(w[0].base.empty());
+  EXPECT_EQ(w[1].label, "tiny");
+  EXPECT_EQ(w[1].base, WorldData("tiny.yaml"));
+  EXPECT_EQ(w[2].label, "map");
+  EXPECT_EQ(WorldArgument("out/s", w[0]), "forest");
+  EXPECT_EQ(WorldArgument("out/s", w[1]), "out/s/worlds/tiny.yaml");
+  EXPECT_THAT(ErrorOf([] { ParseWorldList("mars", kBuiltins); }), HasSubstr("--worlds: unknown name 'mars'"));
+  EXPECT_THAT(ErrorOf([] { ParseWorldList("nowhere/a.yaml", kBuiltins); }),
+              HasSubstr("world file 'nowhere/a.yaml' does not exist"));
+  EXPECT_THAT(ErrorOf([] { ParseWorldList("flat,flat", kBuiltins); }), HasSubstr("listed twice"));
+}
+
+TEST(Suite, OneWorldPerEntryAndScenario) {
+  const std::filesystem::path suite = WriteSuite("good.yaml",
+                                                 "description: test\n"
+                                                 "entries:\n"
+                                                 "  - world: " + WorldData("mrpb_room/map.yaml") + "\n"
+                                                 "    label: room\n"
+                                                 "    options: {scale: 2, wall_height: 1.5}\n"
+                                                 "    scenarios: [1, 0]\n"
+                                                 "  - world: " + WorldData("tiny.map") + "\n"
+                                                 "    options: {cell_size: 2}\n"
+                                                 "    scenarios: all\n"
+                                                 "  - world: " + WorldData("tiny.yaml") + "\n");
+  const std::vector<SweepWorld> w = LoadSuite(suite, kBuiltins);
+  EXPECT_THAT(Labels(w), ElementsAre("room-s1", "room-s0", "tiny-s0", "tiny-s1", "tiny"));
+  EXPECT_EQ(w[0].scenario_index, 1u);
+  EXPECT_EQ(w[0].options.scale, 2.0);
+  EXPECT_FALSE(w[4].scenario_index);
+  const std::string text = SweepWorldFileText(w[0]);
+  EXPECT_THAT(text, HasSubstr("name: room-s1"));
+  EXPECT_THAT(text, HasSubstr("base: " + WorldData("mrpb_room/map.yaml")));
+  EXPECT_THAT(text, HasSubstr("scale: 2"));
+  EXPECT_THAT(text, HasSubstr("scenario_index: 1"));
+  EXPECT_THAT(SweepWorldFileText(w[4]), Not(HasSubstr("base_options")));
+}
+
+TEST(Suite, BadInputNamesFileFieldAndValue) {
+  const std::string room = WorldData("mrpb_room/map.yaml");
+  const auto error = [](const std::string& text) {
+    return ErrorOf([&] { LoadSuite(WriteSuite("bad.yaml", text), kBuiltins); });
+  };
+  EXPECT_THAT(error("entries:\n  - world: missing.yaml\n"),
+              HasSubstr("bad.yaml:2: entries[0].world 'missing.yaml' does not exist"));
+  EXPECT_THAT(error("entries:\n  - world: " + room + "\n    scenario: [0]\n"),
+              HasSubstr("bad.yaml:3: entries[0] has an unknown key 'scenario' (allowed: world, label, options, scenarios)"));
+  EXPECT_THAT(error("entris: []\n"), HasSubstr("bad.yaml:1: the suite has an unknown key 'entris'"));
+  EXPECT_THAT(error("entries:\n  - world: " + room + "\n    scenarios: [0, 7]\n"),
+              HasSubstr("bad.yaml:3: entries[0].scenarios[1] is scenario index 7, out of range: '" +
+                        WorldData("mrpb_room/config.txt") + "' has 2 scenarios (indices 0..1)"));
+  EXPECT_THAT(error("entries:\n  - world: " + room + "\n    scenarios: [-1]\n"),
+              HasSubstr("entries[0].scenarios[0] must be a whole number >= 0 (value: -1)"));
+  EXPECT_THAT(error("entries:\n  - world: " + room + "\n    options: {scale: -2}\n"),
+              HasSubstr("entries[0].options.scale must be a positive number (value: -2)"));
+  EXPECT_THAT(error("entries:\n  - world: " + WorldData("tiny.yaml") + "\n    options: {scale: 2}\n"),
+              HasSubstr("entries[0].options.scale applies to ROS maps only"));
+  EXPECT_THAT(error("entries:\n  - world: " + WorldData("tiny.yaml") + "\n    scenarios: [0]\n"),
+              HasSubstr("has no scenario file"));
+  EXPECT_THAT(error("entries:\n  - world: " + room + "\n    label: forest\n"),
+              HasSubstr("entries[0].label 'forest' is the name of a built-in world"));
+  EXPECT_THAT(error("entries:\n  - world: " + room + "\n    label: a\n  - world: " + room + "\n    label: a\n"),
+              HasSubstr("entries[1].label gives the label 'a', which an earlier entry has"));
+  EXPECT_THAT(ErrorOf([] { LoadSuite("no/such/suite.yaml", kBuiltins); }),
+              HasSubstr("suite file 'no/such/suite.yaml' does not exist"));
+}
+
+/// The suites the project ships parse and every scenario index they name exists (where the data is).
+TEST(Suite, ShippedSuitesParse) {
+  for (const char* name : {"external-dev.yaml", "aede.yaml"}) {
+    const std::filesystem::path suite = std::filesystem::path(FPAS_SOURCE_DIR) / "worlds/suites" / name;
+    const std::filesystem::path data = std::string(name) == "aede.yaml" ? std::filesystem::path(FPAS_SHARED_DIR) / "data/aede"
+                                                                         : std::filesystem::path(FPAS_SHARED_DIR) / "data/external";
+    if (!std::filesystem::exists(data)) {
+      std::cout << "skipping " << name << ": its data is not at " << data << "\n";
+      continue;
+    }
+    std::vector<SweepWorld> worlds;
+    EXPECT_NO_THROW(worlds = LoadSuite(suite, kBuiltins)) << name;
+    EXPECT_FALSE(worlds.empty()) << name;
+  }
 }
 
 }  // namespace

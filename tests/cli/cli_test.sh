@@ -185,6 +185,31 @@ expect "bench run args reserved" 2 "--seed is set by fpas bench itself" -- "$fpa
 # run options given through --run-args parse into storage that lives (it was a use-after-free).
 expect "map threads too many"   2 "--map-threads: planner_options.shared.map.key_threads = .100000.: must be from 1 to 64" -- "$fpas" run --map-threads 100000 --out "$tmp/t"
 expect "bench good run args"    0 "fpas bench: 1 episodes" -- "$fpas" bench --worlds flat --planners grid --seeds 1 --max-sim-time 1 --run-args "--goals 5,0 --stage-margin cost-to-go --map-threads 2" --out "$tmp/bra"
+# Scenario indices and suites (docs/worlds.md "Scenarios", docs/benchmark.md "Worlds").
+data="$src/tests/worlds/data"
+expect "scenario index"          0 "start \(5\.50, 3\.50\)|leg 1" -- "$fpas" world show "$data/tiny.map" --scenario-index 1
+expect "scenario index too high" 2 "scenario index 7 is out of range: '.*tiny.map.scen' has 2 scenarios \(indices 0..1\)" -- "$fpas" run --world "$data/tiny.map" --scenario-index 7 --out "$tmp/b"
+expect "scenario index negative" 2 "--scenario-index" -- "$fpas" run --world "$data/tiny.map" --scenario-index -1 --out "$tmp/b"
+printf 'entries:\n  - world: nope.yaml\n' > "$tmp/missing_world.yaml"
+printf 'entries:\n  - world: %s\n    scale: 2\n' "$data/mrpb_room/map.yaml" > "$tmp/unknown_key.yaml"
+printf 'entries:\n  - world: %s\n    scenarios: [9]\n' "$data/mrpb_room/map.yaml" > "$tmp/bad_index.yaml"
+printf 'entries:\n  - world: %s\n    label: room\n    options: {scale: 2}\n    scenarios: [1]\n' "$data/mrpb_room/map.yaml" > "$tmp/suite.yaml"
+expect "suite missing world"     2 "missing_world.yaml:2: entries\[0\].world 'nope.yaml' does not exist" -- "$fpas" bench --suite "$tmp/missing_world.yaml" --planners grid --out "$tmp/b"
+expect "suite unknown key"       2 "unknown_key.yaml:3: entries\[0\] has an unknown key 'scale' \(allowed: world, label, options, scenarios\)" -- "$fpas" bench --suite "$tmp/unknown_key.yaml" --planners grid --out "$tmp/b"
+expect "suite bad index"         2 "bad_index.yaml:3: entries\[0\].scenarios\[0\] is scenario index 9, out of range: '.*config.txt' has 2 scenarios" -- "$fpas" bench --suite "$tmp/bad_index.yaml" --planners grid --out "$tmp/b"
+expect "suite missing file"      2 "suite file '$tmp/none.yaml' does not exist" -- "$fpas" bench --suite "$tmp/none.yaml" --planners grid --out "$tmp/b"
+expect "suite and worlds"        2 "excludes" -- "$fpas" bench --suite "$tmp/suite.yaml" --worlds flat --planners grid --out "$tmp/b"
+expect "bench world file missing" 2 "--worlds: world file 'nowhere.yaml' does not exist" -- "$fpas" bench --worlds nowhere.yaml --planners grid --out "$tmp/b"
+expect "bench suite"             0 "fpas bench: 1 episodes" -- "$fpas" bench --suite "$tmp/suite.yaml" --planners grid --seeds 1 --max-sim-time 1 --out "$tmp/suite"
+if grep -q '^name: room-s1$' "$tmp/suite/worlds/room-s1.yaml" && grep -q '"world": "room-s1"' "$tmp/suite/room-s1/grid/seed-1/metrics.json"; then
+  echo "ok   suite episode runs in its world file under its label"; passes=$((passes + 1))
+else
+  echo "FAIL suite world file or metrics label missing"; failures=$((failures + 1))
+fi
+expect "bench suite resumes"     0 "1 skipped" -- "$fpas" bench --suite "$tmp/suite.yaml" --planners grid --seeds 1 --max-sim-time 1 --out "$tmp/suite"
+expect "report suite"            0 "\| room-s1 \| grid \|" -- "$fpas" report "$tmp/suite"
+expect "bench world file"        0 "fpas bench: 1 episodes" -- "$fpas" bench --worlds "$data/tiny.yaml" --planners grid --seeds 1 --max-sim-time 1 --out "$tmp/wf"
+expect "report world file"       0 "\| tiny \| grid \|" -- "$fpas" report "$tmp/wf"
 if [ ! -e "$tmp/b" ]; then echo "ok   bad bench input wrote nothing"; passes=$((passes + 1)); else echo "FAIL bad bench input created $tmp/b"; failures=$((failures + 1)); fi
 
 # fpas report on the hand-made fixture: names the bad files, reports the rest (tests/app/report_test.cpp checks the cells).

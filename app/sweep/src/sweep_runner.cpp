@@ -284,7 +284,7 @@ std::vector<std::string> EpisodeCommand(const SweepEpisode& e, const SweepOption
   std::vector<std::string> argv = {exe,
                                    "run",
                                    "--world",
-                                   e.world,
+                                   options.world_files.count(e.world) ? options.world_files.at(e.world) : e.world,
                                    "--world-seed",
                                    std::to_string(options.world_seed),
                                    "--seed",

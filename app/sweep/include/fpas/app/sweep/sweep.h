@@ -15,7 +15,7 @@
 namespace fpas::app::sweep {
 
 struct SweepEpisode {
-  std::string world;
+  std::string world;  ///< a built-in name, or the label of a world file or suite entry (SweepOptions::world_files)
   std::string planner;
   std::uint64_t seed = 1;
   std::size_t index = 0;  ///< 0-based position in the full (unsharded) list

@@ -13,6 +13,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <filesystem>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -36,6 +37,9 @@ struct SweepOptions {
   double max_sim_time_s = 0.0;
   /// Appended to every episode's `fpas run` command (fpas bench --run-args).
   std::vector<std::string> extra_run_args;
+  /// World label -> what its episodes pass as `run --world` (DIR/worlds/<label>.yaml for a world
+  /// file or suite entry, fpas/app/sweep/suite.h); a world not listed is passed as it is named.
+  std::map<std::string, std::string> world_files;
 };
 
 struct SweepProgress {

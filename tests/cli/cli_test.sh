@@ -186,7 +186,7 @@ expect "bench run args reserved" 2 "--seed is set by fpas bench itself" -- "$fpa
 expect "map threads too many"   2 "--map-threads: planner_options.shared.map.key_threads = .100000.: must be from 1 to 64" -- "$fpas" run --map-threads 100000 --out "$tmp/t"
 expect "bench good run args"    0 "fpas bench: 1 episodes" -- "$fpas" bench --worlds flat --planners grid --seeds 1 --max-sim-time 1 --run-args "--goals 5,0 --stage-margin cost-to-go --map-threads 2" --out "$tmp/bra"
 # Scenario indices and suites (docs/worlds.md "Scenarios", docs/benchmark.md "Worlds").
-data="$src/tests/worlds/data"
+data="$(cd "$src" && pwd)/tests/worlds/data"  # absolute: the suites live in $tmp
 expect "scenario index"          0 "start \(5\.50, 3\.50\)|leg 1" -- "$fpas" world show "$data/tiny.map" --scenario-index 1
 expect "scenario index too high" 2 "scenario index 7 is out of range: '.*tiny.map.scen' has 2 scenarios \(indices 0..1\)" -- "$fpas" run --world "$data/tiny.map" --scenario-index 7 --out "$tmp/b"
 expect "scenario index negative" 2 "--scenario-index" -- "$fpas" run --world "$data/tiny.map" --scenario-index -1 --out "$tmp/b"

@@ -7,7 +7,6 @@
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
-#include <iostream>
 #include <map>
 
 #include "fpas/app/sweep/suite.h"
@@ -201,20 +200,26 @@ TEST(Suite, BadInputNamesFileFieldAndValue) {
               HasSubstr("suite file 'no/such/suite.yaml' does not exist"));
 }
 
-/// The suites the project ships parse and every scenario index they name exists (where the data is).
-TEST(Suite, ShippedSuitesParse) {
-  for (const char* name : {"external-dev.yaml", "aede.yaml"}) {
-    const std::filesystem::path suite = std::filesystem::path(FPAS_SOURCE_DIR) / "worlds/suites" / name;
-    const std::filesystem::path data = std::string(name) == "aede.yaml" ? std::filesystem::path(FPAS_SHARED_DIR) / "data/aede"
-                                                                         : std::filesystem::path(FPAS_SHARED_DIR) / "data/external";
-    if (!std::filesystem::exists(data)) {
-      std::cout << "skipping " << name << ": its data is not at " << data << "\n";
-      continue;
-    }
-    std::vector<SweepWorld> worlds;
-    EXPECT_NO_THROW(worlds = LoadSuite(suite, kBuiltins)) << name;
-    EXPECT_FALSE(worlds.empty()) << name;
-  }
+/// The suites the project ships parse, and every scenario index they name exists in its map's file.
+std::vector<SweepWorld> ShippedSuite(const std::string& name) {
+  return LoadSuite(std::filesystem::path(FPAS_SOURCE_DIR) / "worlds/suites" / name, kBuiltins);
+}
+
+TEST(Suite, ExternalDevParses) {
+  const std::filesystem::path data = std::filesystem::path(FPAS_SHARED_DIR) / "data/external";
+  if (!std::filesystem::exists(data)) GTEST_SKIP() << "external maps not found at " << data << " (../shared is absent)";
+  const std::vector<SweepWorld> w = ShippedSuite("external-dev.yaml");
+  ASSERT_EQ(w.size(), 24u);  // MRPB 3 + 3 + 3 + 1 tests, MovingAI 4 x 3 + 2 scenarios
+  EXPECT_EQ(w.front().label, "mrpb-maze-s0");
+  EXPECT_EQ(w.front().options.scale, 2.0);
+  EXPECT_EQ(w.back().label, "maze512-s525");
+  EXPECT_EQ(w.back().options.cell_size, 0.3);
+}
+
+TEST(Suite, AedeParses) {
+  const std::filesystem::path data = std::filesystem::path(FPAS_SHARED_DIR) / "data/aede";
+  if (!std::filesystem::exists(data)) GTEST_SKIP() << "AEDE data not found at " << data << " (../shared is absent)";
+  EXPECT_THAT(Labels(ShippedSuite("aede.yaml")), ElementsAre("aede-forest", "aede-tunnel"));
 }
 
 }  // namespace

@@ -190,6 +190,13 @@ data="$(cd "$src" && pwd)/tests/worlds/data"  # absolute: the suites live in $tm
 expect "scenario index"          0 "start \(5\.50, 3\.50\)|leg 1" -- "$fpas" world show "$data/tiny.map" --scenario-index 1
 expect "scenario index too high" 2 "scenario index 7 is out of range: '.*tiny.map.scen' has 2 scenarios \(indices 0..1\)" -- "$fpas" run --world "$data/tiny.map" --scenario-index 7 --out "$tmp/b"
 expect "scenario index negative" 2 "--scenario-index" -- "$fpas" run --world "$data/tiny.map" --scenario-index -1 --out "$tmp/b"
+expect "run scenario index"      1 "result: failure" -- "$fpas" run --world "$data/tiny.map" --scenario-index 1 --planner grid --max-sim-time 1 --out "$tmp/si"
+if grep -q '"scenario_index": 1' "$tmp/si/run.json"; then
+  echo "ok   run.json records the scenario index"; passes=$((passes + 1))
+else
+  echo "FAIL run.json lacks the scenario index"; failures=$((failures + 1))
+fi
+expect "plot scenario run"       0 "trajectory.png" -- "$fpas" plot "$tmp/si"
 printf 'entries:\n  - world: nope.yaml\n' > "$tmp/missing_world.yaml"
 printf 'entries:\n  - world: %s\n    scale: 2\n' "$data/mrpb_room/map.yaml" > "$tmp/unknown_key.yaml"
 printf 'entries:\n  - world: %s\n    scenarios: [9]\n' "$data/mrpb_room/map.yaml" > "$tmp/bad_index.yaml"

@@ -336,5 +336,25 @@ TEST(RosMap, BadMrpbConfigNamesTheLine) {
   std::filesystem::remove_all(dir);
 }
 
+/// MRPB's own maze with its config.txt, read in place from ../shared (skipped where it is absent).
+TEST(RosMap, MrpbMazeAtTwiceItsResolution) {
+  const std::string map = std::string(FPAS_SHARED_DIR) + "/data/external/mrpb/maze/map.yaml";
+  if (!std::filesystem::exists(map)) GTEST_SKIP() << "MRPB data not found at " << map << " (../shared is absent)";
+  EXPECT_EQ(FindScenarios(map).count, 3u);
+  RosMapOptions options;
+  options.scale = 2.0;
+  options.scenarios.index = 2;  // Test 3: (-5.800, 4.611, -3.142) -> (0.561, -12.723)
+  const WorldSpec w = LoadRosMap(map, options);
+  EXPECT_EQ(w.bounds.min_m, Vec2(-38, -38));
+  EXPECT_NEAR(w.bounds.max_m.x(), 38.0, 1e-9);
+  EXPECT_TRUE(w.start.position_m.isApprox(Vec2(-11.6, 9.222)));
+  EXPECT_DOUBLE_EQ(w.start.yaw_rad, -3.142);
+  ASSERT_EQ(w.goals.size(), 1u);
+  EXPECT_TRUE(w.goals[0].isApprox(Vec2(1.122, -25.446)));
+  options.scenarios.index = 3;
+  EXPECT_NE(ErrorOf([&] { LoadRosMap(map, options); }).find("maze/config.txt' has 3 scenarios (indices 0..2)"),
+            std::string::npos);
+}
+
 }  // namespace
 }  // namespace fpas::worlds

@@ -52,7 +52,8 @@ void RunFolder::WriteDescription(const RunDescription& run) const {
                               {"wall_height_m", w.wall_height_m},
                               {"map_cell_m", w.map_cell_m},
                               {"mesh_dirs", w.mesh_dirs},
-                              {"scenario", w.scenario}}},
+                              {"scenario", w.scenario},
+                              {"scenario_index", w.scenario_index}}},
                             {"seed", run.seed},
                             {"goals", goals},
                             {"options", OptionsToJson(run.options)}};
@@ -91,6 +92,8 @@ RunDescription ParseDescription(const json& top_json, const std::string& source,
   run.world.map_cell_m = w.Number("map_cell_m");
   run.world.mesh_dirs = Strings(w, "mesh_dirs");
   run.world.scenario = w.String("scenario");
+  // Absent in the run.json of an fpas before scenario indices: the map's default scenarios.
+  run.world.scenario_index = w.Has("scenario_index") ? w.Integer("scenario_index") : -1;
   run.seed = top.Unsigned("seed");
   const json& goals = top.Get("goals");
   if (!goals.is_array()) throw FieldError("field 'goals' is not a list");

@@ -336,6 +336,20 @@ TEST(RosMap, BadMrpbConfigNamesTheLine) {
   std::filesystem::remove_all(dir);
 }
 
+TEST(RosMap, WorldFileScenarioIndexErrorsNameTheFile) {
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() / "fpas_scenario_index_test";
+  std::filesystem::create_directories(dir);
+  const auto error = [&](const std::string& index) {
+    std::ofstream(dir / "w.yaml") << "base: " << DataFile("mrpb_room/map.yaml") << "\nbase_options: {scenario_index: " << index << "}\n";
+    return ErrorOf([&] { LoadWorld((dir / "w.yaml").string(), 1); });
+  };
+  EXPECT_NE(error("9").find("w.yaml:1: base: scenario index 9 is out of range: '"), std::string::npos) << error("9");
+  EXPECT_NE(error("9").find("config.txt' has 2 scenarios"), std::string::npos);
+  EXPECT_NE(error("-1").find("w.yaml:2: base_options.scenario_index must be >= 0"), std::string::npos) << error("-1");
+  EXPECT_EQ(error("1"), "");
+  std::filesystem::remove_all(dir);
+}
+
 /// MRPB's own maze with its config.txt, read in place from ../shared (skipped where it is absent).
 TEST(RosMap, MrpbMazeAtTwiceItsResolution) {
   const std::string map = std::string(FPAS_SHARED_DIR) + "/data/external/mrpb/maze/map.yaml";

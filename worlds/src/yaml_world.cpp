@@ -73,7 +73,11 @@ class WorldFileReader {
       options.map_cell_m = PositiveOr(o, "cell_size", options.map_cell_m, "base_options");
       options.ros_map_scale = PositiveOr(o, "scale", options.ros_map_scale, "base_options");
       options.scenarios.max_goals = file_.Get<std::size_t>(o, "max_scenario_goals", options.scenarios.max_goals, "base_options");
-      if (o["scenario_index"]) options.scenarios.index = file_.As<std::size_t>(o["scenario_index"], "base_options.scenario_index");
+      if (const YAML::Node i = o["scenario_index"]) {
+        const long long index = file_.As<long long>(i, "base_options.scenario_index");
+        if (index < 0) file_.Fail(i, "base_options.scenario_index must be >= 0 (0 is the first scenario), not " + std::to_string(index));
+        options.scenarios.index = static_cast<std::size_t>(index);
+      }
       if (o["scenario"]) options.scenario_file = file_.PathField(o, "scenario", "base_options");
       for (const std::string& d : file_.Get<std::vector<std::string>>(o, "mesh_dirs", {}, "base_options")) {
         options.sdf.mesh_dirs.push_back(std::filesystem::path(d).is_absolute() ? std::filesystem::path(d) : file_.path().parent_path() / d);

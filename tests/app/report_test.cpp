@@ -1,7 +1,9 @@
 // `fpas report` on a hand-made sweep folder (tests/fixtures/report/sweep): three forest fpas
 // episodes (one did not reach goal 3), forest fpas-fixed with one good, one cut-off (corrupt),
 // one timed-out (status.json only) and one never-finished (log only) episode, and the garage with
-// a field of the wrong type. The numbers are chosen so every cell can be checked by hand.
+// a field of the wrong type. The numbers are chosen so every cell can be checked by hand. Only the
+// forest fpas episodes record contact_time_s and min_clearance_m (the rest stand for runs from
+// before they were measured).
 #include "fpas/app/sweep/report.h"
 
 #include <gmock/gmock.h>
@@ -100,14 +102,36 @@ TEST_F(ReportOnFixture, OutcomeCellsByHand) {
   EXPECT_DOUBLE_EQ(fpas.map_update_ms.mean, 4.75);
   EXPECT_DOUBLE_EQ(fpas.wall_time_s.mean, 70.0);
   EXPECT_DOUBLE_EQ(fpas.wall_time_s.sd, 20.0);
+  // No contact: seed 1 only (0, 2 and 1 collisions); min clearance 0.8, 0, 0.35 m -> median 0.35.
+  EXPECT_EQ(fpas.with_metrics, 3u);
+  EXPECT_EQ(fpas.no_contact, 1u);
+  EXPECT_EQ(fpas.min_clearance_n, 3u);
+  EXPECT_EQ(fpas.min_clearance_median_m, 0.35);
   // The timed-out run counts against the success rate; the corrupt and the unfinished do not count.
   const OutcomeRow& fixed = Outcome(report_, "forest", "fpas-fixed");
+  EXPECT_EQ(fixed.with_metrics, 1u);
+  EXPECT_EQ(fixed.no_contact, 1u);
+  EXPECT_FALSE(fixed.min_clearance_median_m) << "its metrics.json predates min_clearance_m";
   EXPECT_EQ(fixed.episodes, 2u);
   EXPECT_EQ(fixed.successes, 1u);
   EXPECT_EQ(fixed.failed_runs, 1u);
   ASSERT_EQ(report_.unsuccessful.size(), 2u);
   EXPECT_EQ(report_.unsuccessful[0].result, "goal 3 unreachable");
   EXPECT_EQ(report_.unsuccessful[1].result, "run failed: timed out after 600 s of wall time (process group killed)");
+}
+
+TEST_F(ReportOnFixture, ReadsTheClearanceFieldsAndAcceptsFilesWithoutThem) {
+  const EpisodeEntry& seed1 = folder_.episodes[0];
+  ASSERT_EQ(seed1.world + "/" + seed1.planner + "/" + std::to_string(seed1.seed), "forest/fpas/1");
+  EXPECT_EQ(seed1.metrics->min_clearance_m, 0.8);
+  EXPECT_EQ(seed1.metrics->contact_time_s, 0.0);
+  ASSERT_EQ(seed1.metrics->goals.size(), 3u);
+  EXPECT_EQ(seed1.metrics->goals[1].min_clearance_m, 1.2);
+  EXPECT_EQ(seed1.metrics->goals[2].min_clearance_m, 2.0);
+  const EpisodeEntry& seed2 = folder_.episodes[1];
+  EXPECT_EQ(seed2.metrics->contact_time_s, 0.4);
+  EXPECT_FALSE(seed2.metrics->goals[0].min_clearance_m) << "a goal without the field";
+  EXPECT_FALSE(seed2.metrics->goals[0].contact_time_s);
 }
 
 TEST_F(ReportOnFixture, AblationCellsByHand) {
@@ -134,6 +158,9 @@ TEST_F(ReportOnFixture, CsvHasOneNumberPerRow) {
   EXPECT_THAT(csv, HasSubstr("\npaper,forest,1,fpas,planner_time_ms,3,3,1,2,4,4.42\n"));
   EXPECT_THAT(csv, HasSubstr("\npaper,forest,all,fpas,travel_distance_m,2,430,14.14213562,420,440,436.69\n"));
   EXPECT_THAT(csv, HasSubstr("\noutcome,forest,all,fpas-fixed,success_rate,2,0.5,,,,\n"));
+  EXPECT_THAT(csv, HasSubstr("\noutcome,forest,all,fpas,no_contact,3,1,,,,\n"));
+  EXPECT_THAT(csv, HasSubstr("\noutcome,forest,all,fpas,min_clearance_median_m,3,0.35,,,,\n"));
+  EXPECT_THAT(csv, HasSubstr("\noutcome,forest,all,fpas-fixed,min_clearance_median_m,0,,,,,\n"));
   EXPECT_THAT(csv, HasSubstr("\nablation,garage,all,fpas,graph_nodes,1,1800,0,1800,1800,1839\n"));
 }
 

@@ -1,5 +1,6 @@
 #include "fpas/app/harness/episode.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <optional>
@@ -160,6 +161,8 @@ class EpisodeRun final : public LoopController {
   std::vector<double> plan_ms_, map_ms_, scan_ms_;
   double leg_start_s_ = 0.0;
   std::size_t leg_start_collisions_ = 0;
+  double leg_start_contact_s_ = 0.0;
+  double leg_min_clearance_m_;
   int leg_start_recoveries_ = 0;
   bool have_path_ = false;
   Vec3 last_position_;
@@ -181,6 +184,7 @@ EpisodeRun::EpisodeRun(SimRig& rig, const worlds::WorldSpec& world, const Episod
       estimator_(options.drift, rig.vehicle().State().pose),
       stall_(options.stall_radius_m, options.stall_timeout_s, rig.vehicle().State().pose.position_m),
       record_trajectory_(options.record_trajectory || observer != nullptr),
+      leg_min_clearance_m_(rig.contacts().clearance_m()),
       last_position_(rig.vehicle().State().T_world_chassis.translation()) {
   for (double length : optimal_leg_lengths_m) optimal_total_m_ += length;
   budget_s_ = EpisodeBudgetS(world, options, optimal_total_m_, FollowerFor(options.follower, options.vehicle).cruise_speed_mps);
@@ -207,6 +211,8 @@ void EpisodeRun::FinishLeg(GoalStatus status) {
   g.map_update_ms_median = Median(map_ms_);
   g.graph_nodes = planner_->Diagnostics().graph_node_count;
   g.collisions = static_cast<int>(rig_.contacts().events().size() - leg_start_collisions_);
+  g.contact_time_s = rig_.contacts().contact_time_s() - leg_start_contact_s_;
+  g.min_clearance_m = std::min(leg_min_clearance_m_, rig_.contacts().clearance_m());
   g.recoveries = follower_.status().recoveries - leg_start_recoveries_;
   leg_start_recoveries_ = follower_.status().recoveries;
   g.sim_time_s = rig_.time_s() - leg_start_s_;
@@ -215,6 +221,8 @@ void EpisodeRun::FinishLeg(GoalStatus status) {
   map_ms_.clear();
   leg_start_s_ = rig_.time_s();
   leg_start_collisions_ = rig_.contacts().events().size();
+  leg_start_contact_s_ = rig_.contacts().contact_time_s();
+  leg_min_clearance_m_ = rig_.contacts().clearance_m();
   have_path_ = false;
 }
 
@@ -225,6 +233,9 @@ bool EpisodeRun::Sense(const vehicles::VehicleState& state) {
   total_travel_m_ += moved_m;
   last_position_ = position;
   estimator_.Update(state.pose);
+  // The monitor measures the clearance every few physics steps (ContactMonitorOptions); a sample
+  // lasts longer than a control period, so polling it here sees every one.
+  leg_min_clearance_m_ = std::min(leg_min_clearance_m_, rig_.contacts().clearance_m());
   stall_.Update(state.pose.position_m, rig_.time_s());
   if (record_trajectory_) result_.trajectory.push_back({rig_.time_s(), position, state.pose.yaw_rad, state.speed_mps});
   // The world ends at its bounds (the terrain stops there): driving off it ends the run.
@@ -313,6 +324,8 @@ EpisodeResult EpisodeRun::Finish(double wall_time_s) {
   result.real_time_factor = result.wall_time_s > 0.0 ? result.sim_time_s / result.wall_time_s : 0.0;
   result.collision_events = rig_.contacts().events();
   result.collisions = static_cast<int>(result.collision_events.size());
+  result.contact_time_s = rig_.contacts().contact_time_s();
+  result.min_clearance_m = rig_.contacts().min_clearance_m();
   result.recoveries = follower_.status().recoveries;
   result.success = true;
   for (const GoalMetrics& g : result.goals) {

@@ -30,6 +30,22 @@ std::string PlanTraceCsv(const std::vector<PlanCycleRecord>& trace) {
   return out.str();
 }
 
+namespace {
+
+/// A leg never driven measured nothing: null rather than a clearance.
+nlohmann::ordered_json MeasuredClearance(const GoalMetrics& g) {
+  if (g.status == GoalStatus::kNotAttempted) return nullptr;
+  return g.min_clearance_m;
+}
+
+/// A field that older files lack (or hold null, for a leg never driven): nullopt.
+std::optional<double> OptionalNumber(const JsonFields& f, const std::string& name) {
+  if (!f.Has(name) || f.Get(name).is_null()) return std::nullopt;
+  return f.Number(name);
+}
+
+}  // namespace
+
 std::string MetricsJson(const EpisodeResult& r) {
   nlohmann::ordered_json goals = nlohmann::ordered_json::array();
   for (const GoalMetrics& g : r.goals) {
@@ -48,6 +64,8 @@ std::string MetricsJson(const EpisodeResult& r) {
                      {"replanning_cycles", g.replanning_cycles},
                      {"graph_nodes", g.graph_nodes},
                      {"collisions", g.collisions},
+                     {"contact_time_s", g.contact_time_s},
+                     {"min_clearance_m", MeasuredClearance(g)},
                      {"recoveries", g.recoveries},
                      {"sim_time_s", g.sim_time_s},
                      {"final_distance_to_goal_m", g.final_distance_to_goal_m}});
@@ -66,6 +84,8 @@ std::string MetricsJson(const EpisodeResult& r) {
                                        {"success", r.success},
                                        {"end_reason", r.end_reason},
                                        {"collisions", r.collisions},
+                                       {"contact_time_s", r.contact_time_s},
+                                       {"min_clearance_m", r.min_clearance_m},
                                        {"recoveries", r.recoveries},
                                        {"travel_distance_m", r.travel_distance_m},
                                        {"optimal_distance_m", r.optimal_distance_m},
@@ -109,6 +129,8 @@ GoalRecord ReadGoal(const json& object, std::size_t position) {
   g.planner_cycles = f.Int("planner_cycles");
   g.graph_nodes = f.Number("graph_nodes");
   g.collisions = f.Int("collisions");
+  g.contact_time_s = OptionalNumber(f, "contact_time_s");
+  g.min_clearance_m = OptionalNumber(f, "min_clearance_m");
   return g;
 }
 
@@ -129,6 +151,8 @@ std::optional<MetricsRecord> ReadMetricsFile(const std::filesystem::path& file, 
     m.success = top.Bool("success");
     m.end_reason = top.String("end_reason");
     m.collisions = top.Int("collisions");
+    m.contact_time_s = OptionalNumber(top, "contact_time_s");
+    m.min_clearance_m = OptionalNumber(top, "min_clearance_m");
     m.travel_distance_m = top.Number("travel_distance_m");
     m.optimal_distance_m = top.Number("optimal_distance_m");
     m.sim_time_s = top.Number("sim_time_s");

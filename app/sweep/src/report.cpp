@@ -252,7 +252,7 @@ OutcomeRow Outcome(const WorldEpisodes& w, const std::string& planner, Report* r
   OutcomeRow row;
   row.world = w.world;
   row.planner = planner;
-  std::vector<double> collisions, suboptimality, map_ms, wall_s;
+  std::vector<double> collisions, suboptimality, map_ms, wall_s, clearances;
   for (const EpisodeEntry* e : w.entries) {
     if (e->planner != planner) continue;
     ++row.episodes;
@@ -265,6 +265,9 @@ OutcomeRow Outcome(const WorldEpisodes& w, const std::string& planner, Report* r
     ++report->episodes_with_metrics;
     const MetricsRecord& m = *e->metrics;
     collisions.push_back(m.collisions);
+    ++row.with_metrics;
+    if (m.collisions == 0) ++row.no_contact;
+    if (m.min_clearance_m) clearances.push_back(*m.min_clearance_m);
     map_ms.push_back(EpisodeMapUpdateMs(m));
     wall_s.push_back(m.wall_time_s);
     if (m.success) {
@@ -275,6 +278,8 @@ OutcomeRow Outcome(const WorldEpisodes& w, const std::string& planner, Report* r
     }
   }
   row.collisions = Summarize(collisions);
+  row.min_clearance_n = clearances.size();
+  if (!clearances.empty()) row.min_clearance_median_m = Median(clearances);
   row.suboptimality = Summarize(suboptimality);
   row.map_update_ms = Summarize(map_ms);
   row.wall_time_s = Summarize(wall_s);

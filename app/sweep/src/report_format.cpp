@@ -90,6 +90,18 @@ void CsvCount(std::ostringstream& out, const OutcomeRow& r, const std::string& m
       << CsvNumber(value) << ",,,,\n";
 }
 
+/// A number out of n as a CSV row: n = what it is out of, mean = the value.
+void CsvOutOf(std::ostringstream& out, const OutcomeRow& r, const std::string& metric, std::size_t n, double value) {
+  out << "outcome," << CsvText(r.world) << ",all," << CsvText(r.planner) << ',' << metric << ',' << n << ','
+      << (n > 0 ? CsvNumber(value) : "") << ",,,,\n";
+}
+
+/// "k/n": episodes with no contact out of the episodes with metrics.
+std::string OutOf(std::size_t part, std::size_t whole) {
+  if (whole == 0) return "n/a";
+  return std::to_string(part) + "/" + std::to_string(whole);
+}
+
 }  // namespace
 
 std::string FormatMarkdown(const Report& report) {
@@ -120,15 +132,20 @@ std::string FormatMarkdown(const Report& report) {
   }
 
   out << "\n## Success, collisions, optimality and cost (not in the paper)\n\n";
-  out << "Success: episodes that reached every goal, out of all found (failed runs included). Collisions, map "
-         "update (per scan) and wall time: episodes with metrics. Suboptimality: travel / omniscient optimum, "
-         "successful episodes.\n\n";
-  out << "| world | planner | success | failed runs | collisions | suboptimality | map update (ms) | wall time (s) |\n";
-  out << "|---|---|---:|---:|---:|---:|---:|---:|\n";
+  out << "Success: episodes that reached every goal, out of all found (failed runs included). Collisions, no "
+         "contact (episodes without any chassis contact, out of those with metrics), map update (per scan) and wall "
+         "time: episodes with metrics. Min clearance: the median over episodes of the smallest chassis-to-obstacle "
+         "distance (capped at 2 m; n/a for runs from before it was measured). Suboptimality: travel / omniscient "
+         "optimum, successful episodes.\n\n";
+  out << "| world | planner | success | failed runs | collisions | no contact | min clearance (m) | suboptimality | "
+         "map update (ms) | wall time (s) |\n";
+  out << "|---|---|---:|---:|---:|---:|---:|---:|---:|---:|\n";
   for (const OutcomeRow& r : report.outcome_rows) {
     out << "| " << r.world << " | " << r.planner << " | " << Percent(r.successes, r.episodes) << " | " << r.failed_runs
-        << " | " << MeanAndSpread(r.collisions, 2) << " | " << MeanAndSpread(r.suboptimality, 3) << " | "
-        << MeanAndSpread(r.map_update_ms, 2) << " | " << MeanAndSpread(r.wall_time_s, 1) << " |\n";
+        << " | " << MeanAndSpread(r.collisions, 2) << " | " << OutOf(r.no_contact, r.with_metrics) << " | "
+        << (r.min_clearance_median_m ? Fixed(*r.min_clearance_median_m, 2) : "n/a") << " | "
+        << MeanAndSpread(r.suboptimality, 3) << " | " << MeanAndSpread(r.map_update_ms, 2) << " | "
+        << MeanAndSpread(r.wall_time_s, 1) << " |\n";
   }
 
   out << "\n## Ablation: adaptive sampling (the paper's Table IV)\n\n";
@@ -173,6 +190,8 @@ std::string FormatCsv(const Report& report) {
              r.episodes > 0 ? static_cast<double>(r.successes) / static_cast<double>(r.episodes) : 0.0);
     CsvCount(out, r, "failed_runs", static_cast<double>(r.failed_runs));
     CsvRow(out, "outcome", r.world, "all", r.planner, "collisions", r.collisions, std::nullopt);
+    CsvOutOf(out, r, "no_contact", r.with_metrics, static_cast<double>(r.no_contact));
+    CsvOutOf(out, r, "min_clearance_median_m", r.min_clearance_n, r.min_clearance_median_m.value_or(0.0));
     CsvRow(out, "outcome", r.world, "all", r.planner, "suboptimality", r.suboptimality, std::nullopt);
     CsvRow(out, "outcome", r.world, "all", r.planner, "map_update_ms", r.map_update_ms, std::nullopt);
     CsvRow(out, "outcome", r.world, "all", r.planner, "wall_time_s", r.wall_time_s, std::nullopt);

@@ -78,6 +78,11 @@ struct GoalMetrics {
   int replanning_cycles = 0;  ///< cycles in which the replanning stage ran
   std::size_t graph_nodes = 0;  ///< global-graph size when the leg ended
   int collisions = 0;
+  /// Simulated time the chassis spent touching anything during this leg (terrain included).
+  double contact_time_s = 0.0;
+  /// Smallest chassis-to-obstacle distance measured during this leg (the terrain excluded;
+  /// capped at sim::ContactMonitorOptions::clearance_cap_m, 2 m; 0 when touching).
+  double min_clearance_m = 0.0;
   int recoveries = 0;  ///< stuck recoveries the follower ran during this leg (backing out)
   double sim_time_s = 0.0;  ///< duration of this leg
   double final_distance_to_goal_m = 0.0;  ///< true distance when the leg ended
@@ -112,6 +117,8 @@ struct EpisodeResult {
   std::vector<GoalMetrics> goals;
   bool success = false;  ///< every goal reached
   int collisions = 0;
+  double contact_time_s = 0.0;   ///< simulated time in contact over the episode
+  double min_clearance_m = 0.0;  ///< smallest clearance over the episode (as GoalMetrics')
   int recoveries = 0;  ///< stuck recoveries over the episode
   std::vector<sim::ContactEvent> collision_events;
   double travel_distance_m = 0.0;

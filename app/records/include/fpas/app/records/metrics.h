@@ -36,6 +36,8 @@ struct GoalRecord {
   int planner_cycles = 0;
   double graph_nodes = 0.0;
   int collisions = 0;
+  std::optional<double> contact_time_s;   ///< absent in files from before it was measured
+  std::optional<double> min_clearance_m;  ///< absent likewise, or null for a leg never driven
 };
 
 /// The episode-level fields of metrics.json that its readers use.
@@ -48,6 +50,8 @@ struct MetricsRecord {
   bool success = false;
   std::string end_reason;
   int collisions = 0;
+  std::optional<double> contact_time_s;   ///< absent in files from before it was measured
+  std::optional<double> min_clearance_m;  ///< absent likewise
   double travel_distance_m = 0.0;
   double optimal_distance_m = 0.0;
   double sim_time_s = 0.0;

@@ -7,7 +7,8 @@
 //   that reached every goal; time = mean over the goals of the per-goal means (the paper's
 //   "Average"), travel = the episode's total (the paper's "Total").
 // - Success rate: over every episode found, a failed process (status.json, no metrics) included.
-// - Collisions, map update time, wall time: episodes with metrics. Suboptimality and graph nodes:
+// - Collisions, episodes with no contact, map update time, wall time: episodes with metrics;
+//   the median min clearance: episodes whose metrics.json has min_clearance_m. Suboptimality and graph nodes:
 //   successful episodes (a leg cut short says nothing about path quality).
 // - Spread: the sample standard deviation over seeds; n says how many episodes count.
 
@@ -83,6 +84,12 @@ struct OutcomeRow {
   std::size_t successes = 0;    ///< every goal reached
   std::size_t failed_runs = 0;  ///< crashed / timed out / no metrics
   Summary collisions;
+  std::size_t with_metrics = 0;  ///< episodes with metrics (failed processes excluded)
+  std::size_t no_contact = 0;    ///< of those, episodes with no collision (no chassis contact at all)
+  /// Median over episodes of the episode's min_clearance_m; n: the episodes that recorded it
+  /// (files from before it was measured lack it).
+  std::optional<double> min_clearance_median_m;
+  std::size_t min_clearance_n = 0;
   Summary suboptimality;  ///< travel / omniscient optimum
   Summary map_update_ms;  ///< per scan, over the episode
   Summary wall_time_s;

@@ -38,7 +38,7 @@ void ContactMonitor::Update() {
       }
     }
   }
-  if (!touching.empty()) contact_time_s_ += world_.step_s();
+  if (!touching.empty()) ++contact_steps_;
   // Close events whose part is no longer touched.
   std::erase_if(open_events_, [&](const std::pair<int, std::size_t>& open) {
     const bool still = std::any_of(touching.begin(), touching.end(), [&](const auto& t) { return t.first == open.first; });

@@ -37,6 +37,11 @@ TEST(Episode, GoesAroundAWallToTheGoalWithoutCollision) {
   EXPECT_LT(r.goals[0].travel_distance_m, 2.0 * 22.0);
   EXPECT_GT(r.goals[0].planner_cycles, 10);
   EXPECT_EQ(r.goals[0].optimal_distance_m, 22.0);
+  // Around the wall's end, the body comes nearer than the 2 m cap but never touches it.
+  EXPECT_EQ(r.goals[0].contact_time_s, 0.0);
+  EXPECT_GT(r.goals[0].min_clearance_m, 0.05);
+  EXPECT_LT(r.goals[0].min_clearance_m, 2.0);
+  EXPECT_EQ(r.min_clearance_m, r.goals[0].min_clearance_m) << "one leg: the episode's is the leg's";
 }
 
 TEST(Episode, TheDefaultWorldForestSmallReachesAllThreeGoals) {
@@ -99,12 +104,14 @@ TEST(Episode, MetricsJsonCarriesTheDocumentedFields) {
   world.goals = {Vec2(6, 0)};
   const EpisodeResult r = RunEpisode(world, ShortEpisode(), {6.0});
   const nlohmann::json json = nlohmann::json::parse(records::MetricsJson(r));
-  for (const char* key : {"world", "planner", "seed", "collisions", "success", "wall_time_s", "sim_time_s"}) {
+  for (const char* key : {"world", "planner", "seed", "collisions", "contact_time_s", "min_clearance_m", "success",
+                          "wall_time_s", "sim_time_s"}) {
     EXPECT_TRUE(json.contains(key)) << key;
   }
   ASSERT_EQ(json["goals"].size(), 1u);
   for (const char* key : {"reached", "travel_distance_m", "planner_time_ms_mean", "planner_time_ms_median",
-                          "map_update_ms_median", "graph_nodes", "sim_time_s", "optimal_distance_m"}) {
+                          "map_update_ms_median", "graph_nodes", "sim_time_s", "optimal_distance_m", "contact_time_s",
+                          "min_clearance_m"}) {
     EXPECT_TRUE(json["goals"][0].contains(key)) << key;
   }
   EXPECT_EQ(json["goals"][0]["reached"], true);

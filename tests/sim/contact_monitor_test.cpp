@@ -7,7 +7,9 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <exception>
 #include <memory>
+#include <string>
 
 #include "../support/test_worlds.h"
 #include "fpas/sim/clearance_probe.h"
@@ -192,9 +194,8 @@ TEST(ContactMonitor, ClearanceQueriesDoNotChangeThePhysics) {
   EXPECT_LT(every_step.min_clearance_m, 0.005);
 }
 
-TEST(ClearanceProbe, CostPerQuery) {
-  // Not a pass/fail bound (the machine may be loaded): the number docs/simulation.md quotes.
-  worlds::WorldSpec world = worlds::MakeBuiltinWorld("forest-small", 1);
+/// Mean wall time of a query (us) with the chassis moved 1 cm along x per query from the start.
+double MicrosecondsPerQuery(const worlds::WorldSpec& world, const char* label) {
   PhysicsWorld physics(world);
   const Vec2 start = world.start.position_m;
   ChassisBox chassis(physics, Vec3(start.x(), start.y(), world.terrain.HeightAt(start) + 0.27));
@@ -209,8 +210,19 @@ TEST(ClearanceProbe, CostPerQuery) {
     sum_m += probe.Measure().distance_m;
   }
   const double us = std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - began).count() / kQueries;
-  std::printf("clearance query on forest-small: %.1f us per query (mean clearance %.2f m)\n", us, sum_m / kQueries);
-  EXPECT_GT(sum_m, 0.0);
+  std::printf("clearance query on %s: %.1f us per query (mean clearance %.2f m)\n", label, us, sum_m / kQueries);
+  return us;
+}
+
+TEST(ClearanceProbe, CostPerQuery) {
+  // Not a pass/fail bound (the machine may be loaded): the number docs/simulation.md quotes.
+  EXPECT_GT(MicrosecondsPerQuery(worlds::MakeBuiltinWorld("forest-small", 1), "forest-small"), 0.0);
+  const std::string aede = std::string(FPAS_SOURCE_DIR) + "/worlds/examples/aede-forest.yaml";
+  try {
+    EXPECT_GT(MicrosecondsPerQuery(worlds::LoadWorld(aede, 1), "aede-forest"), 0.0);
+  } catch (const std::exception& e) {
+    std::printf("aede-forest not measured: %s\n", e.what());  // its data lies outside the repository
+  }
 }
 
 }  // namespace

@@ -49,7 +49,7 @@ class ContactMonitor {
   const std::vector<ContactEvent>& events() const { return events_; }
   bool in_contact() const { return !open_events_.empty(); }
   /// Simulated time with the chassis touching anything (sum of the steps that ended in contact).
-  double contact_time_s() const { return contact_time_s_; }
+  double contact_time_s() const { return static_cast<double>(contact_steps_) * world_.step_s(); }
   /// The last measured clearance (m): 0 while touching an obstacle, the cap when none is nearer.
   double clearance_m() const { return clearance_m_; }
   /// The smallest clearance measured so far.
@@ -66,7 +66,7 @@ class ContactMonitor {
   ClearanceProbe probe_;
   std::vector<ContactEvent> events_;
   std::vector<std::pair<int, std::size_t>> open_events_;  // (part index, event index)
-  double contact_time_s_ = 0.0;
+  std::int64_t contact_steps_ = 0;  // (a count, so the time is as exact as the clock's)
   double clearance_m_;
   double min_clearance_m_;
   std::int64_t clearance_queries_ = 0;

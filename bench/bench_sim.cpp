@@ -3,6 +3,9 @@
 
 #include <benchmark/benchmark.h>
 
+#include <filesystem>
+#include <iostream>
+
 #include "fpas/app/harness/sim_rig.h"
 #include "fpas/common/rng.h"
 #include "fpas/worlds/registry.h"
@@ -83,6 +86,40 @@ BENCHMARK_CAPTURE(BM_LidarScanWorld, forest_small, std::string("forest-small"))-
 BENCHMARK_CAPTURE(BM_LidarScanWorld, forest, std::string("forest"))->UseRealTime()->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_LidarScanWorld, tunnel, std::string("tunnel"))->UseRealTime()->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_LidarScanWorld, garage, std::string("garage"))->UseRealTime()->Unit(benchmark::kMillisecond);
+
+/// Default LiDAR (16 x 360, 2 threads) on AEDE's forest (342 tree meshes, read in place from
+/// ../shared; skipped without it), from the start and from beside the oaks the vehicle used to hit,
+/// cast the current way (per-scan culling, "culled") and the plain way (a broadphase rayTest per
+/// ray, "broadphase": what every scan did before), so one run gives the ratio.
+void BM_LidarScanAedeForest(benchmark::State& state, bool broadphase) {
+  const std::string file = std::string(FPAS_SOURCE_DIR) + "/worlds/examples/aede-forest.yaml";
+  if (!std::filesystem::exists(std::string(FPAS_SHARED_DIR) + "/data/aede/forest.world")) {
+    state.SkipWithError("AEDE data not found beside the project (../shared/data/aede)");
+    return;
+  }
+  std::streambuf* cerr = std::cerr.rdbuf(nullptr);  // the house stand-in warnings
+  const worlds::WorldSpec world = worlds::LoadWorld(file, 1);
+  std::cerr.rdbuf(cerr);
+  sim::PhysicsWorld physics(world);
+  sim::RayCastLidar lidar(physics.geometry(), sim::LidarOptions{});
+  std::vector<Eigen::Isometry3d> poses;
+  for (const Vec3& p : {Vec3(0, 0, 0), Vec3(37.5, 37.0, 0.8), Vec3(46.0, 44.5, 0.7), Vec3(22.0, 55.5, 2.5), Vec3(-30, 20, 1.5)}) {
+    Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+    T.translation() = Vec3(p.x(), p.y(), 0.75);
+    T.linear() = Eigen::AngleAxisd(p.z(), Vec3::UnitZ()).toRotationMatrix();
+    poses.push_back(T);
+  }
+  std::size_t k = 0;
+  for (auto _ : state) {
+    const Eigen::Isometry3d& T = poses[k++ % poses.size()];
+    benchmark::DoNotOptimize(broadphase ? lidar.ScanWithBroadphase(T, 0.0) : lidar.Scan(T, 0.0));
+  }
+  const double rays = static_cast<double>(state.iterations()) * lidar.options().RaysPerScan();
+  state.counters["rays_per_s"] = benchmark::Counter(rays, benchmark::Counter::kIsRate);
+  state.counters["triangles"] = static_cast<double>(physics.geometry().TriangleCount());
+}
+BENCHMARK_CAPTURE(BM_LidarScanAedeForest, culled, false)->UseRealTime()->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_LidarScanAedeForest, broadphase, true)->UseRealTime()->Unit(benchmark::kMillisecond);
 
 }  // namespace
 

@@ -1,6 +1,7 @@
 #include "fpas/sim/lidar.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <thread>
 
@@ -12,6 +13,17 @@ namespace fpas::sim {
 
 namespace {
 constexpr int kRaysPerBlock = 64;
+/// Azimuth bins of the per-scan culling (0.5 deg). An object is listed in every bin its bounding
+/// box covers, widened by one bin each way, so rounding in atan2 can never drop one.
+constexpr int kAzimuthBins = 720;
+/// Bounding boxes are widened by this much (m) against rounding in the slab test, and a box is
+/// skipped only when it starts this much beyond the closest hit.
+constexpr double kBoxSlack_m = 0.01;
+
+int WrapBin(int bin) { return ((bin % kAzimuthBins) + kAzimuthBins) % kAzimuthBins; }
+int AzimuthBin(double azimuth_rad) {
+  return WrapBin(static_cast<int>(std::floor(azimuth_rad * (kAzimuthBins / (2.0 * kPi)))));
+}
 }  // namespace
 
 struct RayCastLidar::RayWorld {
@@ -24,6 +36,24 @@ struct RayCastLidar::RayWorld {
   ~RayWorld() {
     for (auto& object : objects) world.removeCollisionObject(object.get());
   }
+};
+
+/// A box a ray crosses: where it enters, and which object.
+struct RayCastLidar::Candidate {
+  double enter_m;
+  std::uint32_t object;
+  bool operator<(const Candidate& o) const { return enter_m < o.enter_m || (enter_m == o.enter_m && object < o.object); }
+};
+
+/// Per scan: the objects within range of the sensor, listed by the azimuth bins they cover
+/// (compressed rows: bin b's objects are objects[start[b] .. start[b + 1])), plus those around
+/// the sensor (the terrain, an enclosing mesh) that every ray tests.
+struct RayCastLidar::Culling {
+  std::vector<Eigen::AlignedBox3d> boxes;  // per object, widened by kBoxSlack_m
+  std::vector<std::uint32_t> everywhere;
+  std::vector<std::uint32_t> start;
+  std::vector<std::uint32_t> objects;
+  std::vector<std::pair<int, int>> spans;  // per object: first bin, bin count (0 = culled or everywhere)
 };
 
 void ValidateLidarOptions(const LidarOptions& o) {
@@ -51,7 +81,7 @@ void ValidateLidarOptions(const LidarOptions& o) {
 }
 
 RayCastLidar::RayCastLidar(const StaticGeometry& geometry, const LidarOptions& options)
-    : options_(options), noise_rng_(options.noise_seed) {
+    : options_(options), geometry_(geometry), noise_rng_(options.noise_seed) {
   ValidateLidarOptions(options_);
   directions_sensor_.reserve(static_cast<std::size_t>(options_.RaysPerScan()));
   for (int ring = 0; ring < options_.rings; ++ring) {
@@ -67,24 +97,68 @@ RayCastLidar::RayCastLidar(const StaticGeometry& geometry, const LidarOptions& o
                                       std::sin(elevation));
     }
   }
-  for (int t = 0; t < options_.threads; ++t) {
-    auto world = std::make_unique<RayWorld>();
-    geometry.AddTo(world->world, world->objects);
-    world->world.updateAabbs();
-    // Objects added one by one leave an incrementally built tree; a top-down rebuild makes the
-    // broadphase ray traversal (the largest cost of a scan) about a third cheaper (callgrind).
-    world->broadphase.optimize();
-    worlds_.push_back(std::move(world));
+  objects_ = geometry.MakeObjects();
+  culling_ = std::make_unique<Culling>();
+  for (const auto& object : objects_) {
+    btVector3 lo, hi;
+    object->getCollisionShape()->getAabb(object->getWorldTransform(), lo, hi);
+    const Eigen::Vector3d slack = Eigen::Vector3d::Constant(kBoxSlack_m);
+    culling_->boxes.emplace_back(ToEigen(lo) - slack, ToEigen(hi) + slack);
   }
+  culling_->spans.resize(objects_.size());
 }
 
 RayCastLidar::~RayCastLidar() = default;
 
-void RayCastLidar::CastRange(const RayWorld& ray_world, const Eigen::Isometry3d& T_world_sensor, int first, int stride,
-                             PointScan& scan) const {
+void RayCastLidar::BinObjects(const Eigen::Vector3d& o) {
+  Culling& c = *culling_;
+  c.everywhere.clear();
+  std::vector<std::uint32_t> count(kAzimuthBins + 1, 0);
+  for (std::size_t k = 0; k < c.boxes.size(); ++k) {
+    const Eigen::AlignedBox3d& box = c.boxes[k];
+    c.spans[k] = {0, 0};
+    if (box.exteriorDistance(o) > options_.max_range_m) continue;  // no ray reaches it
+    const Eigen::Vector2d lo = box.min().head<2>(), hi = box.max().head<2>();
+    if (o.x() >= lo.x() && o.x() <= hi.x() && o.y() >= lo.y() && o.y() <= hi.y()) {
+      c.everywhere.push_back(static_cast<std::uint32_t>(k));
+      continue;
+    }
+    // The sensor is outside the box's footprint, which therefore subtends less than 180 deg:
+    // the corners' azimuths, relative to the first one, bound it.
+    const std::array<Eigen::Vector2d, 4> corners = {lo, Eigen::Vector2d(hi.x(), lo.y()), hi, Eigen::Vector2d(lo.x(), hi.y())};
+    const double a0 = std::atan2(corners[0].y() - o.y(), corners[0].x() - o.x());
+    double d_min = 0.0, d_max = 0.0;
+    for (const Eigen::Vector2d& corner : corners) {
+      double d = std::atan2(corner.y() - o.y(), corner.x() - o.x()) - a0;
+      if (d > kPi) d -= 2.0 * kPi;
+      if (d < -kPi) d += 2.0 * kPi;
+      d_min = std::min(d_min, d);
+      d_max = std::max(d_max, d);
+    }
+    const int first = static_cast<int>(std::floor((a0 + d_min) * (kAzimuthBins / (2.0 * kPi)))) - 1;
+    const int last = static_cast<int>(std::floor((a0 + d_max) * (kAzimuthBins / (2.0 * kPi)))) + 1;
+    const int bins = std::min(last - first + 1, kAzimuthBins);
+    c.spans[k] = {first, bins};
+    for (int b = 0; b < bins; ++b) ++count[static_cast<std::size_t>(WrapBin(first + b))];
+  }
+  c.start.assign(kAzimuthBins + 1, 0);
+  for (int b = 0; b < kAzimuthBins; ++b) c.start[b + 1] = c.start[b] + count[b];
+  c.objects.resize(c.start.back());
+  std::vector<std::uint32_t> fill(c.start.begin(), c.start.end() - 1);
+  for (std::size_t k = 0; k < c.boxes.size(); ++k) {  // in object order: each bin's list is sorted
+    for (int b = 0; b < c.spans[k].second; ++b) {
+      const int bin = WrapBin(c.spans[k].first + b);
+      c.objects[fill[static_cast<std::size_t>(bin)]++] = static_cast<std::uint32_t>(k);
+    }
+  }
+}
+
+void RayCastLidar::CastRange(const RayWorld* ray_world, const Eigen::Isometry3d& T_world_sensor, int first, int stride,
+                             PointScan& scan, std::vector<Candidate>& candidates) const {
   const Eigen::Vector3d origin = T_world_sensor.translation();
   const Eigen::Matrix3d R = T_world_sensor.linear();
   const int count = static_cast<int>(directions_sensor_.size());
+  const Culling& c = *culling_;
   for (int block = first * kRaysPerBlock; block < count; block += stride * kRaysPerBlock) {
     for (int i = block; i < std::min(block + kRaysPerBlock, count); ++i) {
       const Eigen::Vector3d direction = R * directions_sensor_[static_cast<std::size_t>(i)];
@@ -93,7 +167,48 @@ void RayCastLidar::CastRange(const RayWorld& ray_world, const Eigen::Isometry3d&
       btCollisionWorld::ClosestRayResultCallback callback(from, to);
       // Exact on convex shapes too (Bullet's default sub-simplex cast is ~1 cm off on cylinders).
       callback.m_flags |= btTriangleRaycastCallback::kF_UseGjkConvexCastRaytest;
-      ray_world.world.rayTest(from, to, callback);
+      if (ray_world != nullptr) {
+        ray_world->world.rayTest(from, to, callback);
+      } else {
+        // The boxes this ray's segment crosses, nearest first; Bullet's narrow phase on each until
+        // the next box starts beyond the closest hit (the closest hit is the same whatever the
+        // order, and so is its point: Bullet interpolates it from the fraction).
+        candidates.clear();
+        auto consider = [&](std::uint32_t k) {
+          const Eigen::AlignedBox3d& box = c.boxes[k];
+          double t0 = options_.min_range_m, t1 = options_.max_range_m;
+          for (int a = 0; a < 3; ++a) {
+            if (direction[a] == 0.0) {
+              if (origin[a] < box.min()[a] || origin[a] > box.max()[a]) return;
+              continue;
+            }
+            const double inv = 1.0 / direction[a];
+            double ta = (box.min()[a] - origin[a]) * inv, tb = (box.max()[a] - origin[a]) * inv;
+            if (ta > tb) std::swap(ta, tb);
+            t0 = std::max(t0, ta);
+            t1 = std::min(t1, tb);
+            if (t0 > t1) return;
+          }
+          candidates.push_back({t0, k});
+        };
+        for (std::uint32_t k : c.everywhere) consider(k);
+        const auto bin = static_cast<std::size_t>(AzimuthBin(std::atan2(direction.y(), direction.x())));
+        for (std::uint32_t j = c.start[bin]; j < c.start[bin + 1]; ++j) consider(c.objects[j]);
+        std::sort(candidates.begin(), candidates.end());
+        btTransform from_T = btTransform::getIdentity(), to_T = btTransform::getIdentity();
+        from_T.setOrigin(from);
+        to_T.setOrigin(to);
+        const double length_m = options_.max_range_m - options_.min_range_m;
+        for (const Candidate& candidate : candidates) {
+          if (callback.hasHit() &&
+              candidate.enter_m > options_.min_range_m + callback.m_closestHitFraction * length_m + kBoxSlack_m) {
+            break;
+          }
+          btCollisionObject* object = objects_[candidate.object].get();
+          btCollisionWorld::rayTestSingle(from_T, to_T, object, object->getCollisionShape(), object->getWorldTransform(),
+                                          callback);
+        }
+      }
       const std::size_t k = static_cast<std::size_t>(i);
       if (callback.hasHit()) {
         scan.points_world[k] =
@@ -108,23 +223,43 @@ void RayCastLidar::CastRange(const RayWorld& ray_world, const Eigen::Isometry3d&
 }
 
 PointScan RayCastLidar::Scan(const Eigen::Isometry3d& T_world_sensor, double stamp_s) {
+  return Cast(T_world_sensor, stamp_s, /*broadphase=*/false);
+}
+
+PointScan RayCastLidar::ScanWithBroadphase(const Eigen::Isometry3d& T_world_sensor, double stamp_s) {
+  while (static_cast<int>(worlds_.size()) < options_.threads) {
+    auto world = std::make_unique<RayWorld>();
+    geometry_.AddTo(world->world, world->objects);
+    world->world.updateAabbs();
+    // Objects added one by one leave an incrementally built tree; a top-down rebuild makes the
+    // broadphase ray traversal about a third cheaper (callgrind).
+    world->broadphase.optimize();
+    worlds_.push_back(std::move(world));
+  }
+  return Cast(T_world_sensor, stamp_s, /*broadphase=*/true);
+}
+
+PointScan RayCastLidar::Cast(const Eigen::Isometry3d& T_world_sensor, double stamp_s, bool broadphase) {
   PointScan scan;
   scan.stamp_s = stamp_s;
   scan.origin_world = T_world_sensor.translation();
   scan.max_range_m = options_.max_range_m;
   scan.points_world.resize(directions_sensor_.size());
   scan.is_return.resize(directions_sensor_.size());
+  if (!broadphase) BinObjects(scan.origin_world);
 
   // Interleaved blocks of rays balance the load (low rings hit the ground early, high rings fly to
   // max range) while each thread writes whole cache lines of its own.
-  const int thread_count = static_cast<int>(worlds_.size());
+  const int thread_count = options_.threads;
+  std::vector<std::vector<Candidate>> scratch(static_cast<std::size_t>(thread_count));
+  auto cast = [&](int t) {
+    CastRange(broadphase ? worlds_[static_cast<std::size_t>(t)].get() : nullptr, T_world_sensor, t, thread_count, scan,
+              scratch[static_cast<std::size_t>(t)]);
+  };
   std::vector<std::jthread> helpers;  // joined on unwinding too, if a thread fails to start
   helpers.reserve(static_cast<std::size_t>(thread_count - 1));
-  for (int t = 1; t < thread_count; ++t) {
-    helpers.emplace_back(
-        [&, t] { CastRange(*worlds_[static_cast<std::size_t>(t)], T_world_sensor, t, thread_count, scan); });
-  }
-  CastRange(*worlds_.front(), T_world_sensor, 0, thread_count, scan);
+  for (int t = 1; t < thread_count; ++t) helpers.emplace_back(cast, t);
+  cast(0);
   for (std::jthread& helper : helpers) helper.join();
 
   // Noise is drawn sequentially in ray order after casting, so it does not depend on threading.

@@ -93,7 +93,9 @@ StaticGeometry::StaticGeometry(const worlds::WorldSpec& world) {
 
 StaticGeometry::~StaticGeometry() = default;
 
-void StaticGeometry::AddTo(btCollisionWorld& world, std::vector<std::unique_ptr<btCollisionObject>>& objects) const {
+std::vector<std::unique_ptr<btCollisionObject>> StaticGeometry::MakeObjects() const {
+  std::vector<std::unique_ptr<btCollisionObject>> objects;
+  objects.reserve(parts_.size());
   for (std::size_t i = 0; i < parts_.size(); ++i) {
     const Part& part = parts_[i];
     // A static rigid body rather than a bare collision object: btRaycastVehicle's wheel rays only
@@ -103,6 +105,13 @@ void StaticGeometry::AddTo(btCollisionWorld& world, std::vector<std::unique_ptr<
     object->setCollisionFlags(object->getCollisionFlags() | btCollisionObject::CF_STATIC_OBJECT);
     object->setUserIndex(static_cast<int>(part.kind));
     object->setUserIndex2(static_cast<int>(i));
+    objects.push_back(std::move(object));
+  }
+  return objects;
+}
+
+void StaticGeometry::AddTo(btCollisionWorld& world, std::vector<std::unique_ptr<btCollisionObject>>& objects) const {
+  for (auto& object : MakeObjects()) {
     world.addCollisionObject(object.get(), btBroadphaseProxy::StaticFilter,
                              btBroadphaseProxy::AllFilter ^ btBroadphaseProxy::StaticFilter);
     objects.push_back(std::move(object));

@@ -6,6 +6,7 @@
 
 #include "../support/test_worlds.h"
 #include "fpas/common/error.h"
+#include "fpas/common/rng.h"
 #include "fpas/sim/lidar.h"
 #include "fpas/sim/physics_world.h"
 
@@ -165,6 +166,70 @@ TEST(Lidar, MultiThreadedScanEqualsSingleThreadedExactly) {
     ASSERT_EQ(a.is_return[i], b.is_return[i]) << i;
     ASSERT_EQ(a.points_world[i], b.points_world[i]) << i;
     ASSERT_EQ(a.points_world[i], c.points_world[i]) << i;
+  }
+}
+
+/// A mesh-heavy world: 150 instances (scaled, rotated, some tilted) of a "tree" of thin random
+/// triangles and of the unit cube, a thin floor slab, boxes and cylinders, and an enclosing roof.
+worlds::WorldSpec MeshForestWorld() {
+  worlds::WorldSpec world = worlds::MakeFlatWorld();
+  Rng rng(7);
+  auto tree = std::make_shared<worlds::TriangleMesh>();
+  for (int t = 0; t < 300; ++t) {
+    const Eigen::Vector3f c(static_cast<float>(rng.Uniform(-1.5, 1.5)), static_cast<float>(rng.Uniform(-1.5, 1.5)),
+                            static_cast<float>(rng.Uniform(0.0, 5.0)));
+    const auto base = static_cast<std::int32_t>(tree->vertices_m.size());
+    for (int v = 0; v < 3; ++v) {
+      tree->vertices_m.push_back(c + Eigen::Vector3f(static_cast<float>(rng.Uniform(-0.4, 0.4)),
+                                                     static_cast<float>(rng.Uniform(-0.4, 0.4)),
+                                                     static_cast<float>(rng.Uniform(-0.4, 0.4))));
+    }
+    tree->triangles.push_back({base, base + 1, base + 2});
+  }
+  for (int k = 0; k < 150; ++k) {
+    worlds::MeshInstance instance;
+    instance.mesh = k % 3 == 0 ? worlds::UnitCubeMesh() : tree;
+    instance.T_world_mesh.translation() = Vec3(rng.Uniform(-40, 40), rng.Uniform(-40, 40), rng.Uniform(-0.5, 0.5));
+    instance.T_world_mesh.linear() = (Eigen::AngleAxisd(rng.Uniform(-kPi, kPi), Vec3::UnitZ()) *
+                                      Eigen::AngleAxisd(k % 5 == 0 ? 0.3 : 0.0, Vec3::UnitX()))
+                                         .toRotationMatrix();
+    if (k % 2 == 0) instance.scale = Vec3(rng.Uniform(0.5, 2.0), rng.Uniform(0.5, 2.0), rng.Uniform(0.5, 2.0));
+    world.meshes.push_back(instance);
+  }
+  testing::AddBox(world, Vec3(-6, -6, 0.02), Vec3(6, 6, 0.05), "floor slab");
+  testing::AddBox(world, Vec3(-50, -50, 6.0), Vec3(50, 50, 6.2), "roof");
+  testing::AddBox(world, Vec3(3, -1, 0), Vec3(3.2, 1, 2), "wall");
+  testing::AddCylinder(world, Vec2(-2, 1), 0.3, 3.0, "trunk");
+  return world;
+}
+
+// The per-scan culling must not change a single return: every point bit for bit as a plain
+// btCollisionWorld::rayTest per ray through Bullet's broadphase (the way every scan was cast
+// before), from poses inside, beside and above the clutter, level and tilted.
+TEST(Lidar, CulledScanEqualsPlainBroadphaseRayTestsExactly) {
+  const worlds::WorldSpec world = MeshForestWorld();
+  PhysicsWorld physics(world);
+  for (int threads : {1, 2}) {
+    LidarOptions o;
+    o.threads = threads;
+    o.rings = 32;  // more elevations than the default, over a wider fan
+    o.lowest_elevation_deg = -40;
+    o.highest_elevation_deg = 60;
+    RayCastLidar lidar(physics.geometry(), o);
+    std::size_t returns = 0;
+    for (int pose = 0; pose < 8; ++pose) {
+      Eigen::Isometry3d T = SensorAt(-35.0 + 10.0 * pose, 0.7 * pose - 3.0, pose == 7 ? 9.0 : 0.8, 0.7 * pose);
+      T.linear() = T.linear() * Eigen::AngleAxisd(0.1 * (pose % 3), Vec3::UnitX()).toRotationMatrix() *
+                   Eigen::AngleAxisd(-0.08 * (pose % 2), Vec3::UnitY()).toRotationMatrix();
+      const PointScan a = lidar.Scan(T, 0.0), b = lidar.ScanWithBroadphase(T, 0.0);
+      ASSERT_EQ(a.size(), b.size());
+      for (std::size_t i = 0; i < a.size(); ++i) {
+        ASSERT_EQ(a.is_return[i], b.is_return[i]) << "pose " << pose << " ray " << i;
+        ASSERT_EQ(a.points_world[i], b.points_world[i]) << "pose " << pose << " ray " << i;
+      }
+      returns += a.ReturnCount();
+    }
+    EXPECT_GT(returns, 8u * 5000u);  // most rays hit something: the comparison covers hits
   }
 }
 

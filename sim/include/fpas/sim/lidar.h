@@ -1,8 +1,12 @@
 #pragma once
 // A spinning multi-beam LiDAR made of Bullet ray tests, VLP-16-like by default. A scan is taken
-// at one instant (no motion distortion) against the static world. Rays are cast in parallel, one
-// btCollisionWorld per thread (Bullet's broadphase ray test is not re-entrant), and the result is
-// identical to a single-threaded scan.
+// at one instant (no motion distortion) against the static world. Each ray is tested with Bullet's
+// own narrow phase (btCollisionWorld::rayTestSingle) against the objects its segment can reach:
+// once per scan the objects within range are binned by the azimuth they cover as seen from the
+// sensor, and each ray tests the bounding boxes of its bin nearest first and stops at the first
+// box beyond its closest hit. The returns are exactly those of a plain btCollisionWorld::rayTest
+// per ray (ScanWithBroadphase, tested), at a fraction of the cost on mesh worlds. Rays are cast in
+// parallel, and the result is identical to a single-threaded scan.
 
 #include <cstdint>
 #include <memory>
@@ -66,6 +70,10 @@ class RayCastLidar {
   /// One full revolution seen from the sensor pose (x forward, z up). Ray i belongs to ring
   /// i / azimuth_samples and azimuth sample i % azimuth_samples.
   PointScan Scan(const Eigen::Isometry3d& T_world_sensor, double stamp_s);
+  /// The same scan cast the plain way: one btCollisionWorld::rayTest per ray through a broadphase
+  /// world per thread (what Scan did before the culling). The reference Scan is tested against and
+  /// the benchmark's baseline; its worlds are built on first use.
+  PointScan ScanWithBroadphase(const Eigen::Isometry3d& T_world_sensor, double stamp_s);
 
   const LidarOptions& options() const { return options_; }
   /// Unit ray directions in the sensor frame, in scan order.
@@ -73,12 +81,21 @@ class RayCastLidar {
 
  private:
   struct RayWorld;
-  void CastRange(const RayWorld& world, const Eigen::Isometry3d& T_world_sensor, int first, int stride,
-                 PointScan& scan) const;
+  struct Culling;
+  struct Candidate;
+  PointScan Cast(const Eigen::Isometry3d& T_world_sensor, double stamp_s, bool broadphase);
+  /// Rays first * 64 + k * stride * 64 ... (blocks of 64): through the per-scan culling, or
+  /// through ray_world's broadphase when it is given.
+  void CastRange(const RayWorld* ray_world, const Eigen::Isometry3d& T_world_sensor, int first, int stride,
+                 PointScan& scan, std::vector<Candidate>& scratch) const;
+  void BinObjects(const Eigen::Vector3d& origin);
 
   LidarOptions options_;
   std::vector<Eigen::Vector3d> directions_sensor_;
-  std::vector<std::unique_ptr<RayWorld>> worlds_;
+  const StaticGeometry& geometry_;
+  std::vector<std::unique_ptr<btCollisionObject>> objects_;  // the static parts, in no world
+  std::unique_ptr<Culling> culling_;
+  std::vector<std::unique_ptr<RayWorld>> worlds_;  // ScanWithBroadphase only
   Rng noise_rng_;
 };
 

@@ -23,6 +23,9 @@ class StaticGeometry {
   /// as long as the world uses them. Objects are added in a fixed order, so every world built this
   /// way is identical.
   void AddTo(btCollisionWorld& world, std::vector<std::unique_ptr<btCollisionObject>>& objects) const;
+  /// The same static rigid bodies as AddTo, in the same order, in no world (for direct ray tests
+  /// with btCollisionWorld::rayTestSingle).
+  std::vector<std::unique_ptr<btCollisionObject>> MakeObjects() const;
 
   /// Name of obstacle number i (as stored in a collision object's user index 2).
   const std::string& ObstacleName(int obstacle_index) const { return parts_[static_cast<std::size_t>(obstacle_index)].name; }

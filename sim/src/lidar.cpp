@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <map>
 #include <thread>
 
 #include "fpas/common/error.h"
@@ -19,12 +20,56 @@ constexpr int kAzimuthBins = 720;
 /// Bounding boxes are widened by this much (m) against rounding in the slab test, and a box is
 /// skipped only when it starts this much beyond the closest hit.
 constexpr double kBoxSlack_m = 0.01;
+/// Meshes with more triangles than this are cut into chunks of at most this many for the LiDAR
+/// (a tree's trunk, roots and crown get boxes of their own), each its own BVH over the same
+/// vertices in the same frame: Bullet's per-triangle ray test sees exactly the same numbers.
+constexpr std::size_t kChunkTriangles = 128;
+
+/// Cuts triangles [first, last) in half at the median centroid along the longest axis of their
+/// centroids' extent until each piece has at most kChunkTriangles; appends the pieces.
+void SplitTriangles(const worlds::TriangleMesh& mesh, std::vector<std::array<std::int32_t, 3>>::iterator first,
+                    std::vector<std::array<std::int32_t, 3>>::iterator last,
+                    std::vector<std::vector<std::array<std::int32_t, 3>>>& chunks) {
+  const auto count = static_cast<std::size_t>(last - first);
+  if (count <= kChunkTriangles) {
+    chunks.emplace_back(first, last);
+    return;
+  }
+  auto centroid = [&](const std::array<std::int32_t, 3>& t) {
+    return (mesh.vertices_m[static_cast<std::size_t>(t[0])] + mesh.vertices_m[static_cast<std::size_t>(t[1])] +
+            mesh.vertices_m[static_cast<std::size_t>(t[2])]) / 3.0f;
+  };
+  Eigen::AlignedBox3f box;
+  for (auto it = first; it != last; ++it) box.extend(centroid(*it));
+  int axis = 0;
+  box.sizes().maxCoeff(&axis);
+  const auto middle = first + static_cast<std::ptrdiff_t>(count / 2);
+  std::nth_element(first, middle, last, [&](const auto& a, const auto& b) {
+    const float ca = centroid(a)[axis], cb = centroid(b)[axis];
+    return ca < cb || (ca == cb && a < b);
+  });
+  SplitTriangles(mesh, first, middle, chunks);
+  SplitTriangles(mesh, middle, last, chunks);
+}
 
 int WrapBin(int bin) { return ((bin % kAzimuthBins) + kAzimuthBins) % kAzimuthBins; }
 int AzimuthBin(double azimuth_rad) {
   return WrapBin(static_cast<int>(std::floor(azimuth_rad * (kAzimuthBins / (2.0 * kPi)))));
 }
 }  // namespace
+
+/// The LiDAR's own ray-test shapes: each big mesh cut into chunks (one BVH each, shared by all
+/// the mesh's instances), small ones as the physics has them.
+struct RayCastLidar::Chunks {
+  struct Piece {
+    std::vector<std::array<std::int32_t, 3>> triangles;
+    std::unique_ptr<btTriangleIndexVertexArray> interface;
+    std::unique_ptr<btBvhTriangleMeshShape> bvh;
+  };
+  std::map<const worlds::TriangleMesh*, std::vector<std::unique_ptr<Piece>>> pieces;
+  std::vector<std::shared_ptr<const worlds::TriangleMesh>> meshes;  // kept alive: used in place
+  std::vector<std::unique_ptr<btCollisionShape>> scaled;
+};
 
 struct RayCastLidar::RayWorld {
   btDefaultCollisionConfiguration config;
@@ -97,7 +142,47 @@ RayCastLidar::RayCastLidar(const StaticGeometry& geometry, const LidarOptions& o
                                       std::sin(elevation));
     }
   }
-  objects_ = geometry.MakeObjects();
+  chunks_ = std::make_unique<Chunks>();
+  for (std::size_t part = 0; part < geometry.PartCount(); ++part) {
+    const StaticGeometry::PartMesh m = geometry.Mesh(part);
+    std::vector<const btCollisionShape*> shapes;
+    if (m.mesh->triangles.size() <= kChunkTriangles) {
+      shapes.push_back(m.shape);
+    } else {
+      auto& pieces = chunks_->pieces[m.mesh.get()];
+      if (pieces.empty()) {
+        chunks_->meshes.push_back(m.mesh);
+        std::vector<std::array<std::int32_t, 3>> triangles = m.mesh->triangles;
+        std::vector<std::vector<std::array<std::int32_t, 3>>> split;
+        SplitTriangles(*m.mesh, triangles.begin(), triangles.end(), split);
+        for (auto& triangles_of_piece : split) {
+          auto piece = std::make_unique<Chunks::Piece>();
+          piece->triangles = std::move(triangles_of_piece);
+          piece->interface = std::make_unique<btTriangleIndexVertexArray>(
+              static_cast<int>(piece->triangles.size()), piece->triangles.front().data(), static_cast<int>(3 * sizeof(int)),
+              static_cast<int>(m.mesh->vertices_m.size()), const_cast<btScalar*>(m.mesh->vertices_m.front().data()),
+              static_cast<int>(sizeof(Eigen::Vector3f)));
+          piece->bvh = std::make_unique<btBvhTriangleMeshShape>(piece->interface.get(), true);
+          pieces.push_back(std::move(piece));
+        }
+      }
+      for (const auto& piece : pieces) {
+        if (m.scale.isOnes()) {
+          shapes.push_back(piece->bvh.get());
+        } else {
+          chunks_->scaled.push_back(std::make_unique<btScaledBvhTriangleMeshShape>(piece->bvh.get(), ToBt(m.scale)));
+          shapes.push_back(chunks_->scaled.back().get());
+        }
+      }
+    }
+    for (const btCollisionShape* shape : shapes) {
+      auto object = std::make_unique<btCollisionObject>();
+      object->setCollisionShape(const_cast<btCollisionShape*>(shape));  // ray tests only read it
+      object->setWorldTransform(m.T_world_part);
+      object->setUserIndex2(static_cast<int>(part));
+      objects_.push_back(std::move(object));
+    }
+  }
   culling_ = std::make_unique<Culling>();
   for (const auto& object : objects_) {
     btVector3 lo, hi;
@@ -174,6 +259,8 @@ void RayCastLidar::CastRange(const RayWorld* ray_world, const Eigen::Isometry3d&
         // the next box starts beyond the closest hit (the closest hit is the same whatever the
         // order, and so is its point: Bullet interpolates it from the fraction).
         candidates.clear();
+        Eigen::Vector3d inverse;
+        for (int a = 0; a < 3; ++a) inverse[a] = direction[a] == 0.0 ? 0.0 : 1.0 / direction[a];
         auto consider = [&](std::uint32_t k) {
           const Eigen::AlignedBox3d& box = c.boxes[k];
           double t0 = options_.min_range_m, t1 = options_.max_range_m;
@@ -182,8 +269,7 @@ void RayCastLidar::CastRange(const RayWorld* ray_world, const Eigen::Isometry3d&
               if (origin[a] < box.min()[a] || origin[a] > box.max()[a]) return;
               continue;
             }
-            const double inv = 1.0 / direction[a];
-            double ta = (box.min()[a] - origin[a]) * inv, tb = (box.max()[a] - origin[a]) * inv;
+            double ta = (box.min()[a] - origin[a]) * inverse[a], tb = (box.max()[a] - origin[a]) * inverse[a];
             if (ta > tb) std::swap(ta, tb);
             t0 = std::max(t0, ta);
             t1 = std::min(t1, tb);
@@ -194,7 +280,10 @@ void RayCastLidar::CastRange(const RayWorld* ray_world, const Eigen::Isometry3d&
         for (std::uint32_t k : c.everywhere) consider(k);
         const auto bin = static_cast<std::size_t>(AzimuthBin(std::atan2(direction.y(), direction.x())));
         for (std::uint32_t j = c.start[bin]; j < c.start[bin + 1]; ++j) consider(c.objects[j]);
-        std::sort(candidates.begin(), candidates.end());
+        // Insertion sort: a ray has ~10 candidates, mostly in order already.
+        for (std::size_t a = 1; a < candidates.size(); ++a) {
+          for (std::size_t b = a; b > 0 && candidates[b] < candidates[b - 1]; --b) std::swap(candidates[b], candidates[b - 1]);
+        }
         btTransform from_T = btTransform::getIdentity(), to_T = btTransform::getIdentity();
         from_T.setOrigin(from);
         to_T.setOrigin(to);

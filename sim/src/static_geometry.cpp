@@ -41,7 +41,7 @@ StaticGeometry::StaticGeometry(const worlds::WorldSpec& world) {
                                     3 * sizeof(int), static_cast<int>(terrain.vertices_m.size()),
                                     terrain.vertices_m.front().data(), sizeof(Eigen::Vector3f));
     auto shape = std::make_unique<btBvhTriangleMeshShape>(data->interface.get(), /*useQuantizedAabbCompression=*/true);
-    parts_.push_back({shape.get(), btTransform::getIdentity(), BodyKind::kTerrain, "terrain"});
+    parts_.push_back({shape.get(), btTransform::getIdentity(), BodyKind::kTerrain, "terrain", data->mesh, Vec3::Ones()});
     shapes_.push_back(std::move(shape));
     mesh_data_.push_back(std::move(data));
     triangle_count_ += terrain.triangles.size();
@@ -86,7 +86,7 @@ StaticGeometry::StaticGeometry(const worlds::WorldSpec& world) {
       shape = scaled.get();
       shapes_.push_back(std::move(scaled));
     }
-    parts_.push_back({shape, ToBt(instance.T_world_mesh), BodyKind::kObstacle, instance.name});
+    parts_.push_back({shape, ToBt(instance.T_world_mesh), BodyKind::kObstacle, instance.name, instance.mesh, instance.scale});
     triangle_count_ += mesh->triangles.size();
   }
 }

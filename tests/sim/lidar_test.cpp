@@ -3,12 +3,14 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
 
 #include "../support/test_worlds.h"
 #include "fpas/common/error.h"
 #include "fpas/common/rng.h"
 #include "fpas/sim/lidar.h"
 #include "fpas/sim/physics_world.h"
+#include "fpas/worlds/registry.h"
 
 namespace fpas::sim {
 namespace {
@@ -230,6 +232,26 @@ TEST(Lidar, CulledScanEqualsPlainBroadphaseRayTestsExactly) {
       returns += a.ReturnCount();
     }
     EXPECT_GT(returns, 8u * 5000u);  // most rays hit something: the comparison covers hits
+  }
+}
+
+// The same on AEDE's forest (342 tree meshes, read in place from ../shared), from beside the
+// oaks the vehicle used to hit.
+TEST(Lidar, CulledScanEqualsPlainBroadphaseRayTestsOnAedeForest) {
+  const std::string file = std::string(FPAS_SOURCE_DIR) + "/worlds/examples/aede-forest.yaml";
+  if (!std::filesystem::exists(std::string(FPAS_SHARED_DIR) + "/data/aede/forest.world")) {
+    GTEST_SKIP() << "AEDE data not found at " << FPAS_SHARED_DIR << "/data/aede (public data; place it beside the project)";
+  }
+  const worlds::WorldSpec world = worlds::LoadWorld(file, 1);
+  PhysicsWorld physics(world);
+  RayCastLidar lidar(physics.geometry(), LidarOptions{});
+  for (const Vec3& p : {Vec3(0, 0, 0), Vec3(37.5, 37.0, 0.8), Vec3(46.0, 44.5, 0.7), Vec3(22.0, 55.5, 2.5)}) {
+    const Eigen::Isometry3d T = SensorAt(p.x(), p.y(), kSensorHeight, p.z());
+    const PointScan a = lidar.Scan(T, 0.0), b = lidar.ScanWithBroadphase(T, 0.0);
+    for (std::size_t i = 0; i < a.size(); ++i) {
+      ASSERT_EQ(a.is_return[i], b.is_return[i]) << "ray " << i;
+      ASSERT_EQ(a.points_world[i], b.points_world[i]) << "ray " << i;
+    }
   }
 }
 

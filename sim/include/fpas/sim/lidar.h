@@ -82,6 +82,7 @@ class RayCastLidar {
  private:
   struct RayWorld;
   struct Culling;
+  struct Chunks;
   struct Candidate;
   PointScan Cast(const Eigen::Isometry3d& T_world_sensor, double stamp_s, bool broadphase);
   /// Rays first * 64 + k * stride * 64 ... (blocks of 64): through the per-scan culling, or
@@ -93,7 +94,8 @@ class RayCastLidar {
   LidarOptions options_;
   std::vector<Eigen::Vector3d> directions_sensor_;
   const StaticGeometry& geometry_;
-  std::vector<std::unique_ptr<btCollisionObject>> objects_;  // the static parts, in no world
+  std::unique_ptr<Chunks> chunks_;  // the ray-test shapes of the big meshes
+  std::vector<std::unique_ptr<btCollisionObject>> objects_;  // the static parts (big meshes in chunks), in no world
   std::unique_ptr<Culling> culling_;
   std::vector<std::unique_ptr<RayWorld>> worlds_;  // ScanWithBroadphase only
   Rng noise_rng_;

@@ -27,6 +27,20 @@ class StaticGeometry {
   /// with btCollisionWorld::rayTestSingle).
   std::vector<std::unique_ptr<btCollisionObject>> MakeObjects() const;
 
+  /// Static part i as a placed, scaled triangle mesh (every part is one: the terrain, the shared
+  /// unit cube and prism of boxes and cylinders, the world's meshes). The LiDAR builds its own,
+  /// finer-grained ray-test shapes from these.
+  struct PartMesh {
+    std::shared_ptr<const worlds::TriangleMesh> mesh;
+    Vec3 scale = Vec3::Ones();
+    btTransform T_world_part;
+    const btCollisionShape* shape = nullptr;  ///< the physics shape of the part
+  };
+  PartMesh Mesh(std::size_t part) const {
+    const Part& p = parts_[part];
+    return {p.mesh, p.scale, p.T_world_part, p.shape};
+  }
+
   /// Name of obstacle number i (as stored in a collision object's user index 2).
   const std::string& ObstacleName(int obstacle_index) const { return parts_[static_cast<std::size_t>(obstacle_index)].name; }
   std::size_t TriangleCount() const { return triangle_count_; }
@@ -38,6 +52,8 @@ class StaticGeometry {
     btTransform T_world_part;
     BodyKind kind = BodyKind::kObstacle;
     std::string name;
+    std::shared_ptr<const worlds::TriangleMesh> mesh;
+    Vec3 scale = Vec3::Ones();
   };
   struct MeshData;  // vertex / index storage a Bullet mesh interface points into
 

@@ -1,3 +1,3 @@
 fpas_add_module(sim
-  SOURCES src/physics_world.cpp src/static_geometry.cpp src/lidar.cpp src/contact_monitor.cpp
+  SOURCES src/physics_world.cpp src/static_geometry.cpp src/lidar.cpp src/ground.cpp src/contact_monitor.cpp
   PUBLIC_DEPS fpas::worlds fpas::common PkgConfig::BULLET Threads::Threads)

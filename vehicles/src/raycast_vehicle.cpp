@@ -3,10 +3,40 @@
 #include <algorithm>
 #include <cmath>
 
+#include "fpas/sim/ground.h"
+
 namespace fpas::vehicles {
 
 using sim::ToBt;
 using sim::ToEigen;
+
+namespace {
+
+/// Height of the ground the vehicle stands on at the start: a vertical ray through the terrain
+/// and the meshes under the centre, the lowest surface with room for the vehicle above it (a
+/// tunnel's floor under its roof), then the highest of those surfaces near it under the body's
+/// corners and the wheels, so no corner starts inside a floor a little above the centre's. The
+/// terrain grid's height only where no surface has the room.
+double SpawnGroundHeight(const sim::PhysicsWorld& world, const VehicleParams& p, const Pose2& start) {
+  const double headroom_m = p.ground_clearance_m + p.body_height_m + 0.1;
+  const std::optional<double> centre = sim::GroundHeightAt(world, start.position_m, headroom_m);
+  if (!centre) return world.spec().terrain.HeightAt(start.position_m);
+  double ground = *centre;
+  const Vec2 forward = HeadingVector(start.yaw_rad), left(-forward.y(), forward.x());
+  for (const auto& [along, across] : {std::pair{0.5 * p.body_length_m, 0.5 * p.body_width_m},
+                                      std::pair{0.5 * p.wheelbase_m, 0.5 * p.track_width_m}}) {
+    for (double sx : {-1.0, 1.0}) {
+      for (double sy : {-1.0, 1.0}) {
+        const Vec2 xy = start.position_m + sx * along * forward + sy * across * left;
+        const std::optional<double> z = sim::GroundHeightAt(world, xy, headroom_m, *centre);
+        if (z && std::abs(*z - *centre) < p.ground_clearance_m) ground = std::max(ground, *z);
+      }
+    }
+  }
+  return ground;
+}
+
+}  // namespace
 
 // Applies the driver inputs inside each physics step, before btRaycastVehicle's own update (actions
 // run in the order they were added), so the steering servo slews at the physics rate.
@@ -58,7 +88,7 @@ RaycastVehicle::RaycastVehicle(sim::PhysicsWorld& world, const VehicleParams& pa
 
   btVector3 inertia(0, 0, 0);
   chassis_shape_->calculateLocalInertia(static_cast<btScalar>(p.mass_kg), inertia);
-  const double ground_z = world_.spec().terrain.HeightAt(start.position_m);
+  const double ground_z = SpawnGroundHeight(world_, p, start);
   btTransform T_world_chassis;
   T_world_chassis.setIdentity();
   T_world_chassis.setRotation(btQuaternion(btVector3(0, 0, 1), static_cast<btScalar>(start.yaw_rad)));

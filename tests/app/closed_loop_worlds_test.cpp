@@ -6,10 +6,14 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
 
 #include "../support/test_worlds.h"
 #include "fpas/app/harness/episode.h"
 #include "fpas/worlds/ground_truth.h"
+#include "fpas/worlds/registry.h"
 
 namespace fpas::app {
 namespace {
@@ -88,6 +92,49 @@ TEST(ClosedLoop, TheGarageWithOdometryDriftEndsWithinTheDriftTolerance) {
   ASSERT_TRUE(r.success) << r.end_reason;
   EXPECT_EQ(r.collisions, 0);
   for (const GoalMetrics& g : r.goals) EXPECT_LT(g.final_distance_to_goal_m, 2.5) << "goal " << g.index;
+}
+
+// Every world file under worlds/examples drives: within 30 s of simulated time the vehicle gets
+// at least 10 m closer to its first goal (grid planner, seed 1). A world whose data lives in
+// ../shared is skipped, with a message, when ../shared is absent.
+TEST(ClosedLoop, EveryExampleWorldDrivesTenMetresTowardItsFirstGoalIn30s) {
+  const std::filesystem::path examples = std::filesystem::path(FPAS_SOURCE_DIR) / "worlds" / "examples";
+  std::vector<std::filesystem::path> files;
+  for (const auto& entry : std::filesystem::directory_iterator(examples)) {
+    if (entry.path().extension() == ".yaml") files.push_back(entry.path());
+  }
+  std::sort(files.begin(), files.end());
+  ASSERT_FALSE(files.empty());
+  std::vector<std::string> skipped;
+  for (const std::filesystem::path& file : files) {
+    SCOPED_TRACE(file.filename().string());
+    std::ifstream in(file);
+    std::stringstream text;
+    text << in.rdbuf();
+    if (text.str().find("shared/") != std::string::npos && !std::filesystem::exists(FPAS_SHARED_DIR)) {
+      skipped.push_back(file.filename().string());
+      continue;
+    }
+    const worlds::WorldSpec world = worlds::LoadWorld(file.string(), 1);
+    ASSERT_FALSE(world.goals.empty());
+    EpisodeOptions o = Budget(30.0);
+    o.planner = "grid";
+    o.record_trajectory = true;
+    const EpisodeResult r = RunEpisode(world, o);
+    const Vec2 goal = world.goals.front();
+    const double start_distance = (world.start.position_m - goal).norm();
+    double closest = start_distance;
+    for (const TrajectorySample& s : r.trajectory) closest = std::min(closest, (s.position_m.head<2>() - goal).norm());
+    std::printf("%s: %.1f m closer to goal 1 (of %.1f m) in %.1f s, %d collisions, %s\n", file.filename().c_str(),
+                start_distance - closest, start_distance, r.sim_time_s, r.collisions, r.end_reason.c_str());
+    EXPECT_GE(start_distance - closest, std::min(10.0, start_distance - 0.5)) << r.end_reason;
+  }
+  if (!skipped.empty()) {
+    std::string names;
+    for (const std::string& name : skipped) names += " " + name;
+    GTEST_SKIP() << "data not found at " << FPAS_SHARED_DIR << " for" << names
+                 << " (public data; place it beside the project to run them)";
+  }
 }
 
 }  // namespace

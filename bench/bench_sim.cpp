@@ -68,8 +68,9 @@ BENCHMARK(BM_LidarScan)
     ->UseRealTime()  // the scan's own threads do work the main thread's CPU time does not show
     ->Unit(benchmark::kMillisecond);
 
-/// Default LiDAR (16 x 360, 2 threads) from the start pose of each built-in world.
-void BM_LidarScanWorld(benchmark::State& state, const std::string& name) {
+/// Default LiDAR (16 x 360, 2 threads) from the start pose of each built-in world; "/broadphase":
+/// cast the plain way (a broadphase rayTest per ray, what every scan did before the culling).
+void BM_LidarScanWorld(benchmark::State& state, const std::string& name, bool broadphase = false) {
   const worlds::WorldSpec world = worlds::MakeBuiltinWorld(name, 1);
   sim::PhysicsWorld physics(world);
   sim::RayCastLidar lidar(physics.geometry(), sim::LidarOptions{});
@@ -77,7 +78,7 @@ void BM_LidarScanWorld(benchmark::State& state, const std::string& name) {
   T.translation() = Vec3(world.start.position_m.x(), world.start.position_m.y(),
                          world.terrain.HeightAt(world.start.position_m) + 0.75);
   T.linear() = Eigen::AngleAxisd(world.start.yaw_rad, Vec3::UnitZ()).toRotationMatrix();
-  for (auto _ : state) benchmark::DoNotOptimize(lidar.Scan(T, 0.0));
+  for (auto _ : state) benchmark::DoNotOptimize(broadphase ? lidar.ScanWithBroadphase(T, 0.0) : lidar.Scan(T, 0.0));
   const double rays = static_cast<double>(state.iterations()) * lidar.options().RaysPerScan();
   state.counters["rays_per_s"] = benchmark::Counter(rays, benchmark::Counter::kIsRate);
   state.counters["triangles"] = static_cast<double>(physics.geometry().TriangleCount());
@@ -86,12 +87,18 @@ BENCHMARK_CAPTURE(BM_LidarScanWorld, forest_small, std::string("forest-small"))-
 BENCHMARK_CAPTURE(BM_LidarScanWorld, forest, std::string("forest"))->UseRealTime()->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_LidarScanWorld, tunnel, std::string("tunnel"))->UseRealTime()->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_LidarScanWorld, garage, std::string("garage"))->UseRealTime()->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_LidarScanWorld, forest_small/broadphase, std::string("forest-small"), true)->UseRealTime()->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_LidarScanWorld, forest/broadphase, std::string("forest"), true)->UseRealTime()->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_LidarScanWorld, tunnel/broadphase, std::string("tunnel"), true)->UseRealTime()->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_LidarScanWorld, garage/broadphase, std::string("garage"), true)->UseRealTime()->Unit(benchmark::kMillisecond);
 
-/// Default LiDAR (16 x 360, 2 threads) on AEDE's forest (342 tree meshes, read in place from
+/// Default LiDAR (16 x 360; 1 or 2 threads) on AEDE's forest (342 tree meshes, read in place from
 /// ../shared; skipped without it), from the start and from beside the oaks the vehicle used to hit,
 /// cast the current way (per-scan culling, "culled") and the plain way (a broadphase rayTest per
 /// ray, "broadphase": what every scan did before), so one run gives the ratio.
 void BM_LidarScanAedeForest(benchmark::State& state, bool broadphase) {
+  sim::LidarOptions options;
+  options.threads = static_cast<int>(state.range(0));
   const std::string file = std::string(FPAS_SOURCE_DIR) + "/worlds/examples/aede-forest.yaml";
   if (!std::filesystem::exists(std::string(FPAS_SHARED_DIR) + "/data/aede/forest.world")) {
     state.SkipWithError("AEDE data not found beside the project (../shared/data/aede)");
@@ -101,7 +108,7 @@ void BM_LidarScanAedeForest(benchmark::State& state, bool broadphase) {
   const worlds::WorldSpec world = worlds::LoadWorld(file, 1);
   std::cerr.rdbuf(cerr);
   sim::PhysicsWorld physics(world);
-  sim::RayCastLidar lidar(physics.geometry(), sim::LidarOptions{});
+  sim::RayCastLidar lidar(physics.geometry(), options);
   std::vector<Eigen::Isometry3d> poses;
   for (const Vec3& p : {Vec3(0, 0, 0), Vec3(37.5, 37.0, 0.8), Vec3(46.0, 44.5, 0.7), Vec3(22.0, 55.5, 2.5), Vec3(-30, 20, 1.5)}) {
     Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
@@ -118,8 +125,8 @@ void BM_LidarScanAedeForest(benchmark::State& state, bool broadphase) {
   state.counters["rays_per_s"] = benchmark::Counter(rays, benchmark::Counter::kIsRate);
   state.counters["triangles"] = static_cast<double>(physics.geometry().TriangleCount());
 }
-BENCHMARK_CAPTURE(BM_LidarScanAedeForest, culled, false)->UseRealTime()->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(BM_LidarScanAedeForest, broadphase, true)->UseRealTime()->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_LidarScanAedeForest, culled, false)->ArgName("threads")->Arg(1)->Arg(2)->UseRealTime()->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_LidarScanAedeForest, broadphase, true)->ArgName("threads")->Arg(1)->Arg(2)->UseRealTime()->Unit(benchmark::kMillisecond);
 
 }  // namespace
 

@@ -56,6 +56,59 @@ int WrapBin(int bin) { return ((bin % kAzimuthBins) + kAzimuthBins) % kAzimuthBi
 int AzimuthBin(double azimuth_rad) {
   return WrapBin(static_cast<int>(std::floor(azimuth_rad * (kAzimuthBins / (2.0 * kPi)))));
 }
+/// Bullet's own callback of btCollisionWorld::rayTestSingleInternal for triangle meshes (its
+/// BridgeTriangleRaycastCallback): a hit goes to the ray's result callback with its normal in
+/// world space.
+class BridgeToResult : public btTriangleRaycastCallback {
+ public:
+  BridgeToResult(const btVector3& from, const btVector3& to, btCollisionWorld::RayResultCallback& result,
+                 const btCollisionObject& object)
+      : btTriangleRaycastCallback(from, to, result.m_flags), result_(result), object_(object) {}
+  btScalar reportHit(const btVector3& hit_normal_local, btScalar hit_fraction, int part_id, int triangle_index) override {
+    btCollisionWorld::LocalShapeInfo shape_info;
+    shape_info.m_shapePart = part_id;
+    shape_info.m_triangleIndex = triangle_index;
+    const btVector3 hit_normal_world = object_.getWorldTransform().getBasis() * hit_normal_local;
+    btCollisionWorld::LocalRayResult ray_result(&object_, &shape_info, hit_normal_world, hit_fraction);
+    return result_.addSingleResult(ray_result, /*normalInWorldSpace=*/true);
+  }
+
+ private:
+  btCollisionWorld::RayResultCallback& result_;
+  const btCollisionObject& object_;
+};
+
+/// What btCollisionWorld::rayTestSingle does on a (scaled) BVH triangle mesh, number for number,
+/// except that the BVH is walked along walk_from -> walk_to only (a part of the ray known to
+/// hold every hit that can still count): the triangle tests get the whole ray, so they compute
+/// the same fractions. false (nothing done) for any other shape.
+bool RayTestMesh(const btTransform& from, const btTransform& to, const btVector3& walk_from, const btVector3& walk_to,
+                 const btCollisionObject& object, btCollisionWorld::RayResultCallback& result) {
+  const btCollisionShape* shape = object.getCollisionShape();
+  const btTransform world_to_object = object.getWorldTransform().inverse();
+  btVector3 from_local = world_to_object * from.getOrigin(), to_local = world_to_object * to.getOrigin();
+  btVector3 walk_from_local = world_to_object * walk_from, walk_to_local = world_to_object * walk_to;
+  const btBvhTriangleMeshShape* mesh = nullptr;
+  if (shape->getShapeType() == TRIANGLE_MESH_SHAPE_PROXYTYPE) {
+    mesh = static_cast<const btBvhTriangleMeshShape*>(shape);
+  } else if (shape->getShapeType() == SCALED_TRIANGLE_MESH_SHAPE_PROXYTYPE) {
+    const auto* scaled = static_cast<const btScaledBvhTriangleMeshShape*>(shape);
+    mesh = scaled->getChildShape();
+    const btVector3 scale = scaled->getLocalScaling();
+    from_local = from_local / scale;
+    to_local = to_local / scale;
+    walk_from_local = walk_from_local / scale;
+    walk_to_local = walk_to_local / scale;
+  } else {
+    return false;
+  }
+  BridgeToResult bridge(from_local, to_local, result, object);
+  bridge.m_hitFraction = result.m_closestHitFraction;
+  // Bullet casts the constness away too: a ray walk only reads the BVH.
+  const_cast<btBvhTriangleMeshShape*>(mesh)->performRaycast(&bridge, walk_from_local, walk_to_local);
+  return true;
+}
+
 }  // namespace
 
 /// The LiDAR's own ray-test shapes: each big mesh cut into chunks (one BVH each, shared by all
@@ -86,6 +139,7 @@ struct RayCastLidar::RayWorld {
 /// A box a ray crosses: where it enters, and which object.
 struct RayCastLidar::Candidate {
   double enter_m;
+  double exit_m;
   std::uint32_t object;
   bool operator<(const Candidate& o) const { return enter_m < o.enter_m || (enter_m == o.enter_m && object < o.object); }
 };
@@ -275,7 +329,7 @@ void RayCastLidar::CastRange(const RayWorld* ray_world, const Eigen::Isometry3d&
             t1 = std::min(t1, tb);
             if (t0 > t1) return;
           }
-          candidates.push_back({t0, k});
+          candidates.push_back({t0, t1, k});
         };
         for (std::uint32_t k : c.everywhere) consider(k);
         const auto bin = static_cast<std::size_t>(AzimuthBin(std::atan2(direction.y(), direction.x())));
@@ -294,8 +348,16 @@ void RayCastLidar::CastRange(const RayWorld* ray_world, const Eigen::Isometry3d&
             break;
           }
           btCollisionObject* object = objects_[candidate.object].get();
-          btCollisionWorld::rayTestSingle(from_T, to_T, object, object->getCollisionShape(), object->getWorldTransform(),
-                                          callback);
+          // The BVH walk only needs the part of the ray inside this box and before the closest
+          // hit so far (+ slack); the triangle tests keep the whole ray (see RayTestMesh).
+          double walk_end_m = candidate.exit_m;
+          if (callback.hasHit()) walk_end_m = std::min(walk_end_m, options_.min_range_m + callback.m_closestHitFraction * length_m);
+          const Eigen::Vector3d walk_from = origin + std::max(options_.min_range_m, candidate.enter_m - kBoxSlack_m) * direction;
+          const Eigen::Vector3d walk_to = origin + std::min(options_.max_range_m, walk_end_m + kBoxSlack_m) * direction;
+          if (!RayTestMesh(from_T, to_T, ToBt(Vec3(walk_from)), ToBt(Vec3(walk_to)), *object, callback)) {
+            btCollisionWorld::rayTestSingle(from_T, to_T, object, object->getCollisionShape(), object->getWorldTransform(),
+                                            callback);
+          }
         }
       }
       const std::size_t k = static_cast<std::size_t>(i);

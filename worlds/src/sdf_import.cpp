@@ -72,6 +72,10 @@ class SdfReader {
   }
 
  private:
+  /// A model's <collision> geometry, which is what the physics and the LiDAR (Bullet) must see.
+  /// <visual> is not read: a WorldSpec holds one geometry, which the renderer draws too. In AEDE's
+  /// forest.world they never differ (the trees' visuals are the Branch and Bark submeshes of the
+  /// very mesh their collision uses, the walls' are the same boxes, the houses' the same mesh).
   void AddModel(const tinyxml2::XMLElement& model, const std::string& name, const Eigen::Isometry3d& T_world_model) {
     for (const auto* link = model.FirstChildElement("link"); link; link = link->NextSiblingElement("link")) {
       const Eigen::Isometry3d T_world_link = T_world_model * ParsePose(link->FirstChildElement("pose"));

@@ -41,7 +41,7 @@ StaticGeometry::StaticGeometry(const worlds::WorldSpec& world) {
                                     3 * sizeof(int), static_cast<int>(terrain.vertices_m.size()),
                                     terrain.vertices_m.front().data(), sizeof(Eigen::Vector3f));
     auto shape = std::make_unique<btBvhTriangleMeshShape>(data->interface.get(), /*useQuantizedAabbCompression=*/true);
-    parts_.push_back({shape.get(), btTransform::getIdentity(), BodyKind::kTerrain, "terrain"});
+    parts_.push_back({shape.get(), btTransform::getIdentity(), BodyKind::kTerrain, "terrain", data->mesh, Vec3::Ones()});
     shapes_.push_back(std::move(shape));
     mesh_data_.push_back(std::move(data));
     triangle_count_ += terrain.triangles.size();
@@ -86,14 +86,16 @@ StaticGeometry::StaticGeometry(const worlds::WorldSpec& world) {
       shape = scaled.get();
       shapes_.push_back(std::move(scaled));
     }
-    parts_.push_back({shape, ToBt(instance.T_world_mesh), BodyKind::kObstacle, instance.name});
+    parts_.push_back({shape, ToBt(instance.T_world_mesh), BodyKind::kObstacle, instance.name, instance.mesh, instance.scale});
     triangle_count_ += mesh->triangles.size();
   }
 }
 
 StaticGeometry::~StaticGeometry() = default;
 
-void StaticGeometry::AddTo(btCollisionWorld& world, std::vector<std::unique_ptr<btCollisionObject>>& objects) const {
+std::vector<std::unique_ptr<btCollisionObject>> StaticGeometry::MakeObjects() const {
+  std::vector<std::unique_ptr<btCollisionObject>> objects;
+  objects.reserve(parts_.size());
   for (std::size_t i = 0; i < parts_.size(); ++i) {
     const Part& part = parts_[i];
     // A static rigid body rather than a bare collision object: btRaycastVehicle's wheel rays only
@@ -103,6 +105,13 @@ void StaticGeometry::AddTo(btCollisionWorld& world, std::vector<std::unique_ptr<
     object->setCollisionFlags(object->getCollisionFlags() | btCollisionObject::CF_STATIC_OBJECT);
     object->setUserIndex(static_cast<int>(part.kind));
     object->setUserIndex2(static_cast<int>(i));
+    objects.push_back(std::move(object));
+  }
+  return objects;
+}
+
+void StaticGeometry::AddTo(btCollisionWorld& world, std::vector<std::unique_ptr<btCollisionObject>>& objects) const {
+  for (auto& object : MakeObjects()) {
     world.addCollisionObject(object.get(), btBroadphaseProxy::StaticFilter,
                              btBroadphaseProxy::AllFilter ^ btBroadphaseProxy::StaticFilter);
     objects.push_back(std::move(object));

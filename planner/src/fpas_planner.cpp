@@ -201,11 +201,20 @@ std::optional<Path2> FpasPlanner::ReactiveStage(const Vec2& vehicle_m, const Vec
 std::optional<Path2> FpasPlanner::ReplanningStage(const Vec2& vehicle_m, const Vec2& goal_m) {
   // The graph nodes the vehicle can join, found once for every search below.
   const std::vector<int> starts = GraphStartNodes(vehicle_m);
+  // A path that ends where the vehicle already is: the subgoal was reached and is still a
+  // frontier, so it is one the vehicle cannot clear (docs/algorithm.md, "Visited frontiers").
+  // Without this the vehicle parks there for good (a dead-end bay's inner corner).
+  const auto arrived = [&](const std::optional<Path2>& path, const Frontier& subgoal) {
+    if (!path || (path->back() - vehicle_m).norm() > options_.shared.goal_tolerance_m) return false;
+    frontiers_.MarkVisited(subgoal.position_m);
+    return true;
+  };
   // The committed subgoal goes first; if it no longer leads anywhere it is forgotten.
   if (const std::optional<Frontier> committed =
           CommittedSubgoal(previous_subgoal_m_, frontiers_.Global(), frontiers_.Local(), goal_m,
                            options_.subgoal_match_radius_m, options_.subgoal_switch_margin_m)) {
-    if (std::optional<Path2> path = PathToSubgoal(starts, vehicle_m, *committed)) return path;
+    std::optional<Path2> path = PathToSubgoal(starts, vehicle_m, *committed);
+    if (path && !arrived(path, *committed)) return path;
   }
   previous_subgoal_m_.reset();
   // Frontiers are judged unreachable only from a vehicle that is on the graph: off it (halfway up
@@ -214,18 +223,27 @@ std::optional<Path2> FpasPlanner::ReplanningStage(const Vec2& vehicle_m, const V
   if (starts.empty()) return std::nullopt;
   std::vector<bool> tried(frontiers_.Global().size(), false);
   std::vector<std::size_t> unreachable;
+  std::vector<Vec2> visited;
   std::optional<Path2> path;
   for (int attempt = 0; attempt < options_.max_subgoal_attempts && !path; ++attempt) {
     const auto index = options_.stage_margin == StageMargin::kCostToGo ? LeastCostToGo(frontiers_.Global(), vehicle_m, goal_m, tried)
                                                                         : ClosestToGoal(frontiers_.Global(), goal_m, tried);
     if (!index) break;
     tried[*index] = true;
-    path = PathToSubgoal(starts, vehicle_m, frontiers_.Global()[*index]);
+    const Frontier candidate = frontiers_.Global()[*index];
+    path = PathToSubgoal(starts, vehicle_m, candidate);
     // Unreachable: no nearby graph node joins it, or Dijkstra cannot reach those that do.
     if (!path) unreachable.push_back(*index);
+    if (path && (path->back() - vehicle_m).norm() <= options_.shared.goal_tolerance_m) {
+      path.reset();
+      visited.push_back(candidate.position_m);
+    }
   }
   std::sort(unreachable.rbegin(), unreachable.rend());
   for (std::size_t i : unreachable) frontiers_.DropGlobal(i);
+  // After the drops by index: marking re-orders nothing but removes entries.
+  for (const Vec2& spot : visited) frontiers_.MarkVisited(spot);
+  if (!path) previous_subgoal_m_.reset();
   return path;
 }
 

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <map>
+#include <vector>
 
 namespace fpas::planner {
 
@@ -62,7 +63,7 @@ void FrontierDetector::Update(const TraversabilityGrid& grid, const Vec2& vehicl
   // frontier cells, becomes global (FrontierOptions::local_until_out_of_range: only once it has
   // left the sensor range). Merged when redundant.
   for (const Frontier& f : local_) {
-    if (covered(f, detected) || !StillFrontier(grid, f)) continue;
+    if (covered(f, detected) || !StillFrontier(grid, f) || NearVisited(f)) continue;
     if (options_.local_until_out_of_range && (f.position_m - vehicle_m).norm() <= options_.local_radius_m) {
       detected.push_back(f);
     } else if (!covered(f, global_)) {
@@ -81,6 +82,18 @@ void FrontierDetector::Update(const TraversabilityGrid& grid, const Vec2& vehicl
 
 void FrontierDetector::DropGlobal(std::size_t index) {
   if (index < global_.size()) global_.erase(global_.begin() + static_cast<std::ptrdiff_t>(index));
+}
+
+bool FrontierDetector::NearVisited(const Frontier& f) const {
+  for (const Vec2& v : visited_) {
+    if ((f.position_m - v).norm() < options_.global_merge_radius_m) return true;
+  }
+  return false;
+}
+
+void FrontierDetector::MarkVisited(const Vec2& position_m) {
+  visited_.push_back(position_m);
+  std::erase_if(global_, [&](const Frontier& g) { return NearVisited(g); });
 }
 
 }  // namespace fpas::planner

@@ -93,6 +93,23 @@ TEST(FrontierDetector, LocalBecomesGlobalOutOfRangeAndIsDroppedWhenKnown) {
   detector.DropGlobal(0);
 }
 
+TEST(FrontierDetector, AVisitedFrontierIsDroppedAndNeverBecomesGlobalAgain) {
+  const TraversabilityGrid grid = Corridor();
+  FrontierDetector detector(SmallOptions());
+  detector.Update(grid, Vec2(2.5, 1.0));
+  detector.Update(grid, Vec2(12.5, 1.0));
+  ASSERT_EQ(detector.Global().size(), 4U);
+  // The vehicle stood at (0.5, 0.5) and the frontier is still one (nothing in the grid changed).
+  detector.MarkVisited(Vec2(0.5, 0.5));
+  ASSERT_EQ(detector.Global().size(), 3U);  // the one within global_merge_radius_m (1.5 m) goes
+  EXPECT_EQ(detector.Global()[0].position_m, Vec2(2.5, 0.5));
+  // Back and forth again: the local frontier there is reported, but never promoted once out of range.
+  detector.Update(grid, Vec2(2.5, 1.0));
+  detector.Update(grid, Vec2(12.5, 1.0));
+  for (const Frontier& g : detector.Global()) EXPECT_GE((g.position_m - Vec2(0.5, 0.5)).norm(), 1.5);
+  EXPECT_EQ(detector.Visited().size(), 1U);
+}
+
 // The bin x 4-5 of the corridor loses its y = 0 frontier cells (a wall is seen below them), so
 // it falls under min_cells_per_cluster = 3 while two of its cells still border unknown space.
 TEST(FrontierDetector, AThinnedLocalFrontierStaysLocalInRangeWhenAskedTo) {

@@ -65,13 +65,21 @@ class FrontierDetector {
   const std::vector<Frontier>& Global() const { return global_; }
   /// Drops a global frontier the planner found it cannot reach.
   void DropGlobal(std::size_t index);
+  /// The vehicle stood at a frontier and it is still one: the sensor has had its look, and what
+  /// stays unknown there (behind a wall's face, under a ledge) is not reachable space. Frontiers
+  /// within global_merge_radius_m of a visited spot are dropped and never become global again.
+  void MarkVisited(const Vec2& position_m);
+  const std::vector<Vec2>& Visited() const { return visited_; }
   const FrontierOptions& options() const { return options_; }
 
  private:
   std::vector<Frontier> DetectLocal(const TraversabilityGrid& grid, const Vec2& vehicle_m) const;
   bool StillFrontier(const TraversabilityGrid& grid, const Frontier& f) const;
 
+  bool NearVisited(const Frontier& f) const;
+
   FrontierOptions options_;
+  std::vector<Vec2> visited_;
   std::vector<Frontier> local_;
   std::vector<Frontier> global_;
 };

@@ -204,17 +204,16 @@ std::optional<Path2> FpasPlanner::ReplanningStage(const Vec2& vehicle_m, const V
   // A path that ends where the vehicle already is: the subgoal was reached and is still a
   // frontier, so it is one the vehicle cannot clear (docs/algorithm.md, "Visited frontiers").
   // Without this the vehicle parks there for good (a dead-end bay's inner corner).
-  const auto arrived = [&](const std::optional<Path2>& path, const Frontier& subgoal) {
-    if (!path || (path->back() - vehicle_m).norm() > options_.shared.goal_tolerance_m) return false;
-    frontiers_.MarkVisited(subgoal.position_m);
-    return true;
+  const auto arrived = [&](const std::optional<Path2>& path) {
+    return path && (path->back() - vehicle_m).norm() <= options_.shared.goal_tolerance_m;
   };
   // The committed subgoal goes first; if it no longer leads anywhere it is forgotten.
   if (const std::optional<Frontier> committed =
           CommittedSubgoal(previous_subgoal_m_, frontiers_.Global(), frontiers_.Local(), goal_m,
                            options_.subgoal_match_radius_m, options_.subgoal_switch_margin_m)) {
     std::optional<Path2> path = PathToSubgoal(starts, vehicle_m, *committed);
-    if (path && !arrived(path, *committed)) return path;
+    if (path && !arrived(path)) return path;
+    if (path) frontiers_.MarkVisited(committed->position_m);
   }
   previous_subgoal_m_.reset();
   // Frontiers are judged unreachable only from a vehicle that is on the graph: off it (halfway up
@@ -234,7 +233,7 @@ std::optional<Path2> FpasPlanner::ReplanningStage(const Vec2& vehicle_m, const V
     path = PathToSubgoal(starts, vehicle_m, candidate);
     // Unreachable: no nearby graph node joins it, or Dijkstra cannot reach those that do.
     if (!path) unreachable.push_back(*index);
-    if (path && (path->back() - vehicle_m).norm() <= options_.shared.goal_tolerance_m) {
+    if (arrived(path)) {
       path.reset();
       visited.push_back(candidate.position_m);
     }

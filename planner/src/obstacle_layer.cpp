@@ -89,9 +89,4 @@ bool ObstacleLayer::SegmentPassable(const Vec2& a_m, const Vec2& b_m, bool escap
                              [&](const CellIndex& c) { return IsConfirmedObstacle(c); });
 }
 
-bool ObstacleLayer::FootprintClear(const Vec2& centre_m, double yaw_rad) const {
-  return ForEachFootprintCell(grid_.options().footprint, centre_m, yaw_rad, grid_.resolution_m(),
-                              [&](const CellIndex& c) { return !IsConfirmedObstacle(c); });
-}
-
 }  // namespace fpas::planner

@@ -60,9 +60,6 @@ class ObstacleLayer {
   bool SegmentWalk(const Vec2& a_m, const Vec2& b_m, bool escape_from_start, Passes&& passes,
                    Escapable&& escapable) const;
 
-  /// The padded footprint at (centre, heading) covers no confirmed obstacle.
-  bool FootprintClear(const Vec2& centre_m, double yaw_rad) const;
-
   const TraversabilityGrid& grid() const { return grid_; }
   double trust_range_m() const { return trust_range_m_; }
 

@@ -18,6 +18,7 @@ fpas_add_module(planner
     src/far_contours.cpp
     src/far_planner.cpp
     src/d_star_lite.cpp
+    src/cost_to_go.cpp
     src/grid_planner.cpp
     src/oracle_planner.cpp
     src/planner.cpp

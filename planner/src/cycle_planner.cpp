@@ -88,8 +88,12 @@ PlanResult CyclePlanner::Plan(const Pose2& pose_estimate, const Vec2& goal_m) {
     }
   }
   // Nothing left to follow either: after enough such cycles the goal is out of reach.
-  result.status =
-      cycles_without_path_ >= shared_.unreachable_after_cycles ? PlanStatus::kUnreachable : PlanStatus::kNoPath;
+  if (cycles_without_path_ >= shared_.unreachable_after_cycles) {
+    if (std::optional<std::string> reason = UnreachableReason()) {
+      result.status = PlanStatus::kUnreachable;
+      result.unreachable_reason = std::move(*reason);
+    }
+  }
   return finish(result);
 }
 

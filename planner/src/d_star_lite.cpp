@@ -63,18 +63,20 @@ void DStarLite::Read(const ObstacleLayer& layer, std::int32_t i) {
   ground_z_m_[k] = z ? static_cast<float>(*z) : 0.0F;
 }
 
-double DStarLite::Cost(std::int32_t a, int k) const {
-  const CellIndex ca = CellAt(a);
+double DStarLite::Cost(std::int32_t a, const CellIndex& ca, int k) const {
   const CellIndex cb{ca.x + kDx[k], ca.y + kDy[k]};
   if (!Contains(cb)) return kInfinity;
-  const std::int32_t b = IndexOf(cb);
-  const auto ua = static_cast<std::size_t>(a), ub = static_cast<std::size_t>(b);
+  // Flat indices: b and (for a diagonal) the two corner cells lie in the window with a and b.
+  const auto ua = static_cast<std::size_t>(a);
+  const auto ub = static_cast<std::size_t>(a + kDx[k] + kDy[k] * width_);
   if (!passable_[ua] || !passable_[ub]) return kInfinity;
   if (height_known_[ua] && height_known_[ub] && std::abs(ground_z_m_[ua] - ground_z_m_[ub]) > max_step_m_)
     return kInfinity;
   const double factor = 1.0 + 0.5 * caution_cost_factor_ * (caution_[ua] + caution_[ub]);
   if (k >= 4) {  // no corner cutting
-    if (!Passable({ca.x + kDx[k], ca.y}) || !Passable({ca.x, ca.y + kDy[k]})) return kInfinity;
+    if (!passable_[ua + static_cast<std::size_t>(kDx[k])] || !passable_[static_cast<std::size_t>(a + kDy[k] * width_)]) {
+      return kInfinity;
+    }
     return factor * resolution_m_ * kSqrt2;
   }
   return factor * resolution_m_;
@@ -120,10 +122,8 @@ double DStarLite::BestSuccessor(std::int32_t u) const {
   double best = kInfinity;
   const CellIndex c = CellAt(u);
   for (int k = 0; k < 8; ++k) {
-    const CellIndex n{c.x + kDx[k], c.y + kDy[k]};
-    if (!Contains(n)) continue;
-    const double cost = Cost(u, k);
-    if (cost < kInfinity) best = std::min(best, cost + g_[static_cast<std::size_t>(IndexOf(n))]);
+    const double cost = Cost(u, c, k);  // infinite outside the window
+    if (cost < kInfinity) best = std::min(best, cost + g_[static_cast<std::size_t>(u + kDx[k] + kDy[k] * width_)]);
   }
   return best;
 }
@@ -199,49 +199,78 @@ double DStarLite::Plan(const CellIndex& start_cell) {
   if (!initialized() || !Contains(start_cell)) return kInfinity;
   MoveStart(start_cell);
   const std::int32_t start = IndexOf(start_cell);
-  const std::int32_t goal = IndexOf(goal_);
   const auto ks = static_cast<std::size_t>(start);
   while (CleanTop()) {
     const HeapEntry top = heap_.front();
     if (!(top.key < CalculateKey(start)) && rhs_[ks] <= g_[ks]) break;
-    const std::int32_t u = top.cell;
-    const auto k = static_cast<std::size_t>(u);
-    const Key new_key = CalculateKey(u);
-    ++last_expansions_;
-    if (top.key < new_key) {
-      Push(u, new_key);
-      continue;
+    ExpandTop();
+  }
+  CompactHeap();
+  return rhs_[ks];
+}
+
+std::size_t DStarLite::PlanAll(std::size_t max_expansions) {
+  last_expansions_ = 0;
+  if (!initialized()) return 0;
+  if (last_start_ >= 0) throw InputError("DStarLite::PlanAll: the search already has a start (use Plan)");
+  while (last_expansions_ < max_expansions && CleanTop()) ExpandTop();
+  CompactHeap();
+  return last_expansions_;
+}
+
+bool DStarLite::Settled() { return !CleanTop(); }
+
+double DStarLite::CostToGoal(const CellIndex& cell) const {
+  if (!initialized() || !Contains(cell)) return kInfinity;
+  const auto k = static_cast<std::size_t>(IndexOf(cell));
+  return std::min(g_[k], rhs_[k]);
+}
+
+// One step of ComputeShortestPath: the queue's top vertex is settled (overconsistent) or raised
+// (underconsistent), and its predecessors' lookahead updated.
+void DStarLite::ExpandTop() {
+  const HeapEntry top = heap_.front();
+  const std::int32_t goal = IndexOf(goal_);
+  const std::int32_t u = top.cell;
+  const auto k = static_cast<std::size_t>(u);
+  const Key new_key = CalculateKey(u);
+  ++last_expansions_;
+  if (top.key < new_key) {
+    Push(u, new_key);
+    return;
+  }
+  const CellIndex c = CellAt(u);
+  if (g_[k] > rhs_[k]) {  // overconsistent: settle
+    g_[k] = rhs_[k];
+    in_open_[k] = 0;
+    for (int d = 0; d < 8; ++d) {
+      const CellIndex n{c.x + kDx[d], c.y + kDy[d]};
+      if (!Contains(n)) continue;
+      const std::int32_t p = IndexOf(n);
+      if (p == goal) continue;
+      const double cost = Cost(p, n, kOpposite[d]);  // the predecessor's move onto u
+      if (cost < kInfinity) {
+        auto& rhs = rhs_[static_cast<std::size_t>(p)];
+        rhs = std::min(rhs, cost + g_[k]);
+      }
+      UpdateVertex(p);
     }
-    const CellIndex c = CellAt(u);
-    if (g_[k] > rhs_[k]) {  // overconsistent: settle
-      g_[k] = rhs_[k];
-      in_open_[k] = 0;
-      for (int d = 0; d < 8; ++d) {
-        const CellIndex n{c.x + kDx[d], c.y + kDy[d]};
-        if (!Contains(n)) continue;
-        const std::int32_t p = IndexOf(n);
-        if (p == goal) continue;
-        const double cost = Cost(p, kOpposite[d]);  // the predecessor's move onto u
-        if (cost < kInfinity) {
-          auto& rhs = rhs_[static_cast<std::size_t>(p)];
-          rhs = std::min(rhs, cost + g_[k]);
-        }
-        UpdateVertex(p);
-      }
-    } else {  // underconsistent: raise, and let u and its predecessors look again
-      g_[k] = kInfinity;
-      if (u != goal) rhs_[k] = BestSuccessor(u);
-      UpdateVertex(u);
-      for (int d = 0; d < 8; ++d) {
-        const CellIndex n{c.x + kDx[d], c.y + kDy[d]};
-        if (!Contains(n)) continue;
-        const std::int32_t p = IndexOf(n);
-        if (p == goal) continue;
-        rhs_[static_cast<std::size_t>(p)] = BestSuccessor(p);
-        UpdateVertex(p);
-      }
+  } else {  // underconsistent: raise, and let u and its predecessors look again
+    g_[k] = kInfinity;
+    if (u != goal) rhs_[k] = BestSuccessor(u);
+    UpdateVertex(u);
+    for (int d = 0; d < 8; ++d) {
+      const CellIndex n{c.x + kDx[d], c.y + kDy[d]};
+      if (!Contains(n)) continue;
+      const std::int32_t p = IndexOf(n);
+      if (p == goal) continue;
+      rhs_[static_cast<std::size_t>(p)] = BestSuccessor(p);
+      UpdateVertex(p);
     }
   }
+}
+
+void DStarLite::CompactHeap() {
   // Compact the heap when stale entries dominate (they cost log n each on every push).
   if (heap_.size() > 4096 &&
       heap_.size() > 8 * static_cast<std::size_t>(std::count(in_open_.begin(), in_open_.end(), 1))) {
@@ -253,7 +282,6 @@ double DStarLite::Plan(const CellIndex& start_cell) {
     heap_ = std::move(live);
     std::make_heap(heap_.begin(), heap_.end(), std::greater<>());
   }
-  return rhs_[ks];
 }
 
 std::vector<CellIndex> DStarLite::Path(const CellIndex& start_cell) const {
@@ -271,7 +299,7 @@ std::vector<CellIndex> DStarLite::Path(const CellIndex& start_cell) const {
     for (int k = 0; k < 8; ++k) {
       const CellIndex n{c.x + kDx[k], c.y + kDy[k]};
       if (!Contains(n)) continue;
-      const double cost = Cost(u, k);
+      const double cost = Cost(u, c, k);
       if (!(cost < kInfinity)) continue;
       const std::int32_t j = IndexOf(n);
       const double total = cost + g_[static_cast<std::size_t>(j)];

@@ -1,10 +1,8 @@
 #include "fpas/planner/fpas_equations.h"
 
 #include <algorithm>
-#include <limits>
-
-#include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace fpas::planner {
 
@@ -17,10 +15,14 @@ const char* ToString(StageMargin margin) {
   return "?";
 }
 
+GoalDistance StraightLineTo(const Vec2& goal_m) {
+  return [goal_m](const Vec2& p) { return (p - goal_m).norm(); };
+}
+
 double Sigmoid(double x_m, double k1, double k2_m) { return k1 * (1.0 / (1.0 + std::exp(-x_m / k2_m)) - 0.5); }
 
 double GoalDist(double path_length_m, const Vec2& path_end_m, const Vec2& goal_m) {
-  return path_length_m + (path_end_m - goal_m).norm();
+  return GoalDist(path_length_m, (path_end_m - goal_m).norm());
 }
 
 double Objective(double path_gain, double sigmoid_value, double goal_dist_m) {
@@ -37,13 +39,14 @@ bool AdaptiveSpacingAccepts(double distance_m, double delta_min_m, double delta_
   return distance_m > delta_min_m * scale && distance_m < delta_max_m * scale;
 }
 
-std::optional<std::size_t> ClosestToGoal(const std::vector<Frontier>& frontiers, const Vec2& goal_m,
+std::optional<std::size_t> ClosestToGoal(const std::vector<Frontier>& frontiers, const GoalDistance& to_goal,
                                          const std::vector<bool>& skip) {
   std::optional<std::size_t> best;
   double best_d = 0.0;
   for (std::size_t i = 0; i < frontiers.size(); ++i) {
     if (i < skip.size() && skip[i]) continue;
-    const double d = (frontiers[i].position_m - goal_m).norm();
+    const double d = to_goal(frontiers[i].position_m);
+    if (!std::isfinite(d)) continue;
     if (!best || d < best_d) {
       best = i;
       best_d = d;
@@ -52,13 +55,14 @@ std::optional<std::size_t> ClosestToGoal(const std::vector<Frontier>& frontiers,
   return best;
 }
 
-std::optional<std::size_t> LeastCostToGo(const std::vector<Frontier>& frontiers, const Vec2& robot_m, const Vec2& goal_m,
-                                         const std::vector<bool>& skip) {
+std::optional<std::size_t> LeastCostToGo(const std::vector<Frontier>& frontiers, const Vec2& robot_m,
+                                         const GoalDistance& to_goal, const std::vector<bool>& skip) {
   std::optional<std::size_t> best;
   double best_cost = 0.0;
   for (std::size_t i = 0; i < frontiers.size(); ++i) {
     if (i < skip.size() && skip[i]) continue;
-    const double cost = (frontiers[i].position_m - robot_m).norm() + (frontiers[i].position_m - goal_m).norm();
+    const double cost = (frontiers[i].position_m - robot_m).norm() + to_goal(frontiers[i].position_m);
+    if (!std::isfinite(cost)) continue;
     if (!best || cost < best_cost) {
       best = i;
       best_cost = cost;
@@ -76,8 +80,8 @@ Stage StageAfterDwell(Stage wanted, Stage held, double moved_since_switch_m, int
 }
 
 std::optional<Frontier> CommittedSubgoal(const std::optional<Vec2>& previous_subgoal_m, const std::vector<Frontier>& global,
-                                         const std::vector<Frontier>& local, const Vec2& goal_m, double match_radius_m,
-                                         double switch_margin_m) {
+                                         const std::vector<Frontier>& local, const GoalDistance& to_goal,
+                                         double match_radius_m, double switch_margin_m) {
   if (!previous_subgoal_m || switch_margin_m <= 0.0) return std::nullopt;
   std::optional<Frontier> match;
   double match_distance_m = match_radius_m;
@@ -91,26 +95,29 @@ std::optional<Frontier> CommittedSubgoal(const std::optional<Vec2>& previous_sub
     }
   }
   if (!match) return std::nullopt;
+  const double match_to_goal_m = to_goal(match->position_m);
+  if (!std::isfinite(match_to_goal_m)) return std::nullopt;  // walled off since it was chosen
   double best_global_to_goal_m = std::numeric_limits<double>::infinity();
-  for (const Frontier& f : global) best_global_to_goal_m = std::min(best_global_to_goal_m, (f.position_m - goal_m).norm());
-  if ((match->position_m - goal_m).norm() > best_global_to_goal_m + switch_margin_m) return std::nullopt;
+  for (const Frontier& f : global) best_global_to_goal_m = std::min(best_global_to_goal_m, to_goal(f.position_m));
+  if (match_to_goal_m > best_global_to_goal_m + switch_margin_m) return std::nullopt;
   return match;
 }
 
-StageDecision SelectStage(const Vec2& robot_m, const Vec2& goal_m, const std::vector<Frontier>& local,
+StageDecision SelectStage(const Vec2& robot_m, const GoalDistance& to_goal, const std::vector<Frontier>& local,
                           const std::vector<Frontier>& global, double beta1_m, double beta2_m, StageMargin margin) {
   StageDecision decision;
-  if (local.empty()) {  // Alg. 1 lines 2-4
+  decision.best_local = ClosestToGoal(local, to_goal);  // line 5
+  if (!decision.best_local) {  // Alg. 1 lines 2-4 (no local frontier that leads anywhere)
     decision.stage = Stage::kReplanning;
     return decision;
   }
-  decision.best_local = ClosestToGoal(local, goal_m);  // line 5
   const Vec2& f_hat = local[*decision.best_local].position_m;
   const double hat_to_robot = (f_hat - robot_m).norm();
-  const double hat_to_goal = (f_hat - goal_m).norm();
+  const double hat_to_goal = to_goal(f_hat);
   for (std::size_t i = 0; i < global.size(); ++i) {  // lines 7-14
     const Vec2& f = global[i].position_m;
-    const double f_to_goal = (f - goal_m).norm();
+    const double f_to_goal = to_goal(f);
+    if (!std::isfinite(f_to_goal)) continue;
     const double f_to_robot = (f - robot_m).norm();
     bool better = false;
     switch (margin) {

@@ -24,7 +24,8 @@ std::optional<Vec2> NearestTraversableWithin(const TraversabilityGrid& grid, con
 }  // namespace
 
 FpasPlanner::FpasPlanner(const FpasOptions& options, std::string name)
-    : CyclePlanner(options.shared, std::move(name), /*free_space_view=*/false),
+    : CyclePlanner(options.shared, std::move(name),
+                   /*free_space_view=*/options.goal_distance == FpasOptions::GoalDistanceRule::kMap),
       options_(options),
       frontiers_(options.frontiers),
       tree_(options.rrt),
@@ -36,18 +37,55 @@ FpasPlanner::FpasPlanner(const FpasOptions& options, std::string name)
                      ", " + std::to_string(options.delta_max_m) + ")");
   }
   if (options.k2_m <= 0.0) throw InputError("FpasOptions: k2_m must be > 0");
+  if (options.goal_distance == FpasOptions::GoalDistanceRule::kMap) {
+    cost_to_go_.emplace(options.cost_to_go_margin_m, options.cost_to_go_max_cells, options.cost_to_go_repair_budget);
+  }
+}
+
+double FpasPlanner::ToGoal(const Vec2& p_m) const {
+  if (cost_to_go_) {
+    if (const std::optional<double> cost = cost_to_go_->At(p_m)) return *cost;
+  }
+  return (p_m - goal_m_).norm();
+}
+
+std::optional<std::string> FpasPlanner::UnreachableReason() const {
+  if (!cost_to_go_) return std::string("no path");  // the paper's reading: no path for long enough
+  return unreachable_reason_;
 }
 
 void FpasPlanner::OnNewGoal() {
   previous_target_m_.reset();
   previous_subgoal_m_.reset();
   dwell_stage_ = Stage::kNone;
+  path_stage_ = Stage::kNone;  // the cost-to-go field is brought up to date for the new goal
 }
 
 // Alg. 1-3, one cycle: frontiers, the tree and its gains, the global graph, then the stages.
 std::optional<Path2> FpasPlanner::PlanPath(const Vec2& vehicle, const Vec2& goal_m, bool /*new_goal*/) {
   const TraversabilityGrid& grid = map_.Grid();
   Stopwatch watch;
+  goal_m_ = goal_m;
+  if (cost_to_go_) {
+    // The layer changes only within its trust range (plus the inflation) of the scans.
+    const double reach_m = Layer().trust_range_m() + grid.options().inflation_radius_m + 2.0;
+    // While the last cycle drove straight to the goal the field is not read: its repair waits.
+    if (path_stage_ == Stage::kDirectToGoal && cost_to_go_->valid()) {
+      cost_to_go_->Defer(vehicle);
+    } else {
+      cost_to_go_->Update(Layer(), vehicle, goal_m, options_.shared.goal_tolerance_m, reach_m);
+    }
+  }
+  const GoalDistance to_goal = [this](const Vec2& p) { return ToGoal(p); };
+  diagnostics_.cost_to_go_ms = watch.ElapsedMilliseconds();
+  unreachable_reason_.reset();
+  if (cost_to_go_ && cost_to_go_->Encloses(vehicle)) {
+    // The known map walls the goal off: no exploring helps (after unreachable_after_cycles such
+    // cycles the goal is declared unreachable; the map may still open up until then).
+    unreachable_reason_ = "enclosed";
+    return std::nullopt;
+  }
+  watch.Restart();
   frontiers_.Update(grid, vehicle);
   diagnostics_.frontier_ms = watch.ElapsedMilliseconds();
   const auto& local = frontiers_.Local();
@@ -55,8 +93,18 @@ std::optional<Path2> FpasPlanner::PlanPath(const Vec2& vehicle, const Vec2& goal
   diagnostics_.openness = openness;
 
   // Alg. 1 decides the stage; F_hat also steers the tree's sampling.
-  const StageDecision decision =
-      SelectStage(vehicle, goal_m, local, frontiers_.Global(), options_.beta1_m, options_.beta2_m, options_.stage_margin);
+  StageDecision decision =
+      SelectStage(vehicle, to_goal, local, frontiers_.Global(), options_.beta1_m, options_.beta2_m, options_.stage_margin);
+  // Through the map, Alg. 1's question "is a global frontier a better bet than the local ones?"
+  // has a direct answer: the optimistic drive to the goal leaves known space at one frontier; it
+  // is a global one when that point lies beyond the local range. The answer changes only when the
+  // map changes the drive, never as the vehicle rocks in place (the tunnel junction's flips).
+  if (cost_to_go_ && decision.best_local) {
+    if (const std::optional<Path2> drive = CostToGoPath(vehicle)) {
+      const bool beyond_local = PathLength(*drive) > options_.frontiers.local_radius_m;
+      decision.stage = beyond_local ? Stage::kReplanning : Stage::kReactive;
+    }
+  }
   std::optional<Vec2> bias;
   if (decision.best_local) bias = local[*decision.best_local].position_m;
   const Stage wanted = StageAfterDwell(decision.stage, dwell_stage_, (vehicle - dwell_anchor_m_).norm(), dwell_cycles_,
@@ -87,17 +135,24 @@ std::optional<Path2> FpasPlanner::PlanPath(const Vec2& vehicle, const Vec2& goal
     path = ReactiveStage(vehicle, goal_m);
     if (!path) {  // no informative path (Eq. 5 is empty): fall back to backtracking
       stage = Stage::kReplanning;
-      path = ReplanningStage(vehicle, goal_m);
+      path = ReplanningStage(vehicle);
     }
   } else if (!path) {
     stage = Stage::kReplanning;
-    path = ReplanningStage(vehicle, goal_m);
+    path = ReplanningStage(vehicle);
     if (!path && !local.empty()) {  // nothing to backtrack to: keep exploring locally
       stage = Stage::kReactive;
       path = ReactiveStage(vehicle, goal_m);
     }
   }
+  if (!path && cost_to_go_) {  // neither stage has a way: the known part of the optimistic drive
+    stage = Stage::kReplanning;
+    path = CostToGoPath(vehicle);
+  }
   diagnostics_.graph_ms = watch.ElapsedMilliseconds();
+  // An honest unreachable: only when the known map walls the vehicle off from the goal, or no
+  // frontier is left to explore (and so nothing this cycle found a way).
+  if (!path && frontiers_.Local().empty() && frontiers_.Global().empty()) unreachable_reason_ = "no frontier left";
   if (path && stage != Stage::kDirectToGoal) {
     if (stage != dwell_stage_) {
       dwell_stage_ = stage;
@@ -172,7 +227,11 @@ std::optional<Path2> FpasPlanner::ReactiveStage(const Vec2& vehicle_m, const Vec
   double best_score = 0.0;
   for (std::size_t i = 1; i < nodes.size(); ++i) {
     if (nodes[i].path_gain == 0.0) continue;
-    const double obj = Objective(nodes[i].path_gain, s, GoalDist(nodes[i].cost_m, nodes[i].position_m, goal_m));
+    // Eq. 2 with dist(n_end, g) read through the map (ToGoal): a branch toward a wall the goal
+    // lies behind no longer looks closest.
+    const double goal_dist_m = GoalDist(nodes[i].cost_m, ToGoal(nodes[i].position_m));
+    if (!std::isfinite(goal_dist_m)) continue;  // the branch ends where the map walls off the goal
+    const double obj = Objective(nodes[i].path_gain, s, goal_dist_m);
     // Commitment: the node the previous cycle chose keeps a bonus, so near-ties between random
     // tree paths do not flip the vehicle's heading every cycle (not in the paper; see docs).
     const bool previous = previous_target_m_ &&
@@ -198,7 +257,7 @@ std::optional<Path2> FpasPlanner::ReactiveStage(const Vec2& vehicle_m, const Vec
 // afar (through a gap, down a corridor) may lie metres from any graph node: it is reachable when
 // one of the graph nodes nearest it joins it through known free space. Frontiers no nearby graph
 // node can join are dropped (they are "unreachable") and the next one is tried.
-std::optional<Path2> FpasPlanner::ReplanningStage(const Vec2& vehicle_m, const Vec2& goal_m) {
+std::optional<Path2> FpasPlanner::ReplanningStage(const Vec2& vehicle_m) {
   // The graph nodes the vehicle can join, found once for every search below.
   const std::vector<int> starts = GraphStartNodes(vehicle_m);
   // A path that ends where the vehicle already is: the subgoal was reached and is still a
@@ -208,8 +267,13 @@ std::optional<Path2> FpasPlanner::ReplanningStage(const Vec2& vehicle_m, const V
     return path && (path->back() - vehicle_m).norm() <= options_.shared.goal_tolerance_m;
   };
   // The committed subgoal goes first; if it no longer leads anywhere it is forgotten.
+  const GoalDistance to_goal = [this](const Vec2& p) { return ToGoal(p); };
+  // A global frontier the known map walls off from the goal leads nowhere: dropped for good.
+  for (std::size_t i = frontiers_.Global().size(); i-- > 0;) {
+    if (!std::isfinite(to_goal(frontiers_.Global()[i].position_m))) frontiers_.DropGlobal(i);
+  }
   if (const std::optional<Frontier> committed =
-          CommittedSubgoal(previous_subgoal_m_, frontiers_.Global(), frontiers_.Local(), goal_m,
+          CommittedSubgoal(previous_subgoal_m_, frontiers_.Global(), frontiers_.Local(), to_goal,
                            options_.subgoal_match_radius_m, options_.subgoal_switch_margin_m)) {
     std::optional<Path2> path = PathToSubgoal(starts, vehicle_m, *committed);
     if (path && !arrived(path)) return path;
@@ -225,12 +289,16 @@ std::optional<Path2> FpasPlanner::ReplanningStage(const Vec2& vehicle_m, const V
   std::vector<Vec2> visited;
   std::optional<Path2> path;
   for (int attempt = 0; attempt < options_.max_subgoal_attempts && !path; ++attempt) {
-    const auto index = options_.stage_margin == StageMargin::kCostToGo ? LeastCostToGo(frontiers_.Global(), vehicle_m, goal_m, tried)
-                                                                        : ClosestToGoal(frontiers_.Global(), goal_m, tried);
+    const auto index = options_.stage_margin == StageMargin::kCostToGo
+                           ? LeastCostToGo(frontiers_.Global(), vehicle_m, to_goal, tried)
+                           : ClosestToGoal(frontiers_.Global(), to_goal, tried);
     if (!index) break;
     tried[*index] = true;
     const Frontier candidate = frontiers_.Global()[*index];
     path = PathToSubgoal(starts, vehicle_m, candidate);
+    // The graph may not serve a frontier the vehicle can reach (a corridor the sparse graph has
+    // no node in yet): through the map, a frontier is dropped only when no known path joins it.
+    if (!path && cost_to_go_) path = KnownPathToSubgoal(vehicle_m, candidate);
     // Unreachable: no nearby graph node joins it, or Dijkstra cannot reach those that do.
     if (!path) unreachable.push_back(*index);
     if (arrived(path)) {
@@ -243,6 +311,40 @@ std::optional<Path2> FpasPlanner::ReplanningStage(const Vec2& vehicle_m, const V
   // After the drops by index: marking re-orders nothing but removes entries.
   for (const Vec2& spot : visited) frontiers_.MarkVisited(spot);
   if (!path) previous_subgoal_m_.reset();
+  return path;
+}
+
+// The optimistic drive's cells from the vehicle while they are known traversable; it ends where
+// the drive enters unknown space (a frontier), and is no path when it runs into a known obstacle
+// first (the free-space view has not confirmed it yet) or is shorter than a cell.
+std::optional<Path2> FpasPlanner::CostToGoPath(const Vec2& vehicle_m) const {
+  const TraversabilityGrid& grid = map_.Grid();
+  const std::vector<CellIndex> cells = cost_to_go_->PathFrom(vehicle_m);
+  Path2 path{vehicle_m};
+  bool leaving = true;  // the vehicle may stand in an inflation: its first cells need not be traversable
+  for (std::size_t i = 1; i < cells.size(); ++i) {
+    if (grid.IsTraversable(cells[i])) {
+      leaving = false;
+      path.push_back(grid.CenterOf(cells[i]));
+      continue;
+    }
+    if (leaving && grid.State(cells[i]) != CellState::kObstacle) continue;
+    if (grid.State(cells[i]) != CellState::kUnknown) return std::nullopt;
+    break;
+  }
+  if (path.size() < 2 || (path.back() - vehicle_m).norm() < grid.resolution_m()) return std::nullopt;
+  return path;
+}
+
+// Over known traversable cells from the vehicle to the subgoal, in a window around both.
+std::optional<Path2> FpasPlanner::KnownPathToSubgoal(const Vec2& vehicle_m, const Frontier& subgoal) {
+  const TraversabilityGrid& grid = map_.Grid();
+  const std::optional<Vec2> target = NearestTraversableWithin(grid, subgoal.position_m, options_.shared.goal_tolerance_m);
+  if (!target) return std::nullopt;
+  std::optional<Path2> path = ShortestKnownPath(grid, vehicle_m, *target);
+  if (!path) return std::nullopt;
+  diagnostics_.subgoal = Lift(subgoal.position_m, subgoal.ground_z_m);
+  previous_subgoal_m_ = subgoal.position_m;
   return path;
 }
 

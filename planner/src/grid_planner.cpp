@@ -5,6 +5,7 @@
 
 #include "fpas/common/error.h"
 #include "fpas/common/stopwatch.h"
+#include "fpas/planner/cost_to_go.h"
 #include "fpas/planner/path_tools.h"
 
 namespace fpas::planner {
@@ -29,18 +30,9 @@ std::optional<Path2> GridPlanner::PlanPath(const Vec2& vehicle_m, const Vec2& go
 
   // A new search for a new goal cell, or when the vehicle has left the window.
   if (new_goal || !search_.initialized() || !(search_.goal() == target_cell) || !search_.Contains(start_cell)) {
-    const TraversabilityOptions& t = grid.options();
-    const Vec2 region_size = t.region_max_m - t.region_min_m;
-    CellIndex lo, hi;
-    if (region_size.allFinite() && (region_size.x() / grid.resolution_m()) * (region_size.y() / grid.resolution_m()) <=
-                                       static_cast<double>(options_.max_window_cells)) {
-      lo = grid.IndexOf(t.region_min_m);
-      hi = grid.IndexOf(t.region_max_m);
-    } else {
-      lo = grid.IndexOf(start->cwiseMin(*target) - Vec2::Constant(options_.window_margin_m));
-      hi = grid.IndexOf(start->cwiseMax(*target) + Vec2::Constant(options_.window_margin_m));
-    }
-    search_.Reset(layer, lo, hi.x - lo.x + 1, hi.y - lo.y + 1, target_cell, options_.caution_cost_factor);
+    const SearchWindow window =
+        SearchWindowFor(grid, *start, *target, options_.window_margin_m, options_.max_window_cells);
+    search_.Reset(layer, window.lo, window.width(), window.height(), target_cell, options_.caution_cost_factor);
     ++resets_;
   } else {
     // The layer changes only within its trust range (plus the inflation) of the scans, and the

@@ -93,6 +93,7 @@ FpasOptions WithPaperStageRules(FpasOptions options) {
   options.stage_margin = StageMargin::kLiteral;
   options.subgoal_switch_margin_m = 0.0;
   options.stage_dwell_m = 0.0;
+  options.goal_distance = FpasOptions::GoalDistanceRule::kStraightLine;
   return options;
 }
 

@@ -55,6 +55,18 @@ TEST(ClosedLoop, BacksOutOfTheMazesDeadEndAndReachesTheGoal) {
   EXPECT_LT(r.travel_distance_m, 3.5 * optimal[0]);
 }
 
+TEST(ClosedLoop, FindsTheGoalBehindTheLongerBranchPastTwoDeadEndsAndALoop) {
+  const worlds::WorldSpec world = testing::TwoDeadEndsAndALoopWorld();
+  const std::vector<double> optimal = OptimalLegs(world);
+  const EpisodeResult r = RunEpisode(world, Budget(300.0), optimal);
+  std::printf("two dead ends and a loop: travel %.1f m, optimal %.1f m, sim %.1f s, %d replanning cycles, %d "
+              "collisions\n",
+              r.travel_distance_m, optimal[0], r.sim_time_s, r.goals[0].replanning_cycles, r.collisions);
+  ASSERT_TRUE(r.success) << r.end_reason;
+  EXPECT_EQ(r.collisions, 0);
+  EXPECT_LT(r.travel_distance_m, 4.0 * optimal[0]) << "a wander, not two dead ends";
+}
+
 TEST(ClosedLoop, CrossesTheGarageHallUnderItsCeilingThroughTheDoorAndBack) {
   const worlds::WorldSpec world = testing::GarageLikeWorld();
   const std::vector<double> optimal = OptimalLegs(world);

@@ -184,7 +184,11 @@ TEST(FpasPlanner, EnclosedRoomWithNoFrontierIsUnreachable) {
   FillRect(grid, Vec2(-4.5, -4.5), Vec2(4.5, 4.5), CellState::kFree);
   EXPECT_EQ(planner.Plan(At(0, 0), Vec2(20, 0)).status, PlanStatus::kNoPath);
   EXPECT_EQ(planner.Plan(At(0, 0), Vec2(20, 0)).status, PlanStatus::kNoPath);
-  EXPECT_EQ(planner.Plan(At(0, 0), Vec2(20, 0)).status, PlanStatus::kUnreachable);
+  // The obstacle layer never read the walls (no scan, no ObserveAt), so the goal is not known to
+  // be enclosed; but nothing is left to explore.
+  const PlanResult verdict = planner.Plan(At(0, 0), Vec2(20, 0));
+  EXPECT_EQ(verdict.status, PlanStatus::kUnreachable);
+  EXPECT_EQ(verdict.unreachable_reason, "no frontier left");
   // A new goal inside the room is reached directly: the map persists across goals.
   const PlanResult r = planner.Plan(At(0, 0), Vec2(3, 3));
   EXPECT_EQ(r.status, PlanStatus::kPathFound);

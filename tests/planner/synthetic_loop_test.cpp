@@ -22,6 +22,8 @@ using testing::SyntheticWorld;
 
 struct LoopOutcome {
   PlanStatus final_status = PlanStatus::kNoPath;
+  std::string unreachable_reason;
+  Vec2 final_position_m = Vec2::Zero();
   int cycles = 0;
   double travelled_m = 0.0;
   double min_clearance_m = 1e9;
@@ -58,6 +60,8 @@ LoopOutcome Drive(FpasPlanner& planner, const SyntheticWorld& world, Pose2& pose
     out.plan_ms += planner.Diagnostics().plan_ms;
     out.graph_nodes = planner.Diagnostics().graph_node_count;
     out.final_status = r.status;
+    out.unreachable_reason = r.unreachable_reason;
+    out.final_position_m = pose.position_m;
     if (r.status == PlanStatus::kGoalReached || r.status == PlanStatus::kUnreachable) break;
     if (r.status != PlanStatus::kPathFound) continue;
     out.replanning_cycles += r.stage == Stage::kReplanning ? 1 : 0;
@@ -165,6 +169,20 @@ TEST(SyntheticLoop, EscapesALongDeadEndCorridorByReplanning) {
   EXPECT_EQ(out.final_status, PlanStatus::kGoalReached) << "after " << out.cycles << " cycles";
   EXPECT_GT(out.replanning_cycles, 0);
   EXPECT_GT(out.min_clearance_m, 0.25);
+}
+
+TEST(SyntheticLoop, ReachesAGoalBehindAHundredMetreWallAndNeverCallsItUnreachable) {
+  SyntheticWorld world;
+  // The straight line to the goal is blocked by a 100 m wall; the way round its north or south
+  // end is about 100 m. A Euclidean cost-to-go prices every frontier along the wall as 10 m from
+  // the goal; the drive through the map knows better.
+  world.boxes.push_back(Box{Vec3(10.0, -50.0, 0.0), Vec3(10.4, 50.0, 2.5)});
+  const LoopOutcome out = Drive(world, Vec2(0, 0), Vec2(20, 0), 4000);
+  out.Print("hundred-metre wall");
+  EXPECT_EQ(out.final_status, PlanStatus::kGoalReached)
+      << "after " << out.cycles << " cycles: " << ToString(out.final_status) << " " << out.unreachable_reason;
+  EXPECT_GT(out.min_clearance_m, 0.25);
+  EXPECT_LT(out.travelled_m, 2.0 * 2.0 * std::hypot(10.0, 50.0)) << "a wander, not a detour";
 }
 
 }  // namespace

@@ -76,4 +76,28 @@ inline worlds::WorldSpec GarageLikeWorld() {
   return world;
 }
 
+/// Two dead ends and a loop (issue "FPAS reaches every reachable goal"): a walled 37 x 22 m area
+/// with a solid island in the middle. The straight line from the start to the goal runs into a
+/// 12 m pocket cut into the island (dead end 1); the south channel round the island is the
+/// shorter way and is closed near its east end (dead end 2); the north channel is longer, open,
+/// and splits round a pillar block (the loop). The goal lies east of the island.
+inline worlds::WorldSpec TwoDeadEndsAndALoopWorld() {
+  worlds::WorldSpec world = worlds::MakeFlatWorld();
+  world.name = "two-dead-ends-and-a-loop";
+  const double h = 2.5;
+  AddBox(world, Vec3(-3.3, -7.3, 0), Vec3(34.3, -7.0, h), "south wall");
+  AddBox(world, Vec3(-3.3, 13.0, 0), Vec3(34.3, 13.3, h), "north wall");
+  AddBox(world, Vec3(-3.3, -7.0, 0), Vec3(-3.0, 13.0, h), "west wall");
+  AddBox(world, Vec3(34.0, -7.0, 0), Vec3(34.3, 13.0, h), "east wall");
+  AddBox(world, Vec3(6.0, -3.0, 0), Vec3(24.0, 0.6, h), "island, south of the pocket");
+  AddBox(world, Vec3(6.0, 3.4, 0), Vec3(24.0, 7.0, h), "island, north of the pocket");
+  AddBox(world, Vec3(18.0, 0.6, 0), Vec3(24.0, 3.4, h), "island, the pocket's end (dead end 1)");
+  AddBox(world, Vec3(20.0, -7.0, 0), Vec3(20.3, -3.0, h), "south channel's end (dead end 2)");
+  AddBox(world, Vec3(12.0, 9.0, 0), Vec3(16.0, 11.0, h), "pillar block in the north channel (the loop)");
+  world.start.position_m = Vec2(0, 2);
+  world.start.yaw_rad = 0.0;
+  world.goals = {Vec2(29, 2)};
+  return world;
+}
+
 }  // namespace fpas::testing

@@ -66,6 +66,10 @@ class CyclePlanner : public Planner {
   virtual void OnNewGoal() {}
   /// Called at the end of every cycle, before plan_ms is taken: copy state into diagnostics_.
   virtual void FillDiagnostics() {}
+  /// Why the goal is out of reach, asked once unreachable_after_cycles cycles have passed with no
+  /// path and nothing left to follow; nullopt = it is not (keep trying). The baselines' rule is
+  /// those cycles themselves: "no path".
+  virtual std::optional<std::string> UnreachableReason() const { return std::string("no path"); }
   /// Every segment passable in the obstacle layer (the first may start inside an inflation): the
   /// free-space planners' PathStillUsable.
   bool PathPassable(const Path2& path) const;

@@ -48,6 +48,18 @@ class DStarLite {
   /// unreachable).
   std::vector<CellIndex> Path(const CellIndex& start) const;
 
+  /// Exhaustive mode, for a search that never gets a start (no MoveStart or Plan call): runs the
+  /// queue dry, so every cell's cost to the goal is exact (an incremental Dijkstra, LPA* with a
+  /// zero heuristic). After a Sync only the cells whose cost changed are touched again. Returns
+  /// the expansions it took. With max_expansions, it stops there and the next call goes on: the
+  /// costs of the cells still queued are stale meanwhile (Settled tells).
+  std::size_t PlanAll(std::size_t max_expansions = std::numeric_limits<std::size_t>::max());
+  /// Nothing left queued: every cost is exact for the map the search was told about.
+  bool Settled();
+  /// The cost from `cell` to the goal in metres (kInfinity when walled off or outside the window);
+  /// exact for every cell after PlanAll, and for the start after Plan.
+  double CostToGoal(const CellIndex& cell) const;
+
   const CellIndex& goal() const { return goal_; }
   const CellIndex& window_lo() const { return lo_; }
   int window_width() const { return width_; }
@@ -72,8 +84,9 @@ class DStarLite {
   std::int32_t IndexOf(const CellIndex& c) const { return (c.y - lo_.y) * width_ + (c.x - lo_.x); }
   CellIndex CellAt(std::int32_t i) const { return {lo_.x + i % width_, lo_.y + i / width_}; }
   void Read(const ObstacleLayer& layer, std::int32_t i);
-  /// Cost of the move from cell a to its neighbour b (k = direction index), or kInfinity.
-  double Cost(std::int32_t a, int k) const;
+  /// Cost of the move from cell a (flat index a, cell ca) to its neighbour in direction k, or
+  /// kInfinity (also when that neighbour lies outside the window).
+  double Cost(std::int32_t a, const CellIndex& ca, int k) const;
   double Heuristic(std::int32_t a, std::int32_t b) const;
   Key CalculateKey(std::int32_t s) const;
   void UpdateVertex(std::int32_t u);
@@ -81,6 +94,10 @@ class DStarLite {
   void Push(std::int32_t u, const Key& key);
   /// Drops stale heap entries; false when the queue is empty.
   bool CleanTop();
+  /// Settles or raises the vertex at the queue's top (call after CleanTop returned true).
+  void ExpandTop();
+  /// Rebuilds the heap when stale entries dominate it.
+  void CompactHeap();
 
   CellIndex lo_;
   int width_ = 0;

@@ -2,6 +2,7 @@
 // The FPAS paper's decision rules as pure functions (Alg. 1, Eq. 2-8), so each is unit-tested on
 // its own and reusable by the baselines. docs/algorithm.md maps every equation to these.
 
+#include <functional>
 #include <optional>
 #include <vector>
 
@@ -12,10 +13,18 @@
 
 namespace fpas::planner {
 
+/// How far a point is from the goal, in metres: the straight line (the paper's dist(., g)), or the
+/// optimistic drive through the map (CostToGoField). Infinite where the known map walls the point
+/// off from the goal: such a frontier leads nowhere.
+using GoalDistance = std::function<double(const Vec2&)>;
+GoalDistance StraightLineTo(const Vec2& goal_m);
+
 /// Eq. 3: S(x) = k1 (1 / (1 + exp(-x / k2)) - 1/2). Rises from 0 at x = 0 to k1 / 2.
 double Sigmoid(double x_m, double k1, double k2_m);
 
-/// Eq. 2: GoalDist(P) = PathLength(P) + dist(n_end, g).
+/// Eq. 2: GoalDist(P) = PathLength(P) + dist(n_end, g), with dist(n_end, g) given (a GoalDistance's)
+/// or the straight line.
+inline double GoalDist(double path_length_m, double end_to_goal_m) { return path_length_m + end_to_goal_m; }
 double GoalDist(double path_length_m, const Vec2& path_end_m, const Vec2& goal_m);
 
 /// Eq. 4: Obj(P) = I(P) S(dist(n0, g)) - GoalDist(P).
@@ -74,19 +83,39 @@ Stage StageAfterDwell(Stage wanted, Stage held, double moved_since_switch_m, int
 /// path led to, if a frontier (global, or local again as the vehicle nears it) still lies within
 /// match_radius_m of it and no global frontier is closer to the goal by more than switch_margin_m.
 std::optional<Frontier> CommittedSubgoal(const std::optional<Vec2>& previous_subgoal_m, const std::vector<Frontier>& global,
-                                         const std::vector<Frontier>& local, const Vec2& goal_m, double match_radius_m,
-                                         double switch_margin_m);
+                                         const std::vector<Frontier>& local, const GoalDistance& to_goal,
+                                         double match_radius_m, double switch_margin_m);
+inline std::optional<Frontier> CommittedSubgoal(const std::optional<Vec2>& previous_subgoal_m,
+                                                const std::vector<Frontier>& global, const std::vector<Frontier>& local,
+                                                const Vec2& goal_m, double match_radius_m, double switch_margin_m) {
+  return CommittedSubgoal(previous_subgoal_m, global, local, StraightLineTo(goal_m), match_radius_m, switch_margin_m);
+}
 
-StageDecision SelectStage(const Vec2& robot_m, const Vec2& goal_m, const std::vector<Frontier>& local,
-                          const std::vector<Frontier>& global, double beta1_m, double beta2_m,
-                          StageMargin margin = StageMargin::kLiteral);
+/// Every rule below reads dist(., g) through a GoalDistance; the Vec2 overloads are the straight
+/// line. Frontiers at an infinite distance are never chosen (not as F_hat, not as a trigger, not
+/// as a subgoal): with no local frontier left at a finite distance, Alg. 1 replans.
+StageDecision SelectStage(const Vec2& robot_m, const GoalDistance& to_goal, const std::vector<Frontier>& local,
+                          const std::vector<Frontier>& global, double beta1_m, double beta2_m, StageMargin margin);
+inline StageDecision SelectStage(const Vec2& robot_m, const Vec2& goal_m, const std::vector<Frontier>& local,
+                                 const std::vector<Frontier>& global, double beta1_m, double beta2_m,
+                                 StageMargin margin = StageMargin::kLiteral) {
+  return SelectStage(robot_m, StraightLineTo(goal_m), local, global, beta1_m, beta2_m, margin);
+}
 
 /// Eq. 6: index of the frontier closest to the goal (nullopt for an empty set); `skip` marks
 /// frontiers already found unreachable this cycle.
-std::optional<std::size_t> ClosestToGoal(const std::vector<Frontier>& frontiers, const Vec2& goal_m,
+std::optional<std::size_t> ClosestToGoal(const std::vector<Frontier>& frontiers, const GoalDistance& to_goal,
                                          const std::vector<bool>& skip = {});
+inline std::optional<std::size_t> ClosestToGoal(const std::vector<Frontier>& frontiers, const Vec2& goal_m,
+                                                const std::vector<bool>& skip = {}) {
+  return ClosestToGoal(frontiers, StraightLineTo(goal_m), skip);
+}
 /// The frontier with the least dist(robot, F) + dist(F, g) (StageMargin::kCostToGo), skipping `skip`.
-std::optional<std::size_t> LeastCostToGo(const std::vector<Frontier>& frontiers, const Vec2& robot_m, const Vec2& goal_m,
-                                         const std::vector<bool>& skip = {});
+std::optional<std::size_t> LeastCostToGo(const std::vector<Frontier>& frontiers, const Vec2& robot_m,
+                                         const GoalDistance& to_goal, const std::vector<bool>& skip = {});
+inline std::optional<std::size_t> LeastCostToGo(const std::vector<Frontier>& frontiers, const Vec2& robot_m,
+                                                const Vec2& goal_m, const std::vector<bool>& skip = {}) {
+  return LeastCostToGo(frontiers, robot_m, StraightLineTo(goal_m), skip);
+}
 
 }  // namespace fpas::planner

@@ -8,6 +8,7 @@
 #include <string_view>
 
 #include "fpas/common/rng.h"
+#include "fpas/planner/cost_to_go.h"
 #include "fpas/planner/cycle_planner.h"
 #include "fpas/planner/dsvp_graph.h"
 #include "fpas/planner/dynamic_rrt.h"
@@ -41,6 +42,20 @@ struct FpasOptions {
   /// Which way Alg. 1's beta2 test reads (fpas_equations.h). kCostToGo by default: 26% shorter
   /// forest runs than the literal rule over 10 seeds (docs/results.md); `fpas-paper` keeps it literal.
   StageMargin stage_margin = StageMargin::kCostToGo;
+  /// What dist(., g) means in Alg. 1's test, Eq. 2's GoalDist, Eq. 6's subgoal order and the
+  /// subgoal commitment: kMap, the optimistic drive through the map (cost_to_go.h: corridors, not
+  /// lines through walls; a frontier the map walls off is dropped, and the goal is declared
+  /// unreachable only when the map encloses it or no frontier is left); kStraightLine, the paper's
+  /// Euclidean distance (`fpas-paper`).
+  enum class GoalDistanceRule { kStraightLine, kMap };
+  GoalDistanceRule goal_distance = GoalDistanceRule::kMap;
+  /// kMap's search window: the world's bounds when at most this many cells, else the box around
+  /// vehicle and goal grown by cost_to_go_margin_m.
+  double cost_to_go_margin_m = 40.0;
+  std::size_t cost_to_go_max_cells = 2'000'000;
+  /// kMap: cells re-priced per cycle at most when the map changes (CostToGoField's repair budget;
+  /// about 1 ms of work on the 2-core VM). The rest waits for the next cycles.
+  std::size_t cost_to_go_repair_budget = 2000;
   /// Subgoal commitment: replanning keeps driving to the frontier it chose last time (while it is
   /// still a frontier, global or local again, and reachable) unless another global frontier is
   /// closer to the goal by more than this. Without it two near-tied frontiers on opposite sides
@@ -93,6 +108,15 @@ struct FpasOptions {
     v(FieldInfo{"beta1_m", "Alg. 1: a global frontier must be this much farther from the robot than F_hat (m)"}, beta1_m);
     v(FieldInfo{"beta2_m", "Alg. 1: the goal-distance margin of stage_margin's test (m)"}, beta2_m);
     v(FieldInfo{"stage_margin", "how Alg. 1's beta2 test reads"}, stage_margin);
+    v(FieldInfo{"goal_distance", "dist(., g): straight-line (the paper) or map (the drive through the map)"},
+      goal_distance);
+    v(FieldInfo{"cost_to_go_margin_m", "goal_distance map: the search box around vehicle and goal grows by this (m)", 1e-3},
+      cost_to_go_margin_m);
+    v(FieldInfo{"cost_to_go_max_cells", "goal_distance map: the world's bounds are the window when at most this many cells",
+                1, 1e9},
+      cost_to_go_max_cells);
+    v(FieldInfo{"cost_to_go_repair_budget", "goal_distance map: cells re-priced per cycle at most", 1, 1e12},
+      cost_to_go_repair_budget);
     v(FieldInfo{"subgoal_switch_margin_m", "keep the replanning subgoal unless another is this much closer to the goal (m)",
                 0.0},
       subgoal_switch_margin_m);
@@ -114,6 +138,14 @@ struct FpasOptions {
 };
 
 }  // namespace fpas::planner
+
+template <>
+struct fpas::EnumNames<fpas::planner::FpasOptions::GoalDistanceRule> {
+  static constexpr std::array<std::pair<planner::FpasOptions::GoalDistanceRule, std::string_view>, 2> kNames{{
+      {planner::FpasOptions::GoalDistanceRule::kStraightLine, "straight-line"},
+      {planner::FpasOptions::GoalDistanceRule::kMap, "map"},
+  }};
+};
 
 template <>
 struct fpas::EnumNames<fpas::planner::FpasOptions::GraphRule> {
@@ -152,11 +184,19 @@ class FpasPlanner final : public CyclePlanner {
   bool KeepsCommittedPath() const override { return false; }
   void OnNewGoal() override;
   void FillDiagnostics() override;
+  std::optional<std::string> UnreachableReason() const override;
 
   std::optional<Path2> DirectPath(const Vec2& vehicle_m, const Vec2& goal_requested_m);
   std::optional<Path2> ReactiveStage(const Vec2& vehicle_m, const Vec2& goal_m);
-  std::optional<Path2> ReplanningStage(const Vec2& vehicle_m, const Vec2& goal_m);
+  std::optional<Path2> ReplanningStage(const Vec2& vehicle_m);
+  /// goal_distance map, when neither stage has a path: the known part of the optimistic drive to
+  /// the goal, up to the frontier where it enters unknown space.
+  std::optional<Path2> CostToGoPath(const Vec2& vehicle_m) const;
+  /// The optimistic drive from p to the goal (goal_distance map, where the field covers p), else
+  /// the straight line.
+  double ToGoal(const Vec2& p_m) const;
   std::optional<Path2> PathToSubgoal(const std::vector<int>& starts, const Vec2& vehicle_m, const Frontier& subgoal);
+  std::optional<Path2> KnownPathToSubgoal(const Vec2& vehicle_m, const Frontier& subgoal);
   void UpdateGlobalGraph(const Vec2& vehicle_m, double openness);
   void TryAddGraphNode(const Vec3& p, double openness);
   std::vector<int> GraphStartNodes(const Vec2& from_m) const;
@@ -170,6 +210,9 @@ class FpasPlanner final : public CyclePlanner {
   Graph graph_;
   DsvpGraphBuilder dsvp_graph_;
   Rng rng_;
+  std::optional<CostToGoField> cost_to_go_;  // goal_distance map only
+  Vec2 goal_m_ = Vec2::Zero();               // this cycle's goal, for ToGoal
+  std::optional<std::string> unreachable_reason_;  // this cycle's, when the goal looks out of reach
   Stage path_stage_ = Stage::kNone;         // the stage of the path PlanPath returned last
   std::optional<Vec2> previous_target_m_;  // end node of the last reactive path
   std::optional<Vec2> previous_subgoal_m_;  // the frontier the last replanning path led to

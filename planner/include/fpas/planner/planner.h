@@ -36,6 +36,9 @@ struct PlanResult {
   PlanStatus status = PlanStatus::kNoPath;
   Path2 path;      ///< from the vehicle position onward, waypoints <= path_spacing_m apart
   Stage stage = Stage::kNone;
+  /// kUnreachable only: why ("enclosed": the known map walls the goal off; "no frontier left";
+  /// "no path": the baselines' rule, no path for SharedPlannerOptions::unreachable_after_cycles).
+  std::string unreachable_reason;
 };
 
 /// What the renderer and the metrics read after each call. Positions are world-frame, z = ground.
@@ -62,6 +65,7 @@ struct PlannerDiagnostics {
   double tree_ms = 0.0;               ///< re-root + expansion
   double gain_ms = 0.0;
   double graph_ms = 0.0;              ///< global-graph update + Dijkstra
+  double cost_to_go_ms = 0.0;         ///< FPAS's cost-to-go field repair (goal_distance map)
 };
 
 class Planner {

@@ -53,7 +53,7 @@ void CostToGoField::Update(const ObstacleLayer& layer, const Vec2& vehicle_m, co
     grown_margin_m_ = grow ? 2.0 * grown_margin_m_ : margin_m_;
     const SearchWindow window = SearchWindowFor(grid, vehicle_m, *target, grown_margin_m_, max_cells_);
     covers_region_ = window.whole_region;
-    search_.Reset(layer, window.lo, window.width(), window.height(), grid.IndexOf(*target));
+    search_.Reset(layer, window.lo, window.width(), window.height(), grid.IndexOf(*target), caution_cost_factor_);
     ++resets_;
     search_.PlanAll();
   } else {

@@ -75,6 +75,18 @@ PlanResult CyclePlanner::Plan(const Pose2& pose_estimate, const Vec2& goal_m) {
     return finish(result);
   }
   ++cycles_without_path_;
+  const auto verdict = [&]() -> std::optional<std::string> {
+    if (cycles_without_path_ < shared_.unreachable_after_cycles) return std::nullopt;
+    return UnreachableReason();
+  };
+  // A planner that knows why the goal is out of reach says so at once (no leftover path helps).
+  if (VerdictBeforeReuse()) {
+    if (std::optional<std::string> reason = verdict()) {
+      result.status = PlanStatus::kUnreachable;
+      result.unreachable_reason = std::move(*reason);
+      return finish(result);
+    }
+  }
   // A transient failure: drive on along what is left of the previous path while it is usable.
   if (previous_path_.size() >= 2) {
     const Path2 rest = RemainingPath(previous_path_, vehicle);
@@ -88,11 +100,9 @@ PlanResult CyclePlanner::Plan(const Pose2& pose_estimate, const Vec2& goal_m) {
     }
   }
   // Nothing left to follow either: after enough such cycles the goal is out of reach.
-  if (cycles_without_path_ >= shared_.unreachable_after_cycles) {
-    if (std::optional<std::string> reason = UnreachableReason()) {
-      result.status = PlanStatus::kUnreachable;
-      result.unreachable_reason = std::move(*reason);
-    }
+  if (std::optional<std::string> reason = verdict()) {
+    result.status = PlanStatus::kUnreachable;
+    result.unreachable_reason = std::move(*reason);
   }
   return finish(result);
 }

@@ -25,7 +25,8 @@ std::optional<Vec2> NearestTraversableWithin(const TraversabilityGrid& grid, con
 
 FpasPlanner::FpasPlanner(const FpasOptions& options, std::string name)
     : CyclePlanner(options.shared, std::move(name),
-                   /*free_space_view=*/options.goal_distance == FpasOptions::GoalDistanceRule::kMap),
+                   /*free_space_view=*/options.goal_distance == FpasOptions::GoalDistanceRule::kMap,
+                   options.cost_to_go_caution_radius_m),
       options_(options),
       frontiers_(options.frontiers),
       tree_(options.rrt),
@@ -38,7 +39,8 @@ FpasPlanner::FpasPlanner(const FpasOptions& options, std::string name)
   }
   if (options.k2_m <= 0.0) throw InputError("FpasOptions: k2_m must be > 0");
   if (options.goal_distance == FpasOptions::GoalDistanceRule::kMap) {
-    cost_to_go_.emplace(options.cost_to_go_margin_m, options.cost_to_go_max_cells, options.cost_to_go_repair_budget);
+    cost_to_go_.emplace(options.cost_to_go_margin_m, options.cost_to_go_max_cells, options.cost_to_go_repair_budget,
+                        options.cost_to_go_caution_cost_factor);
   }
 }
 
@@ -56,6 +58,7 @@ std::optional<std::string> FpasPlanner::UnreachableReason() const {
 
 void FpasPlanner::OnNewGoal() {
   previous_target_m_.reset();
+  abandoned_target_m_.reset();
   previous_subgoal_m_.reset();
   dwell_stage_ = Stage::kNone;
   path_stage_ = Stage::kNone;  // the cost-to-go field is brought up to date for the new goal
@@ -99,12 +102,11 @@ std::optional<Path2> FpasPlanner::PlanPath(const Vec2& vehicle, const Vec2& goal
   // has a direct answer: the optimistic drive to the goal leaves known space at one frontier; it
   // is a global one when that point lies beyond the local range. The answer changes only when the
   // map changes the drive, never as the vehicle rocks in place (the tunnel junction's flips).
-  if (cost_to_go_ && decision.best_local) {
-    if (const std::optional<Path2> drive = CostToGoPath(vehicle)) {
-      const bool beyond_local = PathLength(*drive) > options_.frontiers.local_radius_m;
-      decision.stage = beyond_local ? Stage::kReplanning : Stage::kReactive;
-    }
-  }
+  const std::optional<Path2> drive = cost_to_go_ ? CostToGoPath(vehicle) : std::nullopt;
+  // Beyond the local range as the frontier sets draw it (a straight-line radius): a bent drive to
+  // a frontier 14 m away is still the reactive stage's, whose tree reaches it.
+  const bool drive_beyond_local = drive && (drive->back() - vehicle).norm() > options_.frontiers.local_radius_m;
+  if (drive && decision.best_local) decision.stage = drive_beyond_local ? Stage::kReplanning : Stage::kReactive;
   std::optional<Vec2> bias;
   if (decision.best_local) bias = local[*decision.best_local].position_m;
   const Stage wanted = StageAfterDwell(decision.stage, dwell_stage_, (vehicle - dwell_anchor_m_).norm(), dwell_cycles_,
@@ -139,15 +141,23 @@ std::optional<Path2> FpasPlanner::PlanPath(const Vec2& vehicle, const Vec2& goal
     }
   } else if (!path) {
     stage = Stage::kReplanning;
-    path = ReplanningStage(vehicle);
+    // Through the map the subgoal is where the optimistic drive leaves known space, and the way
+    // there is the drive itself (the shortest over known cells). It need not be a frontier of the
+    // global set: one seen beyond the local range never was local, so never became global.
+    if (drive && (drive_beyond_local || local.empty())) {
+      path = drive;
+      diagnostics_.subgoal = Lift(drive->back(), grid.GroundZ(drive->back()));
+    } else {
+      path = ReplanningStage(vehicle);
+    }
     if (!path && !local.empty()) {  // nothing to backtrack to: keep exploring locally
       stage = Stage::kReactive;
       path = ReactiveStage(vehicle, goal_m);
     }
   }
-  if (!path && cost_to_go_) {  // neither stage has a way: the known part of the optimistic drive
+  if (!path && drive) {  // neither stage has a way: the known part of the optimistic drive
     stage = Stage::kReplanning;
-    path = CostToGoPath(vehicle);
+    path = drive;
   }
   diagnostics_.graph_ms = watch.ElapsedMilliseconds();
   // An honest unreachable: only when the known map walls the vehicle off from the goal, or no
@@ -204,6 +214,14 @@ std::optional<Path2> FpasPlanner::DirectPath(const Vec2& vehicle_m, const Vec2& 
     return path;
   }
   // Over known traversable cells: the goal's surroundings are mapped (docs/algorithm.md §6).
+  // Through the map: the optimistic drive, when it reaches the goal over known cells (it keeps off
+  // the walls where there is room, which the plain search below does not).
+  if (cost_to_go_) {
+    if (std::optional<Path2> drive = CostToGoPath(vehicle_m); drive && (drive->back() - goal_m).norm() <= grid.resolution_m()) {
+      drive->push_back(goal_m);
+      return drive;
+    }
+  }
   if (auto known = ShortestKnownPath(grid, vehicle_m, goal_m)) return known;
   // Through the global graph: only to a node with a traversable edge to the goal.
   for (int n : graph_.NodesWithin(goal_m, options_.delta_max_m * 2.0)) {
@@ -222,9 +240,17 @@ std::optional<Path2> FpasPlanner::DirectPath(const Vec2& vehicle_m, const Vec2& 
 std::optional<Path2> FpasPlanner::ReactiveStage(const Vec2& vehicle_m, const Vec2& goal_m) {
   const auto& nodes = tree_.Nodes();
   const double s = Sigmoid((vehicle_m - goal_m).norm(), options_.k1, options_.k2_m);
+  // No alternation (issue "FPAS reaches every reachable goal"): the target this stage turned away
+  // from last is not taken back while anything else is on offer. Two targets at a corridor's two
+  // ends trade the lead as the vehicle moves between them; each trade turned the car round.
+  const auto near = [](const std::optional<Vec2>& spot, const Vec2& p, double radius_m) {
+    return spot && (p - *spot).norm() < radius_m;
+  };
+  const double choice_radius_m = options_.frontiers.cluster_size_m;
   int best = -1;
   double best_obj = 0.0;
   double best_score = 0.0;
+  bool best_abandoned = false;
   for (std::size_t i = 1; i < nodes.size(); ++i) {
     if (nodes[i].path_gain == 0.0) continue;
     // Eq. 2 with dist(n_end, g) read through the map (ToGoal): a branch toward a wall the goal
@@ -237,15 +263,21 @@ std::optional<Path2> FpasPlanner::ReactiveStage(const Vec2& vehicle_m, const Vec
     const bool previous = previous_target_m_ &&
                           (nodes[i].position_m - *previous_target_m_).norm() < 0.5 * options_.rrt.min_node_spacing_m;
     const double score = obj + (previous ? options_.shared.path_commitment_m : 0.0);
-    if (best < 0 || score > best_score) {
+    const bool abandoned = cost_to_go_ && near(abandoned_target_m_, nodes[i].position_m, choice_radius_m) &&
+                           !near(previous_target_m_, nodes[i].position_m, choice_radius_m);
+    // Any node beats an abandoned one; among equals, the score decides.
+    if (best < 0 || (best_abandoned && !abandoned) || (abandoned == best_abandoned && score > best_score)) {
       best = static_cast<int>(i);
       best_obj = obj;
       best_score = score;
+      best_abandoned = abandoned;
     }
   }
   if (best < 0) return std::nullopt;
   diagnostics_.best_objective = best_obj;
-  previous_target_m_ = nodes[static_cast<std::size_t>(best)].position_m;
+  const Vec2& chosen = nodes[static_cast<std::size_t>(best)].position_m;
+  if (previous_target_m_ && !near(previous_target_m_, chosen, choice_radius_m)) abandoned_target_m_ = previous_target_m_;
+  previous_target_m_ = chosen;
   Path2 path;
   for (int v : tree_.PathTo(best)) path.push_back(nodes[static_cast<std::size_t>(v)].position_m);
   path.front() = vehicle_m;
@@ -472,8 +504,15 @@ void FpasPlanner::TryAddGraphNode(const Vec3& p, double openness) {
 // Greedy traversable shortcuts (look-ahead <= 10 m), then waypoints every path_spacing_m.
 Path2 FpasPlanner::FinishPath(const Path2& path) const {
   const TraversabilityGrid& grid = map_.Grid();
+  // Through the map, shortcuts of the field's drives (replanning, direct) also stay out of the
+  // caution zone past the first segment, as `grid`'s do: they must not bring a path back against
+  // the walls the field kept it away from. The reactive stage's tree paths are shortcut as the
+  // paper's (in a 3 m corridor the caution zone leaves a 1 m band, and tree paths forced to their
+  // raw edges there made the stage's choice flip between the corridor's ends).
+  const bool avoid_caution = cost_to_go_ && options_.cost_to_go_caution_radius_m > 0.0 && path_stage_ != Stage::kReactive;
   const Path2 shortcut = ShortcutPath(path, 10.0, [&](const Vec2& a, const Vec2& b, bool first) {
-    return grid.SegmentTraversable(a, b, first);
+    if (!grid.SegmentTraversable(a, b, first)) return false;
+    return !avoid_caution || Layer().SegmentPassable(a, b, first, /*avoid_caution=*/true);
   });
   return ResamplePath(shortcut, options_.shared.path_spacing_m);
 }

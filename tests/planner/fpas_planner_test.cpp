@@ -101,7 +101,10 @@ TEST(FpasPlanner, ReactiveStageHeadsForTheFrontierTowardTheGoal) {
 TEST(FpasPlanner, ReactiveStageIgnoresPathsWithoutGainEvenTowardTheGoal) {
   // Everything within 25 m is known except an unknown pocket 6 m west; the goal is far east.
   // Only paths near the pocket have I != 0 (Eq. 5), so the path goes west, away from the goal.
-  FpasPlanner planner;
+  // Alg. 1 as the paper prints it (straight-line distances) picks the reactive stage here.
+  FpasOptions options;
+  options.goal_distance = FpasOptions::GoalDistanceRule::kStraightLine;
+  FpasPlanner planner(options);
   TraversabilityGrid& grid = planner.MutableMap().MutableGrid();
   FillRect(grid, Vec2(-25, -25), Vec2(25, 25), CellState::kFree);
   FillRect(grid, Vec2(-7.5, -1.5), Vec2(-5.5, 1.5), CellState::kUnknown);
@@ -110,6 +113,17 @@ TEST(FpasPlanner, ReactiveStageIgnoresPathsWithoutGainEvenTowardTheGoal) {
   EXPECT_EQ(r.stage, Stage::kReactive);
   EXPECT_LT(r.path.back().x(), -1.0);
   EXPECT_FALSE(planner.Diagnostics().local_frontiers.empty());
+
+  // Through the map (the default), the drive to the goal leaves known space at the east edge,
+  // 25 m away: beyond the local range, so the replanning stage drives there along it.
+  FpasPlanner through_map;
+  TraversabilityGrid& same = through_map.MutableMap().MutableGrid();
+  FillRect(same, Vec2(-25, -25), Vec2(25, 25), CellState::kFree);
+  FillRect(same, Vec2(-7.5, -1.5), Vec2(-5.5, 1.5), CellState::kUnknown);
+  const PlanResult east = through_map.Plan(At(0, 0), Vec2(80, 0));
+  ASSERT_EQ(east.status, PlanStatus::kPathFound);
+  EXPECT_EQ(east.stage, Stage::kReplanning);
+  EXPECT_GT(east.path.back().x(), 24.0);
 }
 
 TEST(FpasPlanner, AdaptiveSamplingSpacesGraphNodesByOpenness) {

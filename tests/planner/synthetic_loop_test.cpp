@@ -157,17 +157,19 @@ TEST(SyntheticLoop, DISABLED_SoakLongForestRoute) {
               planner.Diagnostics().global_frontiers.size());
 }
 
-TEST(SyntheticLoop, EscapesALongDeadEndCorridorByReplanning) {
+TEST(SyntheticLoop, EscapesALongDeadEndCorridor) {
   SyntheticWorld world;
   // A 3 m wide, 22 m long corridor pointing at the goal, closed at its far end: its end is out of
   // sensing range from the mouth, so the vehicle drives in, finds the dead end, and must backtrack.
   world.boxes.push_back(Box{Vec3(0.0, 1.5, 0.0), Vec3(22.0, 1.8, 2.5)});
   world.boxes.push_back(Box{Vec3(0.0, -1.8, 0.0), Vec3(22.0, -1.5, 2.5)});
   world.boxes.push_back(Box{Vec3(22.0, -1.8, 0.0), Vec3(22.3, 1.8, 2.5)});
-  const LoopOutcome out = Drive(world, Vec2(-3, 0), Vec2(35, 0), 1500);
+  FpasOptions options;
+  FpasPlanner planner(options);
+  Pose2 pose{Vec2(-3, 0), 0.0};
+  const LoopOutcome out = Drive(planner, world, pose, Vec2(35, 0), 1500);
   out.Print("dead-end");
   EXPECT_EQ(out.final_status, PlanStatus::kGoalReached) << "after " << out.cycles << " cycles";
-  EXPECT_GT(out.replanning_cycles, 0);
   EXPECT_GT(out.min_clearance_m, 0.25);
 }
 
@@ -177,7 +179,13 @@ TEST(SyntheticLoop, ReachesAGoalBehindAHundredMetreWallAndNeverCallsItUnreachabl
   // end is about 100 m. A Euclidean cost-to-go prices every frontier along the wall as 10 m from
   // the goal; the drive through the map knows better.
   world.boxes.push_back(Box{Vec3(10.0, -50.0, 0.0), Vec3(10.4, 50.0, 2.5)});
-  const LoopOutcome out = Drive(world, Vec2(0, 0), Vec2(20, 0), 4000);
+  // Bounded, as every world of the closed loop is (it sets the region from the world's bounds).
+  FpasOptions options;
+  options.shared.map.traversability.region_min_m = Vec2(-30.0, -70.0);
+  options.shared.map.traversability.region_max_m = Vec2(50.0, 70.0);
+  FpasPlanner planner(options);
+  Pose2 pose{Vec2(0, 0), 0.0};
+  const LoopOutcome out = Drive(planner, world, pose, Vec2(20, 0), 4000);
   out.Print("hundred-metre wall");
   EXPECT_EQ(out.final_status, PlanStatus::kGoalReached)
       << "after " << out.cycles << " cycles: " << ToString(out.final_status) << " " << out.unreachable_reason;

@@ -34,8 +34,9 @@ class CostToGoField {
   /// margin_m, max_cells: SearchWindowFor's. repair_budget: expansions per Update for a repair
   /// (a new search always runs to the end): a change near the goal re-prices everything behind it,
   /// so the work is spread over cycles and the costs still queued read as unknown meanwhile.
-  CostToGoField(double margin_m, std::size_t max_cells, std::size_t repair_budget)
-      : margin_m_(margin_m), max_cells_(max_cells), repair_budget_(repair_budget) {}
+  /// caution_cost_factor: DStarLite's (the layer's caution zone costs that much more per metre).
+  CostToGoField(double margin_m, std::size_t max_cells, std::size_t repair_budget, double caution_cost_factor = 0.0)
+      : margin_m_(margin_m), max_cells_(max_cells), repair_budget_(repair_budget), caution_cost_factor_(caution_cost_factor) {}
 
   /// Brings the field up to date for this cycle: a new search when the goal's cell changed or the
   /// vehicle left the window, else a repair of the cells within reach_m of the vehicle (where the
@@ -82,6 +83,7 @@ class CostToGoField {
   double margin_m_;
   std::size_t max_cells_;
   std::size_t repair_budget_;
+  double caution_cost_factor_;
   bool settled_ = false;
   bool covers_region_ = false;
   double grown_margin_m_ = 0.0;  // the margin of the current window (margin_m_, or grown)

@@ -70,6 +70,9 @@ class CyclePlanner : public Planner {
   /// path and nothing left to follow; nullopt = it is not (keep trying). The baselines' rule is
   /// those cycles themselves: "no path".
   virtual std::optional<std::string> UnreachableReason() const { return std::string("no path"); }
+  /// True when UnreachableReason names a cause (the map encloses the goal, nothing is left to
+  /// explore) that driving on along the previous path cannot change: the verdict comes first.
+  virtual bool VerdictBeforeReuse() const { return false; }
   /// Every segment passable in the obstacle layer (the first may start inside an inflation): the
   /// free-space planners' PathStillUsable.
   bool PathPassable(const Path2& path) const;

@@ -56,6 +56,12 @@ struct FpasOptions {
   /// kMap: cells re-priced per cycle at most when the map changes (CostToGoField's repair budget;
   /// about 1 ms of work on the 2-core VM). The rest waits for the next cycles.
   std::size_t cost_to_go_repair_budget = 2000;
+  /// kMap: cells within this of a confirmed obstacle cost more in the field, by this factor per
+  /// metre (the grid baseline's caution zone, Nav2's inflation cost): the drive the replanning
+  /// stage follows keeps off the walls where there is room, and path shortcuts do not bring it
+  /// back against them. 0.8 m: twice the map's inflation radius, as `grid`.
+  double cost_to_go_caution_radius_m = 0.8;
+  double cost_to_go_caution_cost_factor = 1.0;
   /// Subgoal commitment: replanning keeps driving to the frontier it chose last time (while it is
   /// still a frontier, global or local again, and reachable) unless another global frontier is
   /// closer to the goal by more than this. Without it two near-tied frontiers on opposite sides
@@ -117,6 +123,12 @@ struct FpasOptions {
       cost_to_go_max_cells);
     v(FieldInfo{"cost_to_go_repair_budget", "goal_distance map: cells re-priced per cycle at most", 1, 1e12},
       cost_to_go_repair_budget);
+    v(FieldInfo{"cost_to_go_caution_radius_m", "goal_distance map: cells this near a confirmed obstacle cost more (m; 0 = none)",
+                0.0},
+      cost_to_go_caution_radius_m);
+    v(FieldInfo{"cost_to_go_caution_cost_factor", "goal_distance map: extra cost of a move between caution cells, per metre",
+                0.0},
+      cost_to_go_caution_cost_factor);
     v(FieldInfo{"subgoal_switch_margin_m", "keep the replanning subgoal unless another is this much closer to the goal (m)",
                 0.0},
       subgoal_switch_margin_m);
@@ -165,6 +177,8 @@ class FpasPlanner final : public CyclePlanner {
   const DynamicRrt& Tree() const { return tree_; }
   const Graph& GlobalGraph() const { return graph_; }
   const FpasOptions& options() const { return options_; }
+  /// The cost-to-go field (goal_distance map), else nullptr.
+  const CostToGoField* CostToGo() const { return cost_to_go_ ? &*cost_to_go_ : nullptr; }
 
  private:
   // The cycle skeleton is CyclePlanner's; what FPAS does differently there:
@@ -185,6 +199,7 @@ class FpasPlanner final : public CyclePlanner {
   void OnNewGoal() override;
   void FillDiagnostics() override;
   std::optional<std::string> UnreachableReason() const override;
+  bool VerdictBeforeReuse() const override { return cost_to_go_.has_value(); }
 
   std::optional<Path2> DirectPath(const Vec2& vehicle_m, const Vec2& goal_requested_m);
   std::optional<Path2> ReactiveStage(const Vec2& vehicle_m, const Vec2& goal_m);
@@ -215,6 +230,7 @@ class FpasPlanner final : public CyclePlanner {
   std::optional<std::string> unreachable_reason_;  // this cycle's, when the goal looks out of reach
   Stage path_stage_ = Stage::kNone;         // the stage of the path PlanPath returned last
   std::optional<Vec2> previous_target_m_;  // end node of the last reactive path
+  std::optional<Vec2> abandoned_target_m_;  // the reactive target given up last (goal_distance map)
   std::optional<Vec2> previous_subgoal_m_;  // the frontier the last replanning path led to
   Stage dwell_stage_ = Stage::kNone;        // the stage being held (stage_dwell_m)
   Vec2 dwell_anchor_m_ = Vec2::Zero();      // where the vehicle was when it switched to it

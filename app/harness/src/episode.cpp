@@ -283,7 +283,9 @@ bool EpisodeRun::Follow(const planner::PlanResult& plan) {
     }
   } else if (plan.status == planner::PlanStatus::kUnreachable) {
     FinishLeg(GoalStatus::kUnreachable);
-    result_.end_reason = "goal " + std::to_string(goal_index_ + 1) + " unreachable";
+    result_.goals[goal_index_].unreachable_reason = plan.unreachable_reason;
+    result_.end_reason = "goal " + std::to_string(goal_index_ + 1) + " unreachable" +
+                         (plan.unreachable_reason.empty() ? "" : " (" + plan.unreachable_reason + ")");
     return false;
   } else {
     have_path_ = false;  // kNoPath: hold position until the planner has something

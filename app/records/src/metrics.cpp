@@ -69,6 +69,8 @@ std::string MetricsJson(const EpisodeResult& r) {
                      {"recoveries", g.recoveries},
                      {"sim_time_s", g.sim_time_s},
                      {"final_distance_to_goal_m", g.final_distance_to_goal_m}});
+    // Only where there is one: the key's absence keeps every other leg's record as it was.
+    if (g.status == GoalStatus::kUnreachable) goals.back()["unreachable_reason"] = g.unreachable_reason;
   }
   nlohmann::ordered_json collisions = nlohmann::ordered_json::array();
   for (const sim::ContactEvent& c : r.collision_events) {
@@ -131,6 +133,7 @@ GoalRecord ReadGoal(const json& object, std::size_t position) {
   g.collisions = f.Int("collisions");
   g.contact_time_s = OptionalNumber(f, "contact_time_s");
   g.min_clearance_m = OptionalNumber(f, "min_clearance_m");
+  if (f.Has("unreachable_reason")) g.unreachable_reason = f.String("unreachable_reason");
   return g;
 }
 

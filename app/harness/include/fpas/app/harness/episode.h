@@ -86,6 +86,8 @@ struct GoalMetrics {
   int recoveries = 0;  ///< stuck recoveries the follower ran during this leg (backing out)
   double sim_time_s = 0.0;  ///< duration of this leg
   double final_distance_to_goal_m = 0.0;  ///< true distance when the leg ended
+  /// kUnreachable only: the planner's reason (planner::PlanResult::unreachable_reason).
+  std::string unreachable_reason;
 };
 
 /// One planning cycle as the planner saw it (estimated pose) and answered (planner_trace.csv).

@@ -38,6 +38,7 @@ struct GoalRecord {
   int collisions = 0;
   std::optional<double> contact_time_s;   ///< absent in files from before it was measured
   std::optional<double> min_clearance_m;  ///< absent likewise, or null for a leg never driven
+  std::string unreachable_reason;         ///< unreachable legs only ("enclosed", "no frontier left", "no path")
 };
 
 /// The episode-level fields of metrics.json that its readers use.

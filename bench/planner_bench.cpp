@@ -8,6 +8,9 @@
 #include "fpas/common/rng.h"
 #include <map>
 
+#include <limits>
+
+#include "fpas/planner/cost_to_go.h"
 #include "fpas/planner/d_star_lite.h"
 #include "fpas/planner/dsvp_graph.h"
 #include "fpas/planner/far_planner.h"
@@ -348,6 +351,51 @@ void BM_DStarLiteReplan(benchmark::State& state) {
   state.SetItemsProcessed(expansions);
 }
 BENCHMARK(BM_DStarLiteReplan)->ArgNames({"from_scratch"})->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
+
+// FPAS's cost-to-go field (cost_to_go.h) on a 60 x 60 m window (40 000 cells): the exhaustive
+// search for a new goal (full = 1), and the unbudgeted repair after a 0.9 m blob appears 5-15 m
+// from the vehicle between it and the goal (full = 0), the work a cycle's budget spreads out.
+// Items: expansions.
+void BM_CostToGoField(benchmark::State& state) {
+  const bool full = state.range(0) != 0;
+  TraversabilityOptions options;
+  options.region_min_m = Vec2(-30.0, -30.0);
+  options.region_max_m = Vec2(30.0, 30.0);
+  auto grid = std::make_unique<TraversabilityGrid>(0.3, options);
+  auto layer = std::make_unique<ObstacleLayer>(*grid, 3.0);  // each blob is "seen" from 3 m
+  const Vec2 vehicle(-24.0, 0.0), goal(24.0, 0.0);
+  auto field = std::make_unique<CostToGoField>(40.0, 4'000'000, std::numeric_limits<std::size_t>::max());
+  field->Update(*layer, vehicle, goal, 0.5, 10.0);
+  Rng rng(9);
+  std::int64_t expansions = 0;
+  int blobs = 0;
+  for (auto _ : state) {
+    state.PauseTiming();
+    if (++blobs > 60) {  // start over on an empty map before the blobs wall the goal in
+      blobs = 0;
+      field.reset();
+      layer.reset();
+      grid = std::make_unique<TraversabilityGrid>(0.3, options);
+      layer = std::make_unique<ObstacleLayer>(*grid, 3.0);
+      field = std::make_unique<CostToGoField>(40.0, 4'000'000, std::numeric_limits<std::size_t>::max());
+      field->Update(*layer, vehicle, goal, 0.5, 10.0);
+    }
+    const Vec2 c = vehicle + Vec2(rng.Uniform(5.0, 15.0), rng.Uniform(-3.0, 3.0));
+    testing::FillRect(*grid, c - Vec2(0.45, 0.45), c + Vec2(0.45, 0.45), CellState::kObstacle);
+    layer->Update(c);
+    state.ResumeTiming();
+    if (full) {
+      CostToGoField fresh(40.0, 4'000'000, std::numeric_limits<std::size_t>::max());
+      fresh.Update(*layer, vehicle, goal, 0.5, 10.0);
+      expansions += static_cast<std::int64_t>(fresh.last_expansions());
+    } else {
+      field->Update(*layer, vehicle, goal, 0.5, 20.0);
+      expansions += static_cast<std::int64_t>(field->last_expansions());
+    }
+  }
+  state.SetItemsProcessed(expansions);
+}
+BENCHMARK(BM_CostToGoField)->ArgNames({"full"})->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 }  // namespace fpas::planner

@@ -58,7 +58,8 @@ std::optional<std::string> FpasPlanner::UnreachableReason() const {
 
 void FpasPlanner::OnNewGoal() {
   previous_target_m_.reset();
-  abandoned_target_m_.reset();
+  abandoned_targets_m_.clear();
+  drive_exit_m_.reset();
   previous_subgoal_m_.reset();
   dwell_stage_ = Stage::kNone;
   path_stage_ = Stage::kNone;  // the cost-to-go field is brought up to date for the new goal
@@ -102,10 +103,28 @@ std::optional<Path2> FpasPlanner::PlanPath(const Vec2& vehicle, const Vec2& goal
   // has a direct answer: the optimistic drive to the goal leaves known space at one frontier; it
   // is a global one when that point lies beyond the local range. The answer changes only when the
   // map changes the drive, never as the vehicle rocks in place (the tunnel junction's flips).
-  const std::optional<Path2> drive = cost_to_go_ ? CostToGoPath(vehicle) : std::nullopt;
+  std::optional<Path2> drive = cost_to_go_ ? CostToGoPath(vehicle) : std::nullopt;
   // Beyond the local range as the frontier sets draw it (a straight-line radius): a bent drive to
-  // a frontier 14 m away is still the reactive stage's, whose tree reaches it.
-  const bool drive_beyond_local = drive && (drive->back() - vehicle).norm() > options_.frontiers.local_radius_m;
+  // a frontier 14 m away is still the reactive stage's, whose tree reaches it. No alternation:
+  // once the replanning stage drives to an exit it keeps driving there until the exit itself
+  // changes (reached, seen, or the map re-routes the drive); the distance alone crossing 16 m
+  // back and forth as the car manoeuvres flipped the stage every few cycles (tunnel seed 5,
+  // stalled 120 s at (24, 114)). While a repair is under way the drive descends a half-updated
+  // field and may point anywhere: the committed exit is then reached over known cells instead.
+  const double exit_match_m = options_.frontiers.cluster_size_m;
+  if (drive && drive_exit_m_ && (drive->back() - *drive_exit_m_).norm() > exit_match_m && !cost_to_go_->settled()) {
+    Frontier committed;
+    committed.position_m = *drive_exit_m_;
+    drive = KnownPathToSubgoal(vehicle, committed);
+  }
+  const bool same_exit = drive && drive_exit_m_ && (drive->back() - *drive_exit_m_).norm() <= exit_match_m;
+  const bool drive_beyond_local =
+      drive && (same_exit || (drive->back() - vehicle).norm() > options_.frontiers.local_radius_m);
+  if (drive_beyond_local) {
+    drive_exit_m_ = drive->back();
+  } else {
+    drive_exit_m_.reset();
+  }
   if (drive && decision.best_local) decision.stage = drive_beyond_local ? Stage::kReplanning : Stage::kReactive;
   std::optional<Vec2> bias;
   if (decision.best_local) bias = local[*decision.best_local].position_m;
@@ -240,13 +259,21 @@ std::optional<Path2> FpasPlanner::DirectPath(const Vec2& vehicle_m, const Vec2& 
 std::optional<Path2> FpasPlanner::ReactiveStage(const Vec2& vehicle_m, const Vec2& goal_m) {
   const auto& nodes = tree_.Nodes();
   const double s = Sigmoid((vehicle_m - goal_m).norm(), options_.k1, options_.k2_m);
-  // No alternation (issue "FPAS reaches every reachable goal"): the target this stage turned away
-  // from last is not taken back while anything else is on offer. Two targets at a corridor's two
-  // ends trade the lead as the vehicle moves between them; each trade turned the car round.
+  // No alternation (issue "FPAS reaches every reachable goal"): a target this stage turned away
+  // from is not taken back while anything else is on offer, until the vehicle reaches the one it
+  // drives to. Targets at a corridor's ends traded the lead as the vehicle moved between them
+  // (two, or three in turn); each trade turned the car round.
   const auto near = [](const std::optional<Vec2>& spot, const Vec2& p, double radius_m) {
     return spot && (p - *spot).norm() < radius_m;
   };
   const double choice_radius_m = options_.frontiers.cluster_size_m;
+  if (near(previous_target_m_, vehicle_m, choice_radius_m)) abandoned_targets_m_.clear();  // arrived: progress
+  const auto abandoned_near = [&](const Vec2& p) {
+    for (const Vec2& a : abandoned_targets_m_) {
+      if ((p - a).norm() < choice_radius_m) return true;
+    }
+    return false;
+  };
   int best = -1;
   double best_obj = 0.0;
   double best_score = 0.0;
@@ -263,8 +290,8 @@ std::optional<Path2> FpasPlanner::ReactiveStage(const Vec2& vehicle_m, const Vec
     const bool previous = previous_target_m_ &&
                           (nodes[i].position_m - *previous_target_m_).norm() < 0.5 * options_.rrt.min_node_spacing_m;
     const double score = obj + (previous ? options_.shared.path_commitment_m : 0.0);
-    const bool abandoned = cost_to_go_ && near(abandoned_target_m_, nodes[i].position_m, choice_radius_m) &&
-                           !near(previous_target_m_, nodes[i].position_m, choice_radius_m);
+    const bool abandoned =
+        cost_to_go_ && abandoned_near(nodes[i].position_m) && !near(previous_target_m_, nodes[i].position_m, choice_radius_m);
     // Any node beats an abandoned one; among equals, the score decides.
     if (best < 0 || (best_abandoned && !abandoned) || (abandoned == best_abandoned && score > best_score)) {
       best = static_cast<int>(i);
@@ -276,7 +303,11 @@ std::optional<Path2> FpasPlanner::ReactiveStage(const Vec2& vehicle_m, const Vec
   if (best < 0) return std::nullopt;
   diagnostics_.best_objective = best_obj;
   const Vec2& chosen = nodes[static_cast<std::size_t>(best)].position_m;
-  if (previous_target_m_ && !near(previous_target_m_, chosen, choice_radius_m)) abandoned_target_m_ = previous_target_m_;
+  if (previous_target_m_ && !near(previous_target_m_, chosen, choice_radius_m)) {
+    abandoned_targets_m_.push_back(*previous_target_m_);
+    // A bounded memory (the oldest go first): the check is per tree node.
+    if (abandoned_targets_m_.size() > kMaxAbandonedTargets) abandoned_targets_m_.erase(abandoned_targets_m_.begin());
+  }
   previous_target_m_ = chosen;
   Path2 path;
   for (int v : tree_.PathTo(best)) path.push_back(nodes[static_cast<std::size_t>(v)].position_m);

@@ -230,7 +230,9 @@ class FpasPlanner final : public CyclePlanner {
   std::optional<std::string> unreachable_reason_;  // this cycle's, when the goal looks out of reach
   Stage path_stage_ = Stage::kNone;         // the stage of the path PlanPath returned last
   std::optional<Vec2> previous_target_m_;  // end node of the last reactive path
-  std::optional<Vec2> abandoned_target_m_;  // the reactive target given up last (goal_distance map)
+  static constexpr std::size_t kMaxAbandonedTargets = 16;
+  std::vector<Vec2> abandoned_targets_m_;   // reactive targets given up since the last one reached
+  std::optional<Vec2> drive_exit_m_;        // where the replanning stage's drive leaves known space
   std::optional<Vec2> previous_subgoal_m_;  // the frontier the last replanning path led to
   Stage dwell_stage_ = Stage::kNone;        // the stage being held (stage_dwell_m)
   Vec2 dwell_anchor_m_ = Vec2::Zero();      // where the vehicle was when it switched to it

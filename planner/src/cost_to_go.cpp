@@ -114,10 +114,14 @@ bool CostToGoField::Encloses(const Vec2& p_m) const {
 }
 
 std::vector<CellIndex> CostToGoField::PathFrom(const Vec2& p_m) const {
+  return PathFrom(p_m, [](const CellIndex&) { return true; });
+}
+
+std::vector<CellIndex> CostToGoField::PathFrom(const Vec2& p_m, const std::function<bool(const CellIndex&)>& go_on) const {
   if (!valid_ || grid_ == nullptr) return {};
   const std::optional<CellIndex> entry = EntryCell(grid_->IndexOf(p_m));
   if (!entry) return {};
-  return search_.Path(*entry);
+  return search_.Path(*entry, go_on);
 }
 
 }  // namespace fpas::planner

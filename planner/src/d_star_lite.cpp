@@ -37,6 +37,7 @@ void DStarLite::Reset(const ObstacleLayer& layer, const CellIndex& lo, int width
   rhs_.assign(n, kInfinity);
   open_key_.assign(n, Key{});
   in_open_.assign(n, 0);
+  open_count_ = 0;
   heap_.clear();
   km_ = 0.0;
   last_start_ = -1;
@@ -102,6 +103,7 @@ DStarLite::Key DStarLite::CalculateKey(std::int32_t s) const {
 void DStarLite::Push(std::int32_t u, const Key& key) {
   const auto k = static_cast<std::size_t>(u);
   open_key_[k] = key;
+  if (!in_open_[k]) ++open_count_;
   in_open_[k] = 1;
   heap_.push_back({key, u});
   std::push_heap(heap_.begin(), heap_.end(), std::greater<>());
@@ -133,6 +135,7 @@ void DStarLite::UpdateVertex(std::int32_t u) {
   if (g_[k] != rhs_[k]) {
     Push(u, CalculateKey(u));  // insert or update (the old heap entry goes stale)
   } else {
+    if (in_open_[k]) --open_count_;
     in_open_[k] = 0;  // remove
   }
 }
@@ -242,6 +245,7 @@ void DStarLite::ExpandTop() {
   const CellIndex c = CellAt(u);
   if (g_[k] > rhs_[k]) {  // overconsistent: settle
     g_[k] = rhs_[k];
+    if (in_open_[k]) --open_count_;
     in_open_[k] = 0;
     for (int d = 0; d < 8; ++d) {
       const CellIndex n{c.x + kDx[d], c.y + kDy[d]};
@@ -273,7 +277,7 @@ void DStarLite::ExpandTop() {
 void DStarLite::CompactHeap() {
   // Compact the heap when stale entries dominate (they cost log n each on every push).
   if (heap_.size() > 4096 &&
-      heap_.size() > 8 * static_cast<std::size_t>(std::count(in_open_.begin(), in_open_.end(), 1))) {
+      heap_.size() > 8 * open_count_) {
     std::vector<HeapEntry> live;
     for (const HeapEntry& e : heap_) {
       const auto k = static_cast<std::size_t>(e.cell);
@@ -285,6 +289,10 @@ void DStarLite::CompactHeap() {
 }
 
 std::vector<CellIndex> DStarLite::Path(const CellIndex& start_cell) const {
+  return Path(start_cell, [](const CellIndex&) { return true; });
+}
+
+std::vector<CellIndex> DStarLite::Path(const CellIndex& start_cell, const std::function<bool(const CellIndex&)>& go_on) const {
   std::vector<CellIndex> path;
   if (!initialized() || !Contains(start_cell)) return path;
   std::int32_t u = IndexOf(start_cell);
@@ -308,6 +316,7 @@ std::vector<CellIndex> DStarLite::Path(const CellIndex& start_cell) const {
     if (next < 0 || !(best < kInfinity)) return {};
     u = next;
     path.push_back(CellAt(u));
+    if (!go_on(path.back())) return path;  // the caller needs no more of it
   }
   if (u != goal) return {};
   return path;

@@ -382,7 +382,15 @@ std::optional<Path2> FpasPlanner::ReplanningStage(const Vec2& vehicle_m) {
 // first (the free-space view has not confirmed it yet) or is shorter than a cell.
 std::optional<Path2> FpasPlanner::CostToGoPath(const Vec2& vehicle_m) const {
   const TraversabilityGrid& grid = map_.Grid();
-  const std::vector<CellIndex> cells = cost_to_go_->PathFrom(vehicle_m);
+  // The descent is cut where the walk below stops (it may run hundreds of metres on to the goal).
+  bool still_leaving = true;
+  const std::vector<CellIndex> cells = cost_to_go_->PathFrom(vehicle_m, [&](const CellIndex& c) {
+    if (grid.IsTraversable(c)) {
+      still_leaving = false;
+      return true;
+    }
+    return still_leaving && grid.State(c) != CellState::kObstacle;
+  });
   Path2 path{vehicle_m};
   bool leaving = true;  // the vehicle may stand in an inflation: its first cells need not be traversable
   for (std::size_t i = 1; i < cells.size(); ++i) {

@@ -15,6 +15,7 @@
 // was told. The grid planner syncs the layer's window around each scan (it changes nowhere else).
 
 #include <cstdint>
+#include <functional>
 #include <limits>
 #include <vector>
 
@@ -47,6 +48,8 @@ class DStarLite {
   /// The cells from start to the goal along the search's costs (call after Plan; empty when
   /// unreachable).
   std::vector<CellIndex> Path(const CellIndex& start) const;
+  /// The same path, cut after the first cell for which go_on is false (that cell included).
+  std::vector<CellIndex> Path(const CellIndex& start, const std::function<bool(const CellIndex&)>& go_on) const;
 
   /// Exhaustive mode, for a search that never gets a start (no MoveStart or Plan call): runs the
   /// queue dry, so every cell's cost to the goal is exact (an incremental Dijkstra, LPA* with a
@@ -116,6 +119,7 @@ class DStarLite {
   std::vector<double> rhs_;
   std::vector<Key> open_key_;
   std::vector<std::uint8_t> in_open_;
+  std::size_t open_count_ = 0;  // cells with in_open_ set (the live queue's size)
   std::vector<HeapEntry> heap_;  // binary min-heap with lazy deletion
   double km_ = 0.0;
   std::int32_t last_start_ = -1;

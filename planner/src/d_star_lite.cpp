@@ -102,6 +102,9 @@ DStarLite::Key DStarLite::CalculateKey(std::int32_t s) const {
 
 void DStarLite::Push(std::int32_t u, const Key& key) {
   const auto k = static_cast<std::size_t>(u);
+  // Already queued with this very key: its entry stands (a second would only go stale). In a
+  // repair most updates re-push unchanged keys; the stale entries cost a heap pop each.
+  if (in_open_[k] && open_key_[k] == key) return;
   open_key_[k] = key;
   if (!in_open_[k]) ++open_count_;
   in_open_[k] = 1;

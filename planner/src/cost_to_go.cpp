@@ -85,7 +85,9 @@ std::optional<CellIndex> CostToGoField::EntryCell(const CellIndex& c) const {
       const CellIndex n{c.x + dx, c.y + dy};
       if (!search_.Passable(n)) continue;
       const double cost = search_.CostToGoal(n) + grid_->resolution_m() * std::hypot(dx, dy);
-      if (cost < best_cost) {
+      // The cheapest; where every one is walled off, still one of them (the point is not inside
+      // the inflation with nowhere to go: it is walled off with them).
+      if (!best || cost < best_cost) {
         best = n;
         best_cost = cost;
       }

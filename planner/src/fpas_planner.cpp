@@ -70,23 +70,28 @@ std::optional<Path2> FpasPlanner::PlanPath(const Vec2& vehicle, const Vec2& goal
   const TraversabilityGrid& grid = map_.Grid();
   Stopwatch watch;
   goal_m_ = goal_m;
+  bool field_updated = false;
   if (cost_to_go_) {
     // The layer changes only within its trust range (plus the inflation) of the scans.
     const double reach_m = Layer().trust_range_m() + grid.options().inflation_radius_m + 2.0;
-    // While the last cycle drove straight to the goal the field is not read: its repair waits.
-    if (path_stage_ == Stage::kDirectToGoal && cost_to_go_->valid()) {
-      cost_to_go_->Defer(vehicle);
-    } else {
+    // While the last cycle drove straight to the goal the field's repair waits (the stage rules
+    // read it, but a stale field only delays a switch by a cycle).
+    field_updated = !(path_stage_ == Stage::kDirectToGoal && cost_to_go_->valid());
+    if (field_updated) {
       cost_to_go_->Update(Layer(), vehicle, goal_m, options_.shared.goal_tolerance_m, reach_m);
+    } else {
+      cost_to_go_->Defer(vehicle);
     }
   }
   const GoalDistance to_goal = [this](const Vec2& p) { return ToGoal(p); };
   diagnostics_.cost_to_go_ms = watch.ElapsedMilliseconds();
   unreachable_reason_.reset();
-  if (cost_to_go_ && cost_to_go_->Encloses(vehicle)) {
-    // The known map walls the goal off: no exploring helps (after unreachable_after_cycles such
-    // cycles the goal is declared unreachable; the map may still open up until then).
+  if (field_updated && cost_to_go_->Encloses(vehicle)) {
+    // The known map walls the goal off (on a field brought up to date this cycle): no exploring
+    // helps. The goal is declared unreachable once unreachable_after_cycles cycles have passed
+    // without a path; the map may still open up until then, so the field is updated every cycle.
     unreachable_reason_ = "enclosed";
+    path_stage_ = Stage::kNone;
     return std::nullopt;
   }
   watch.Restart();
@@ -382,9 +387,15 @@ std::optional<Path2> FpasPlanner::ReplanningStage(const Vec2& vehicle_m) {
 // first (the free-space view has not confirmed it yet) or is shorter than a cell.
 std::optional<Path2> FpasPlanner::CostToGoPath(const Vec2& vehicle_m) const {
   const TraversabilityGrid& grid = map_.Grid();
-  // The descent is cut where the walk below stops (it may run hundreds of metres on to the goal).
-  bool still_leaving = true;
+  // The vehicle may stand in an inflation: the first cells need not be traversable, until the
+  // first one that is (standing on one, there is nothing to leave). The descent is cut where the
+  // walk below stops (it may run hundreds of metres on to the goal), and after a bounded number
+  // of cells: on a half-repaired field a greedy descent can run in circles.
+  const bool starts_traversable = grid.IsTraversable(grid.IndexOf(vehicle_m));
+  bool still_leaving = !starts_traversable;
+  std::size_t descended = 0;
   const std::vector<CellIndex> cells = cost_to_go_->PathFrom(vehicle_m, [&](const CellIndex& c) {
+    if (++descended > kMaxDriveCells) return false;
     if (grid.IsTraversable(c)) {
       still_leaving = false;
       return true;
@@ -392,7 +403,7 @@ std::optional<Path2> FpasPlanner::CostToGoPath(const Vec2& vehicle_m) const {
     return still_leaving && grid.State(c) != CellState::kObstacle;
   });
   Path2 path{vehicle_m};
-  bool leaving = true;  // the vehicle may stand in an inflation: its first cells need not be traversable
+  bool leaving = !starts_traversable;
   for (std::size_t i = 1; i < cells.size(); ++i) {
     if (grid.IsTraversable(cells[i])) {
       leaving = false;

@@ -91,16 +91,16 @@ TEST(CostToGoField, UnknownSpaceIsOpenAndAGoalTheMapEnclosesIsInfinite) {
   CostToGoField field(40.0, 1'000'000, 100000);
   field.Update(layer, Vec2(1.05, 4.65), goal, 0.1, 30.0);
   // Nothing known: the straight line (8 m along a row).
-  EXPECT_NEAR(*field.At(Vec2(1.05, 4.65)), 8.1, 1e-6);
+  EXPECT_NEAR(field.At(Vec2(1.05, 4.65)).value(), 8.1, 1e-6);
   // A closed box around the goal, seen: every cell outside is walled off from it.
   FillRect(grid, Vec2(7.5, 3.0), Vec2(10.8, 6.3), CellState::kObstacle);
   FillRect(grid, Vec2(8.1, 3.6), Vec2(10.2, 5.7), CellState::kFree);
   layer.Update(Vec2(6, 4.5));
   field.Update(layer, Vec2(1.05, 4.65), goal, 0.1, 30.0);
   ASSERT_TRUE(field.settled());
-  EXPECT_FALSE(std::isfinite(*field.At(Vec2(1.05, 4.65))));
+  EXPECT_FALSE(std::isfinite(field.At(Vec2(1.05, 4.65)).value()));
   EXPECT_TRUE(field.PathFrom(Vec2(1.05, 4.65)).empty());
-  EXPECT_NEAR(*field.At(Vec2(8.55, 4.65)), 0.6, 1e-6);  // inside the box: two cells
+  EXPECT_NEAR(field.At(Vec2(8.55, 4.65)).value(), 0.6, 1e-6);  // inside the box: two cells
 }
 
 // FPAS on hand-made maps whose cells the obstacle layer has been shown (ObserveAt).

@@ -231,6 +231,7 @@ class FpasPlanner final : public CyclePlanner {
   Stage path_stage_ = Stage::kNone;         // the stage of the path PlanPath returned last
   std::optional<Vec2> previous_target_m_;  // end node of the last reactive path
   static constexpr std::size_t kMaxAbandonedTargets = 16;
+  static constexpr std::size_t kMaxDriveCells = 20000;  // 6 km of 0.3 m cells: longer is a cycle
   std::vector<Vec2> abandoned_targets_m_;   // reactive targets given up since the last one reached
   std::optional<Vec2> drive_exit_m_;        // where the replanning stage's drive leaves known space
   std::optional<Vec2> previous_subgoal_m_;  // the frontier the last replanning path led to

@@ -71,7 +71,7 @@ class CostToGoField {
 
   /// The cells of a shortest optimistic drive from p to the goal (from the cheapest passable cell
   /// within two cells of p when p's own is blocked); empty when walled off or invalid.
-  /// With go_on, the path is cut after the first cell for which it is false.
+  /// With go_on, the path is cut after the first cell past the entry cell for which it is false.
   std::vector<CellIndex> PathFrom(const Vec2& p_m) const;
   std::vector<CellIndex> PathFrom(const Vec2& p_m, const std::function<bool(const CellIndex&)>& go_on) const;
 

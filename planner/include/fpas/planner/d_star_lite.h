@@ -48,7 +48,8 @@ class DStarLite {
   /// The cells from start to the goal along the search's costs (call after Plan; empty when
   /// unreachable).
   std::vector<CellIndex> Path(const CellIndex& start) const;
-  /// The same path, cut after the first cell for which go_on is false (that cell included).
+  /// The same path, cut after the first cell past the start for which go_on is false (that cell
+  /// included; the start itself is not tested).
   std::vector<CellIndex> Path(const CellIndex& start, const std::function<bool(const CellIndex&)>& go_on) const;
 
   /// Exhaustive mode, for a search that never gets a start (no MoveStart or Plan call): runs the
@@ -67,7 +68,7 @@ class DStarLite {
   const CellIndex& window_lo() const { return lo_; }
   int window_width() const { return width_; }
   int window_height() const { return height_; }
-  /// Vertices expanded by the last Plan (the work an incremental repair saves is visible here).
+  /// Vertices expanded by the last Plan or PlanAll (the work an incremental repair saves is visible here).
   std::size_t last_expansions() const { return last_expansions_; }
   bool initialized() const { return width_ > 0; }
 

@@ -104,11 +104,14 @@ TEST(FpasPlanner, ReactiveStageIgnoresPathsWithoutGainEvenTowardTheGoal) {
   // Alg. 1 as the paper prints it (straight-line distances) picks the reactive stage here.
   FpasOptions options;
   options.goal_distance = FpasOptions::GoalDistanceRule::kStraightLine;
+  const auto known_but_a_pocket = [](FpasPlanner& p) {
+    TraversabilityGrid& grid = p.MutableMap().MutableGrid();
+    FillRect(grid, Vec2(-25, -25), Vec2(25, 25), CellState::kFree);
+    FillRect(grid, Vec2(-7.5, -1.5), Vec2(-5.5, 1.5), CellState::kUnknown);
+    return p.Plan(At(0, 0), Vec2(80, 0));
+  };
   FpasPlanner planner(options);
-  TraversabilityGrid& grid = planner.MutableMap().MutableGrid();
-  FillRect(grid, Vec2(-25, -25), Vec2(25, 25), CellState::kFree);
-  FillRect(grid, Vec2(-7.5, -1.5), Vec2(-5.5, 1.5), CellState::kUnknown);
-  const PlanResult r = planner.Plan(At(0, 0), Vec2(80, 0));
+  const PlanResult r = known_but_a_pocket(planner);
   ASSERT_EQ(r.status, PlanStatus::kPathFound);
   EXPECT_EQ(r.stage, Stage::kReactive);
   EXPECT_LT(r.path.back().x(), -1.0);
@@ -117,10 +120,7 @@ TEST(FpasPlanner, ReactiveStageIgnoresPathsWithoutGainEvenTowardTheGoal) {
   // Through the map (the default), the drive to the goal leaves known space at the east edge,
   // 25 m away: beyond the local range, so the replanning stage drives there along it.
   FpasPlanner through_map;
-  TraversabilityGrid& same = through_map.MutableMap().MutableGrid();
-  FillRect(same, Vec2(-25, -25), Vec2(25, 25), CellState::kFree);
-  FillRect(same, Vec2(-7.5, -1.5), Vec2(-5.5, 1.5), CellState::kUnknown);
-  const PlanResult east = through_map.Plan(At(0, 0), Vec2(80, 0));
+  const PlanResult east = known_but_a_pocket(through_map);
   ASSERT_EQ(east.status, PlanStatus::kPathFound);
   EXPECT_EQ(east.stage, Stage::kReplanning);
   EXPECT_GT(east.path.back().x(), 24.0);

@@ -6,6 +6,7 @@
 #include "fpas/app/sweep/report.h"
 #include "fpas/app/records/files.h"
 #include "fpas/common/error.h"
+#include "fpas/common/output_file.h"
 
 namespace fpas::app {
 
@@ -30,6 +31,8 @@ Command AddReportCommand(CLI::App& app) {
             if (args->format != "md" && args->format != "csv") {
               throw InputError("--format '" + args->format + "': use md or csv");
             }
+            // The target is checked before any work: a device or a folder is never replaced.
+            if (!args->out_file.empty()) CheckOutputFile(std::filesystem::absolute(args->out_file), "--out");
             const sweep::BenchFolder folder = sweep::LoadBenchFolder(args->sweep_dir);
             const std::filesystem::path dir(args->sweep_dir);
             // Say which files were left out and why, then report the rest.
@@ -50,7 +53,7 @@ Command AddReportCommand(CLI::App& app) {
             } else {
               const std::filesystem::path out = std::filesystem::absolute(args->out_file);
               PrepareOutputDirectory(out.parent_path());
-              WriteFileAtomically(out, text);
+              WriteFileAtomically(out, text, "--out");
               std::cerr << "fpas report: wrote " << out.string() << "\n";
             }
             return 0;

@@ -10,6 +10,7 @@
 #include <octomap/OcTree.h>
 
 #include "fpas/common/error.h"
+#include "fpas/common/output_file.h"
 #include "fpas/common/stats.h"
 
 namespace fpas::planner {
@@ -520,10 +521,16 @@ void OccupancyMap::ForEachOccupiedVoxel(const std::function<void(const VoxelKey&
 
 void OccupancyMap::WriteBinary(const std::string& path) {
   tree_->updateInnerOccupancy();
-  std::ofstream out(path, std::ios::binary);
-  if (!out || !tree_->writeBinaryConst(out)) {
-    throw InputError("OccupancyMap::WriteBinary: cannot write '" + path + "'");
+  CheckOutputFile(path, "map file");
+  {
+    std::ofstream out(PartialPathOf(path), std::ios::binary | std::ios::trunc);
+    if (!out || !tree_->writeBinaryConst(out) || !out.flush()) {
+      out.close();
+      RemovePartialFile(path);
+      throw InputError("map file: cannot write '" + path + "' (disk full?)");
+    }
   }
+  CommitPartialFile(path, "map file");
 }
 
 }  // namespace fpas::planner

@@ -3,19 +3,19 @@
 #include <system_error>
 
 #include "fpas/common/error.h"
+#include "fpas/common/output_file.h"
 
 namespace fpas::render {
 
 void WriteSurfacePng(cairo_surface_t* surface, const std::filesystem::path& file) {
-  std::filesystem::path partial = file;
-  partial += ".partial";
+  CheckOutputFile(file, "PNG");
+  const std::filesystem::path partial = PartialPathOf(file);
   cairo_surface_flush(surface);
   if (cairo_surface_write_to_png(surface, partial.c_str()) != CAIRO_STATUS_SUCCESS) {
+    RemovePartialFile(file);
     throw InputError("cannot write PNG '" + file.string() + "'");
   }
-  std::error_code error;
-  std::filesystem::rename(partial, file, error);
-  if (error) throw InputError("cannot move '" + partial.string() + "' to '" + file.string() + "': " + error.message());
+  CommitPartialFile(file, "PNG");
 }
 
 }  // namespace fpas::render

@@ -11,6 +11,7 @@ extern "C" {
 #include <system_error>
 
 #include "fpas/common/error.h"
+#include "fpas/common/output_file.h"
 
 namespace fpas::render {
 
@@ -68,8 +69,8 @@ VideoEncoder::VideoEncoder(const std::filesystem::path& file, int width, int hei
                      " must be positive and even (yuv420p)");
   }
   if (options.fps < 1 || options.fps > 240) throw InputError("video fps " + std::to_string(options.fps) + " must be in [1, 240]");
-  partial_ = file_;
-  partial_ += ".partial";
+  CheckOutputFile(file_, "video");
+  partial_ = PartialPathOf(file_);
   av_log_set_level(AV_LOG_ERROR);  // x264's statistics are noise on a CLI's stderr
   Codec& c = *codec_;
   if (avformat_alloc_output_context2(&c.format, nullptr, "mp4", partial_.c_str()) < 0 || c.format == nullptr) {
@@ -111,8 +112,7 @@ VideoEncoder::VideoEncoder(const std::filesystem::path& file, int width, int hei
 VideoEncoder::~VideoEncoder() {
   if (!finished_) {
     codec_.reset();
-    std::error_code ignored;
-    std::filesystem::remove(partial_, ignored);
+    RemovePartialFile(file_);
   }
 }
 
@@ -134,10 +134,8 @@ void VideoEncoder::Finish() {
   codec_->Encode(nullptr);
   av_write_trailer(codec_->format);
   codec_.reset();
-  std::error_code error;
-  std::filesystem::rename(partial_, file_, error);
-  if (error) throw InputError("video: cannot move '" + partial_.string() + "' to '" + file_.string() + "': " + error.message());
-  finished_ = true;
+  finished_ = true;  // committed or removed below, never left
+  CommitPartialFile(file_, "video");
 }
 
 VideoInfo ProbeVideo(const std::filesystem::path& file) {

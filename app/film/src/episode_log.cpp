@@ -7,6 +7,7 @@
 
 #include "episode_log_format.h"
 #include "fpas/common/error.h"
+#include "fpas/common/output_file.h"
 #include "fpas/common/stopwatch.h"
 #include "zlib_stream.h"
 
@@ -27,8 +28,12 @@ EpisodeLogWriter::EpisodeLogWriter(const std::filesystem::path& file, const Epis
     : file_(file), partial_(std::filesystem::path(file) += ".partial"), header_(header) {
   ByteWriter w(pending_);
   EncodeHeader(w, header_);  // a bad header throws before the file exists
+  CheckOutputFile(file_, "episode log");
   out_.open(partial_, std::ios::binary | std::ios::trunc);
-  if (!out_) throw InputError("cannot write episode log '" + partial_.string() + "'");
+  if (!out_) {
+    RemovePartialFile(file_);
+    throw InputError("cannot write episode log '" + partial_.string() + "'");
+  }
   deflater_ = std::make_unique<DeflateWriter>(out_, kCompressionLevel);
   out_.write(kEpisodeLogMagic.data(), kEpisodeLogMagic.size());
   out_.write(reinterpret_cast<const char*>(&kEpisodeLogVersion), sizeof kEpisodeLogVersion);
@@ -39,8 +44,7 @@ EpisodeLogWriter::EpisodeLogWriter(const std::filesystem::path& file, const Epis
 EpisodeLogWriter::~EpisodeLogWriter() {
   if (finished_) return;
   out_.close();
-  std::error_code error;
-  std::filesystem::remove(partial_, error);
+  RemovePartialFile(file_);
 }
 
 void EpisodeLogWriter::Consume(const FrameState& frame) {
@@ -68,10 +72,8 @@ void EpisodeLogWriter::Finish() {
   Emit(true);
   out_.close();
   if (!out_) throw InputError("failed writing episode log '" + partial_.string() + "'");
-  std::error_code error;
-  std::filesystem::rename(partial_, file_, error);
-  if (error) throw InputError("cannot move '" + partial_.string() + "' to '" + file_.string() + "': " + error.message());
-  finished_ = true;
+  finished_ = true;  // the partial file is committed or removed below, never left
+  CommitPartialFile(file_, "episode log");
 }
 
 // ---- Reader ------------------------------------------------------------------------------------

@@ -6,6 +6,7 @@
 #include <system_error>
 
 #include "fpas/common/error.h"
+#include "fpas/common/output_file.h"
 
 namespace fpas::app {
 
@@ -62,19 +63,24 @@ void PrepareOutputDirectory(const std::filesystem::path& directory) {
   std::filesystem::remove(probe, error);
 }
 
-void WriteFileAtomically(const std::filesystem::path& file, const std::string& contents) {
-  std::filesystem::path temporary = file;
-  temporary += ".partial";
+void WriteFileAtomically(const std::filesystem::path& file, const std::string& contents, const std::string& what) {
+  CheckOutputFile(file, what);
+  const std::filesystem::path temporary = PartialPathOf(file);
   {
     std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
-    if (!out) throw InputError("cannot write '" + temporary.string() + "'");
+    if (!out) {
+      RemovePartialFile(file);
+      throw InputError(what + ": cannot write '" + temporary.string() + "'");
+    }
     out << contents;
     out.flush();
-    if (!out) throw InputError("failed writing '" + temporary.string() + "'");
+    if (!out) {
+      out.close();
+      RemovePartialFile(file);
+      throw InputError(what + ": failed writing '" + temporary.string() + "' (disk full?)");
+    }
   }
-  std::error_code error;
-  std::filesystem::rename(temporary, file, error);
-  if (error) throw InputError("cannot move '" + temporary.string() + "' to '" + file.string() + "': " + error.message());
+  CommitPartialFile(file, what);
 }
 
 std::string TrajectoryCsv(const std::vector<TrajectorySample>& trajectory) {

@@ -18,9 +18,11 @@ Path2 ReadPathFile(const std::filesystem::path& file);
 /// Creates the directory if needed and checks it is writable, before any work starts.
 void PrepareOutputDirectory(const std::filesystem::path& directory);
 
-/// Writes to a temporary file beside the target and renames it over the target, so an
-/// interrupted run never leaves a half-written file under the final name.
-void WriteFileAtomically(const std::filesystem::path& file, const std::string& contents);
+/// Writes to FILE.partial and renames it over FILE (fpas/common/output_file.h), so an interrupted
+/// run never leaves a half-written file under the final name, and nothing but a regular file is
+/// ever replaced. `what` names the file's role in messages (e.g. "--out").
+void WriteFileAtomically(const std::filesystem::path& file, const std::string& contents,
+                         const std::string& what = "output file");
 
 /// trajectory.csv: t, x, y, z, yaw, speed (SI units, a header line).
 std::string TrajectoryCsv(const std::vector<TrajectorySample>& trajectory);

@@ -17,5 +17,5 @@ fpas_add_module(worlds
     src/tunnel_world.cpp
     src/garage_world.cpp
     src/ground_truth.cpp
-  PUBLIC_DEPS fpas::common
-  PRIVATE_DEPS assimp::assimp tinyxml2::tinyxml2 yaml-cpp PkgConfig::STB)
+  PUBLIC_DEPS fpas::common yaml-cpp  # yaml_document.h is public: every YAML reader parses through it
+  PRIVATE_DEPS assimp::assimp tinyxml2::tinyxml2 PkgConfig::STB)

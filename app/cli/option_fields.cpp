@@ -16,6 +16,7 @@
 #include "fpas/app/records/options_json.h"
 #include "fpas/app/records/run_folder.h"
 #include "fpas/common/error.h"
+#include "fpas/common/names.h"
 
 namespace fpas::app {
 
@@ -27,22 +28,6 @@ std::vector<std::string> AllKeys() {
   std::vector<std::string> keys;
   ForEachField(options, [&](const std::string& key, const FieldInfo&, auto&) { keys.push_back(key); });
   return keys;
-}
-
-/// Levenshtein distance, for "did you mean".
-std::size_t EditDistance(const std::string& a, const std::string& b) {
-  std::vector<std::size_t> row(b.size() + 1);
-  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
-  for (std::size_t i = 1; i <= a.size(); ++i) {
-    std::size_t diagonal = row[0];
-    row[0] = i;
-    for (std::size_t j = 1; j <= b.size(); ++j) {
-      const std::size_t above = row[j];
-      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] == b[j - 1] ? 0 : 1)});
-      diagonal = above;
-    }
-  }
-  return row[b.size()];
 }
 
 std::string ClosestKeys(const std::string& key) {

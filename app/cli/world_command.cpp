@@ -32,14 +32,15 @@ struct WorldArgs {
 void AddWorldOptions(CLI::App& cmd, WorldArgs& args) {
   cmd.add_option("world", args.source.world, "Built-in world name or world file (.yaml .world .sdf .dae .obj .ply .stl .map)")->required();
   AddSeedOption(cmd, "--world-seed", args.source.world_seed, "Seed of a procedural world");
-  cmd.add_option("--vehicle-radius", args.vehicle_radius_m, "Obstacle inflation for the optimal paths [m]")->capture_default_str();
-  cmd.add_option("--grid-cell", args.grid_cell_m, "Ground-truth grid cell [m]")->capture_default_str();
+  // Ranges: a radius beyond a few metres inflates every obstacle over the map (1e6 m took minutes),
+  // and the grid cell is bounded by the ground truth's 1e8-cell limit and by meaning.
+  AddRangedOption(cmd, "--vehicle-radius", FieldInfo{"vehicle_radius_m", "", 0.0, 5.0}, args.vehicle_radius_m,
+                  "Obstacle inflation for the optimal paths [m]");
+  AddRangedOption(cmd, "--grid-cell", FieldInfo{"grid_cell_m", "", 0.01, 10.0}, args.grid_cell_m, "Ground-truth grid cell [m]");
   AddWorldFileOptions(cmd, args.source);
 }
 
 worlds::GroundTruthOptions Truth(const WorldArgs& args) {
-  if (!(args.vehicle_radius_m >= 0.0)) throw InputError("--vehicle-radius must be >= 0");
-  if (!(args.grid_cell_m > 0.0)) throw InputError("--grid-cell must be positive");
   worlds::GroundTruthOptions options;
   options.inflation_radius_m = args.vehicle_radius_m;
   options.cell_size_m = args.grid_cell_m;

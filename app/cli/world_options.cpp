@@ -1,6 +1,9 @@
 #include "world_options.h"
 
+#include <sstream>
+
 #include "fpas/common/fields.h"
+#include "fpas/worlds/importers.h"
 
 namespace fpas::app {
 
@@ -13,9 +16,17 @@ CLI::Option* AddSeedOption(CLI::App& cmd, const std::string& flag, std::uint64_t
       ->default_str(std::to_string(seed));
 }
 
+std::string RangeText(const FieldInfo& info) {
+  std::ostringstream os;
+  os << info.min << " to " << info.max;
+  return os.str();
+}
+
 void AddWorldFileOptions(CLI::App& cmd, worlds::WorldSource& source) {
-  cmd.add_option("--wall-height", source.wall_height_m, "Wall height for ROS / MovingAI maps [m]")->capture_default_str();
-  cmd.add_option("--map-cell", source.map_cell_m, "Cell size of a MovingAI map [m]")->capture_default_str();
+  AddRangedOption(cmd, "--wall-height", FieldInfo{"wall_height_m", "", 0.01, 100.0}, source.wall_height_m,
+                  "Wall height for ROS / MovingAI maps [m]");
+  AddRangedOption(cmd, "--map-cell", FieldInfo{"map_cell_m", "", worlds::kMinMapCell_m, worlds::kMaxMapCell_m}, source.map_cell_m,
+                  "Cell size of a MovingAI map [m]");
   cmd.add_option("--mesh-dir", source.mesh_dirs, "Extra folder to search for SDF mesh URIs (repeatable)");
   cmd.add_option("--scen", source.scenario,
                  "Scenario file of a map: MovingAI .scen (default: <map>.scen if present), MRPB config.txt for a ROS map "

@@ -179,7 +179,7 @@ TEST(Suite, BadInputNamesFileFieldAndValue) {
   EXPECT_THAT(error("entries:\n  - world: missing.yaml\n"),
               HasSubstr("bad.yaml:2: entries[0].world 'missing.yaml' does not exist"));
   EXPECT_THAT(error("entries:\n  - world: " + room + "\n    scenario: [0]\n"),
-              HasSubstr("bad.yaml:3: entries[0] has an unknown key 'scenario' (allowed: world, label, options, scenarios)"));
+              HasSubstr("bad.yaml:3: entries[0] has an unknown key 'scenario' (did you mean 'scenarios'?) (allowed: world, label, options, scenarios)"));
   EXPECT_THAT(error("entris: []\n"), HasSubstr("bad.yaml:1: the suite has an unknown key 'entris'"));
   EXPECT_THAT(error("entries:\n  - world: " + room + "\n    scenarios: [0, 7]\n"),
               HasSubstr("bad.yaml:3: entries[0].scenarios[1] is scenario index 7, out of range: '" +

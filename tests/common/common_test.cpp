@@ -1,7 +1,15 @@
 #include <gtest/gtest.h>
 
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+
 #include "fpas/common/fields.h"
 #include "fpas/common/geometry.h"
+#include "fpas/common/names.h"
+#include "fpas/common/output_file.h"
 #include "fpas/common/path.h"
 #include "fpas/common/rng.h"
 #include "fpas/common/stats.h"
@@ -144,6 +152,68 @@ TEST(Fields, FormatReadsBackExactly) {
   EXPECT_EQ(ParseFieldValue<double>(FieldInfo{"x", ""}, "t", "x", FormatFieldValue(third)), third);
   EXPECT_EQ(FormatFieldValue(fields_test::Shade::kDark), "dark");
   EXPECT_EQ(FormatFieldValue(true), "true");
+}
+
+TEST(Names, DidYouMeanOffersOnlyANearName) {
+  EXPECT_EQ(EditDistance("kitten", "sitting"), 3u);
+  EXPECT_EQ(EditDistance("", "abc"), 3u);
+  EXPECT_EQ(EditDistance("lable", "label"), 1u);  // a swap of neighbours is one typo
+  const std::vector<std::string> keys = {"boxes", "cylinders", "meshes", "goals"};
+  EXPECT_EQ(LikelyMeant("cylindres", keys), "cylinders");
+  EXPECT_EQ(LikelyMeant("goal", keys), "goals");
+  EXPECT_EQ(LikelyMeant("terrain", keys), "");  // nothing close: no guess
+  EXPECT_EQ(DidYouMean("boxs", keys), " (did you mean 'boxes'?)");
+  EXPECT_EQ(DidYouMean("zzz", keys), "");
+}
+
+class OutputFileTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = std::filesystem::temp_directory_path() / ("fpas_output_file_" + std::to_string(::getpid()));
+    std::filesystem::remove_all(dir_);
+    std::filesystem::create_directories(dir_);
+  }
+  void TearDown() override { std::filesystem::remove_all(dir_); }
+  std::string ErrorOf(const std::filesystem::path& file) {
+    try {
+      CheckOutputFile(file, "--out");
+    } catch (const InputError& e) {
+      return e.what();
+    }
+    return "";
+  }
+  std::filesystem::path dir_;
+};
+
+TEST_F(OutputFileTest, OnlyRegularFilesAreReplaced) {
+  EXPECT_EQ(ErrorOf(dir_ / "new.md"), "");
+  std::ofstream(dir_ / "old.md") << "x";
+  EXPECT_EQ(ErrorOf(dir_ / "old.md"), "");
+  std::filesystem::create_directory(dir_ / "folder");
+  EXPECT_NE(ErrorOf(dir_ / "folder").find("is a directory"), std::string::npos);
+  std::filesystem::create_symlink(dir_ / "old.md", dir_ / "link.md");
+  EXPECT_NE(ErrorOf(dir_ / "link.md").find("is a symbolic link"), std::string::npos);
+  ASSERT_EQ(::mkfifo((dir_ / "fifo").c_str(), 0600), 0);
+  EXPECT_NE(ErrorOf(dir_ / "fifo").find("is a fifo"), std::string::npos);
+  EXPECT_NE(ErrorOf("/dev/null").find("is a character device"), std::string::npos);
+  // A planted FILE.partial that is not a regular file would be written through: refused too.
+  std::filesystem::create_symlink(dir_ / "old.md", dir_ / "victim.md.partial");
+  EXPECT_NE(ErrorOf(dir_ / "victim.md").find("victim.md.partial"), std::string::npos);
+}
+
+TEST_F(OutputFileTest, CommitMovesThePartialFileAndFailureRemovesIt) {
+  const std::filesystem::path file = dir_ / "out.txt";
+  std::ofstream(PartialPathOf(file)) << "done";
+  CommitPartialFile(file, "--out");
+  EXPECT_TRUE(std::filesystem::is_regular_file(file));
+  EXPECT_FALSE(std::filesystem::exists(PartialPathOf(file)));
+  // The target turned into a folder while the file was written: refused, and nothing left.
+  const std::filesystem::path taken = dir_ / "taken";
+  std::ofstream(PartialPathOf(taken)) << "late";
+  std::filesystem::create_directory(taken);
+  EXPECT_THROW(CommitPartialFile(taken, "--out"), InputError);
+  EXPECT_FALSE(std::filesystem::exists(PartialPathOf(taken)));
+  EXPECT_TRUE(std::filesystem::is_directory(taken));
 }
 
 }  // namespace

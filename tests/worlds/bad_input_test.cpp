@@ -121,14 +121,14 @@ TEST(BadInput, BaseCycleAndHugeGrids) {
   WriteWorld("cycle_b.yaml", "base: cycle_a.yaml\n");
   ExpectError(WriteWorld("cycle_a.yaml", "base: cycle_b.yaml\n"), "cycle_a.yaml' is its own base (the 'base:' chain loops)");
   ExpectError(WriteWorld("fine.yaml", kBounds + "terrain: {type: noise, cell: 0.001}\n"),
-              ":2: terrain.cell is too small for the bounds (more than 4000000 samples)");
+              ":2: terrain.cell is too small for the bounds (value: 0.001 m; more than 4000000 samples)");
   GroundTruthOptions tiny_cells;
   tiny_cells.cell_size_m = 0.001;
   EXPECT_THROW(ComputeGroundTruth(MakeBuiltinWorld("forest", 1), tiny_cells), InputError);
 }
 
 TEST(BadInput, BadMapFiles) {
-  ExpectError(WriteWorld("short.map", "type octile\nheight 3\nwidth 4\nmap\n....\n..\n"), "short.map:6: map row has 2 cells, expected 4");
+  ExpectError(WriteWorld("short.map", "type octile\nheight 3\nwidth 4\nmap\n....\n..\n"), "short.map:6: map row has 2 cells, the header's width is 4");
   ExpectError(WriteWorld("header.map", "type octile\nheigth 3\nwidth 4\nmap\n"), "header.map:2: unknown header line");
   ExpectError(WriteWorld("broken.world", "<sdf><world><model name='a'>\n</world></sdf>\n"), "broken.world:");
   ExpectError(WriteWorld("pose.world", "<sdf><world><model name='a'><pose>1 2 3</pose></model></world></sdf>\n"),
@@ -139,6 +139,40 @@ TEST(BadInput, BadMapFiles) {
   ExpectError(WriteWorld("ros_key.yaml", "image: room.pgm\nresolution: 0.05\norigin: [0, 0, 0]\nnegat: 1\n"),
               "ros_key.yaml:4: unknown key 'negat' in ROS map");
   ExpectError("atlantis", "unknown world 'atlantis'; built-in worlds: forest, forest-small, tunnel, garage, flat");
+}
+
+TEST(BadInput, DuplicateKeysAreErrorsInEveryMap) {
+  ExpectError(WriteWorld("dup.yaml", kBounds + "goals: [[1, 2]]\nbounds: {min: [0, 0], max: [20, 20]}\n"),
+              "dup.yaml:3: duplicate key 'bounds' (first given on line 1)");
+  ExpectError(WriteWorld("dup_nested.yaml", "bounds: {min: [0, 0], max: [10, 10], max: [20, 20]}\ngoals: [[1, 2]]\n"),
+              "dup_nested.yaml:1: duplicate key 'max'");
+  ExpectError(WriteWorld("dup_box.yaml", kBounds + "boxes: [{pose: [5, 5, 1], size: [1, 1, 2], size: [2, 2, 2]}]\n"),
+              "duplicate key 'size'");
+  ExpectError(WriteWorld("typo.yaml", kBounds + "cylindres: []\n"), "unknown key 'cylindres' in the world file (did you mean 'cylinders'?)");
+}
+
+TEST(BadInput, MovingAiMapsAreReadStrictly) {
+  ExpectError(WriteWorld("giant.map", "type octile\nheight 10000\nwidth 10000\nmap\n....\n"),
+              "giant.map:4: a map of 10000 x 10000 cells is more than the limit of 16777216 cells");
+  ExpectError(WriteWorld("wide.map", "type octile\nheight 100000\nwidth 4\nmap\n....\n"),
+              "wide.map:2: 'height' must be a whole number of cells from 1 to 65536 (value: '100000')");
+  ExpectError(WriteWorld("char.map", "type octile\nheight 2\nwidth 4\nmap\n....\n.?..\n"), "char.map:6: unknown cell character '?' in column 2");
+  ExpectError(WriteWorld("extra.map", "type octile\nheight 1\nwidth 4\nmap\n....\n@@@@\n"), "extra.map:6: a row beyond the header's height of 1");
+  ExpectError(WriteWorld("negative.map", "type octile\nheight -3\nwidth 4\nmap\n"), "negative.map:2: 'height' must be a whole number");
+  ExpectError(WriteWorld("words.map", "type octile\nheight 3 rows\nwidth 4\nmap\n"), "words.map:2: 'height' must be a whole number");
+  // Blank lines after the last row are fine.
+  EXPECT_EQ(ErrorOf(WriteWorld("blank.map", "type octile\nheight 1\nwidth 4\nmap\n....\n\n\n")), "no error");
+}
+
+TEST(BadInput, WorldsBeyondTheLimitsAreRefusedBeforeAllocating) {
+  ExpectError(WriteWorld("huge.yaml", "bounds: {min: [-1e7, -1e7], max: [1e7, 1e7]}\ngoals: [[1, 2]]\n"),
+              "huge.yaml:1: bounds (-1e+07, -1e+07) .. (1e+07, 1e+07) are 2e+07 x 2e+07 m, more than the limit of 2000 m a side");
+  ExpectError(WriteWorld("octaves.yaml", kBounds + "terrain: {type: noise, octaves: 1000000000}\n"), "terrain.octaves must be a whole number from 1 to");
+  ExpectError(WriteWorld("octaves_neg.yaml", kBounds + "terrain: {type: noise, octaves: -2}\n"), "value: -2");
+  ExpectError(WriteWorld("amplitude.yaml", kBounds + "terrain: {type: noise, amplitude: 1e9}\n"), "terrain.amplitude must be from 0 to 100 m");
+  ExpectError(WriteWorld("res.yaml", "image: room.pgm\nresolution: 1e-300\norigin: [0, 0, 0]\n"), "res.yaml:2: field 'resolution'");
+  ExpectError(WriteWorld("origin.yaml", "image: room.pgm\nresolution: 0.05\norigin: [.nan, 0, 0]\n"), "origin.yaml:3: field 'origin' must be finite");
+  ExpectError(WriteWorld("noimage.yaml", "resolution: 0.05\norigin: [0, 0, 0]\n"), "noimage.yaml:1: ROS map: missing field 'image'");
 }
 
 }  // namespace

@@ -9,12 +9,19 @@
 
 namespace fpas::worlds {
 
-GrayImage LoadGrayImage(const std::filesystem::path& path, const std::string& referred_by) {
+GrayImage LoadGrayImage(const std::filesystem::path& path, const std::string& referred_by, std::size_t max_pixels) {
   const std::string where = referred_by.empty() ? "" : " (named in " + referred_by + ")";
   if (!std::filesystem::is_regular_file(path)) {
     throw InputError("image '" + path.string() + "' does not exist" + where);
   }
   int width = 0, height = 0, channels = 0;
+  if (!stbi_info(path.c_str(), &width, &height, &channels)) {
+    throw InputError("image '" + path.string() + "' cannot be read: " + stbi_failure_reason() + where);
+  }
+  if (static_cast<double>(width) * height > static_cast<double>(max_pixels)) {
+    throw InputError("image '" + path.string() + "' has " + std::to_string(width) + " x " + std::to_string(height) +
+                     " pixels, more than the limit of " + std::to_string(max_pixels) + where);
+  }
   std::unique_ptr<stbi_uc, void (*)(void*)> data(stbi_load(path.c_str(), &width, &height, &channels, 1), stbi_image_free);
   if (!data) {
     throw InputError("image '" + path.string() + "' cannot be read: " + stbi_failure_reason() + where);

@@ -3,6 +3,7 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <string>
 #include <vector>
 
 namespace fpas::worlds {
@@ -15,7 +16,8 @@ struct GrayImage {
 };
 
 /// Loads any image stb_image reads as 8-bit grey (colour averaged, alpha dropped). Throws
-/// InputError naming the file and, when given, what refers to it (e.g. "map.yaml: image").
-GrayImage LoadGrayImage(const std::filesystem::path& path, const std::string& referred_by = {});
+/// InputError naming the file and, when given, what refers to it (e.g. "map.yaml: image"); an
+/// image of more than max_pixels is refused from its header, before its pixels are allocated.
+GrayImage LoadGrayImage(const std::filesystem::path& path, const std::string& referred_by, std::size_t max_pixels);
 
 }  // namespace fpas::worlds

@@ -73,6 +73,9 @@ WorldSpec LoadMeshWorld(const std::filesystem::path& path) {
   world.meshes.push_back(instance);
   // A 1 m margin: room to drive around a single object, and a valid extent for a flat wall.
   world.bounds = {box.min().head<2>().cast<double>() - Vec2::Ones(), box.max().head<2>().cast<double>() + Vec2::Ones()};
+  if (const std::string problem = BoundsProblem(world.bounds); !problem.empty()) {
+    throw InputError("mesh world '" + path.string() + "': its extent + 1 m gives bounds " + problem);
+  }
   // Flat ground at the mesh's floor; a mesh world larger than a few hundred metres needs no
   // finer flat terrain than 5 m cells.
   world.terrain = HeightGrid::Flat(world.bounds, 5.0);

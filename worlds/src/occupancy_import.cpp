@@ -1,5 +1,6 @@
 // 2D occupancy maps (ROS map_server, MovingAI) extruded into wall boxes.
 
+#include <cctype>
 #include <cmath>
 #include <fstream>
 #include <sstream>
@@ -12,6 +13,16 @@
 #include "yaml_util.h"
 
 namespace fpas::worlds {
+
+namespace {
+
+std::string Hex(char c) {
+  static const char* digits = "0123456789abcdef";
+  const auto u = static_cast<unsigned char>(c);
+  return {digits[u >> 4], digits[u & 15]};
+}
+
+}  // namespace
 
 std::vector<CellRect> CoverWithRectangles(const std::vector<std::uint8_t>& mask, int cols, int rows) {
   std::vector<std::uint8_t> used(mask.size(), 0);
@@ -101,9 +112,19 @@ WorldSpec LoadRosMap(const std::filesystem::path& yaml_path, const RosMapOptions
   file.CheckKeys(root, {"image", "resolution", "origin", "negate", "occupied_thresh", "free_thresh", "mode"}, ctx);
   const std::filesystem::path image_path = file.PathField(root, "image", ctx);
   const double resolution_m = file.Require<double>(root, "resolution", ctx);
-  if (!(resolution_m > 0.0)) file.Fail(root["resolution"], "field 'resolution' must be positive");
+  const double cell_m = resolution_m * options.scale;
+  if (!(cell_m >= kMinMapCell_m && cell_m <= kMaxMapCell_m)) {
+    file.Fail(root["resolution"], "field 'resolution' (times the scale " + Number(options.scale) + ") must give a cell from " +
+                                      Number(kMinMapCell_m) + " to " + Number(kMaxMapCell_m) + " m (value: " +
+                                      YamlFile::Dump(root["resolution"]) + ")");
+  }
   const std::vector<double> origin = file.Require<std::vector<double>>(root, "origin", ctx);
   if (origin.size() != 3) file.Fail(root["origin"], "field 'origin' must be [x, y, yaw]");
+  for (const double v : origin) {
+    if (!std::isfinite(v) || std::abs(v) > 1e6) {
+      file.Fail(root["origin"], "field 'origin' must be finite, within 1e6 m (value: " + YamlFile::Dump(root["origin"]) + ")");
+    }
+  }
   const bool negate = file.Get<int>(root, "negate", 0, ctx) != 0;
   const double occupied_thresh = file.Get<double>(root, "occupied_thresh", 0.65, ctx);
   const double free_thresh = file.Get<double>(root, "free_thresh", 0.196, ctx);
@@ -112,10 +133,11 @@ WorldSpec LoadRosMap(const std::filesystem::path& yaml_path, const RosMapOptions
   // Only free vs not free matters (unknown blocks like occupied), but nonsense thresholds are
   // a sign of a broken file.
   if (!(free_thresh >= 0.0 && free_thresh <= occupied_thresh && occupied_thresh <= 1.0)) {
-    file.Fail(root, "thresholds must satisfy 0 <= free_thresh <= occupied_thresh <= 1");
+    file.Fail(root, "thresholds must satisfy 0 <= free_thresh <= occupied_thresh <= 1 (free_thresh: " + Number(free_thresh) +
+                        ", occupied_thresh: " + Number(occupied_thresh) + ")");
   }
 
-  const GrayImage image = LoadGrayImage(image_path, yaml_path.string() + ": image");
+  const GrayImage image = LoadGrayImage(image_path, yaml_path.string() + ": image", kMaxOccupancyMapCells);
   std::vector<std::uint8_t> mask(static_cast<std::size_t>(image.width) * image.height, 0);
   for (int y = 0; y < image.height; ++y) {
     for (int x = 0; x < image.width; ++x) {
@@ -152,7 +174,10 @@ WorldSpec LoadRosMap(const std::filesystem::path& yaml_path, const RosMapOptions
 
 WorldSpec LoadMovingAiMap(const std::filesystem::path& map_path, const MovingAiOptions& options,
                           const std::filesystem::path& scen_path) {
-  if (!(options.cell_size_m > 0.0)) throw InputError("MovingAI: cell size must be positive");
+  if (!(options.cell_size_m >= kMinMapCell_m && options.cell_size_m <= kMaxMapCell_m)) {
+    throw InputError("MovingAI map '" + map_path.string() + "': the cell size must be from " + Number(kMinMapCell_m) + " to " +
+                     Number(kMaxMapCell_m) + " m (value: " + Number(options.cell_size_m) + ")");
+  }
   std::ifstream in(map_path);
   if (!in) throw InputError("MovingAI map '" + map_path.string() + "' does not exist or cannot be read");
   int width = -1, height = -1, line_no = 0;
@@ -161,30 +186,70 @@ WorldSpec LoadMovingAiMap(const std::filesystem::path& map_path, const MovingAiO
     throw InputError(map_path.string() + ":" + std::to_string(line_no) + ": " + what);
   };
   // Header: "type octile", "height H", "width W", "map", in any order before "map".
+  auto header_count = [&](std::istringstream& ls, const char* key) {
+    std::string text, rest;
+    ls >> text;
+    std::size_t used = 0;
+    long long value = -1;
+    try {
+      value = std::stoll(text, &used);
+    } catch (const std::exception&) {
+      used = 0;
+    }
+    if (text.empty() || used != text.size() || (ls >> rest) || value <= 0 || value > kMaxMovingAiSide) {
+      fail(std::string("'") + key + "' must be a whole number of cells from 1 to " + std::to_string(kMaxMovingAiSide) +
+           " (value: '" + text + "')");
+    }
+    return static_cast<int>(value);
+  };
+  bool map_line = false;
   while (std::getline(in, line)) {
     ++line_no;
     std::istringstream ls(line);
     std::string key;
     if (!(ls >> key)) continue;
-    if (key == "map") break;
+    if (key == "map") {
+      map_line = true;
+      break;
+    }
     if (key == "type") ls >> type;
-    else if (key == "height") ls >> height;
-    else if (key == "width") ls >> width;
+    else if (key == "height") height = header_count(ls, "height");
+    else if (key == "width") width = header_count(ls, "width");
     else fail("unknown header line '" + line + "' (expected type, height, width, map)");
   }
-  if (width <= 0 || height <= 0) fail("header needs positive 'height' and 'width' before 'map'");
+  if (width <= 0 || height <= 0 || !map_line) fail("header needs 'height' and 'width' before a 'map' line");
+  // The limit is checked before anything is allocated: a 100 KB file whose header claims
+  // 100000 x 100000 cells is refused at once instead of taking gigabytes.
+  if (static_cast<long long>(width) * height > static_cast<long long>(kMaxOccupancyMapCells)) {
+    fail("a map of " + std::to_string(width) + " x " + std::to_string(height) + " cells is more than the limit of " +
+         std::to_string(kMaxOccupancyMapCells) + " cells");
+  }
   std::vector<std::uint8_t> mask(static_cast<std::size_t>(width) * height, 0);
   for (int y = 0; y < height; ++y) {
     ++line_no;
-    if (!std::getline(in, line)) fail("expected " + std::to_string(height) + " map rows, found " + std::to_string(y));
+    if (!std::getline(in, line)) {
+      fail("the header says " + std::to_string(height) + " map rows, the file has " + std::to_string(y));
+    }
     if (!line.empty() && line.back() == '\r') line.pop_back();
     if (static_cast<int>(line.size()) != width) {
-      fail("map row has " + std::to_string(line.size()) + " cells, expected " + std::to_string(width));
+      fail("map row has " + std::to_string(line.size()) + " cells, the header's width is " + std::to_string(width));
     }
     for (int x = 0; x < width; ++x) {
       const char c = line[static_cast<std::size_t>(x)];
       const bool passable = c == '.' || c == 'G' || c == 'S';
+      const bool blocked = c == '@' || c == 'O' || c == 'T' || c == 'W';
+      if (!passable && !blocked) {
+        const std::string shown = std::isprint(static_cast<unsigned char>(c)) ? std::string(1, c) : "\\x" + Hex(c);
+        fail("unknown cell character '" + shown + "' in column " + std::to_string(x + 1) +
+             " (MovingAI maps use . G S for free, @ O T W for blocked)");
+      }
       mask[static_cast<std::size_t>(height - 1 - y) * width + x] = passable ? 0 : 1;
+    }
+  }
+  while (std::getline(in, line)) {
+    ++line_no;
+    if (line.find_first_not_of(" \t\r") != std::string::npos) {
+      fail("a row beyond the header's height of " + std::to_string(height) + " rows");
     }
   }
   const double s = options.cell_size_m;

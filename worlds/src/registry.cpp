@@ -43,12 +43,27 @@ std::string Lower(std::string s) {
   return s;
 }
 
+/// Runs a check of a loaded world; for a world file its message starts with the file's path (the
+/// checks know the world only by its name, the file's stem).
+template <class Check>
+void InFile(const std::string& name_or_path, Check check) {
+  std::error_code error;
+  if (!std::filesystem::is_regular_file(name_or_path, error)) return check();
+  try {
+    check();
+  } catch (const InputError& e) {
+    throw InputError(name_or_path + ": " + e.what());
+  }
+}
+
 }  // namespace
 
 bool IsRosMapYaml(const std::filesystem::path& path) {
   try {
     const YAML::Node root = YAML::LoadFile(path.string());
-    return root.IsMap() && root["image"] && root["resolution"] && root["origin"];
+    // map_server's required keys; any one of them marks the file as a map (world files have
+    // none), so a map that lacks another is told so by the map reader, not as an unknown key.
+    return root.IsMap() && (root["image"] || root["resolution"] || root["origin"]);
   } catch (const YAML::Exception&) {
     return false;  // the world-file loader reports the syntax error with its line
   }
@@ -133,13 +148,13 @@ WorldSpec LoadWorldUnchecked(const std::string& name_or_path, std::uint64_t worl
     throw InputError("world file '" + name_or_path + "': unknown extension '" + ext +
                      "' (expected .yaml, .yml, .world, .sdf, .dae, .obj, .ply, .stl or .map)");
   }
-  ValidateWorldSpec(world);
+  InFile(name_or_path, [&] { ValidateWorldSpec(world); });
   return world;
 }
 
 WorldSpec LoadWorld(const std::string& name_or_path, std::uint64_t world_seed, const WorldFileOptions& options) {
   WorldSpec world = LoadWorldUnchecked(name_or_path, world_seed, options);
-  CheckStartAndGoalsFree(world);
+  InFile(name_or_path, [&] { CheckStartAndGoalsFree(world); });
   return world;
 }
 

@@ -228,6 +228,10 @@ class SdfReader {
       if (box.isEmpty()) throw InputError(path_.string() + ": the world has no ground plane and no obstacles");
       world_.bounds = {box.min() - Vec2::Constant(10.0), box.max() + Vec2::Constant(10.0)};
     }
+    if (const std::string problem = BoundsProblem(world_.bounds); !problem.empty()) {
+      throw InputError(path_.string() + ": the world's bounds (" + (plane_ ? "its ground plane's size" : "its models' extent + 10 m") +
+                       ") " + problem);
+    }
     world_.terrain = HeightGrid::Flat(world_.bounds, 5.0);
     std::fill(world_.terrain.heights_m.begin(), world_.terrain.heights_m.end(), static_cast<float>(plane_z_m_));
     // Gazebo (and AEDE) spawn the vehicle at the origin.

@@ -11,7 +11,29 @@
 
 namespace fpas::worlds {
 
+std::string BoundsProblem(const Bounds2& bounds) {
+  std::ostringstream os;
+  os << "(" << bounds.min_m.x() << ", " << bounds.min_m.y() << ") .. (" << bounds.max_m.x() << ", " << bounds.max_m.y() << ")";
+  const Vec2 size = bounds.Size();
+  if (!bounds.min_m.allFinite() || !bounds.max_m.allFinite()) return os.str() + " are not finite";
+  if (!(size.x() > 0.0 && size.y() > 0.0)) return os.str() + ": max must exceed min in x and y";
+  if (size.maxCoeff() > kMaxWorldSide_m) {
+    os << " are " << size.x() << " x " << size.y() << " m, more than the limit of " << kMaxWorldSide_m << " m a side";
+    return os.str();
+  }
+  return {};
+}
+
 HeightGrid HeightGrid::Flat(const Bounds2& bounds, double cell_size_m) {
+  // Every importer makes its ground here: check before allocating (bounds of 1e7 m would ask for
+  // terabytes). The importers check the bounds first, with the file and field in the message.
+  if (const std::string problem = BoundsProblem(bounds); !problem.empty()) throw InputError("world bounds " + problem);
+  if (!(cell_size_m > 0.0) || !std::isfinite(cell_size_m)) throw InputError("terrain cell size must be positive");
+  const Vec2 samples = (bounds.Size() / cell_size_m).array().ceil() + 1.0;
+  if (samples.x() * samples.y() > static_cast<double>(kMaxTerrainSamples)) {
+    throw InputError("terrain: a " + std::to_string(cell_size_m) + " m cell gives more than " +
+                     std::to_string(kMaxTerrainSamples) + " samples over these bounds; use a larger cell");
+  }
   HeightGrid grid;
   grid.origin_m = bounds.min_m;
   grid.cell_size_m = cell_size_m;
@@ -136,10 +158,7 @@ void CheckObstacleExtent(const WorldSpec& world, const std::string& what, const 
 }  // namespace
 
 void ValidateWorldSpec(const WorldSpec& world) {
-  const Vec2 size = world.bounds.Size();
-  if (!Finite(world.bounds.min_m) || !Finite(world.bounds.max_m) || size.x() <= 0.0 || size.y() <= 0.0) {
-    Fail(world, "bounds must be finite with max > min");
-  }
+  if (const std::string problem = BoundsProblem(world.bounds); !problem.empty()) Fail(world, "bounds " + problem);
   const HeightGrid& t = world.terrain;
   if (t.cols < 2 || t.rows < 2 || !(t.cell_size_m > 0.0) ||
       t.heights_m.size() != static_cast<std::size_t>(t.cols) * t.rows) {

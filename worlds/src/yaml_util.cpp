@@ -1,18 +1,75 @@
 #include "yaml_util.h"
 
+#include <algorithm>
+#include <sstream>
+#include <utility>
+
+#include "fpas/common/names.h"
+#include "fpas/worlds/yaml_document.h"
+
 namespace fpas::worlds {
 
-YamlFile::YamlFile(const std::filesystem::path& path) : path_(path) {
-  if (!std::filesystem::is_regular_file(path)) throw InputError("world file '" + path.string() + "' does not exist");
+namespace {
+
+/// Walks every node once per use, refusing duplicate keys; counts nodes against kMaxYamlNodes.
+class DuplicateKeyCheck {
+ public:
+  explicit DuplicateKeyCheck(const std::filesystem::path& path) : path_(path) {}
+
+  void Walk(const YAML::Node& node) {
+    if (++visited_ > kMaxYamlNodes) {
+      throw InputError(path_.string() + ": more than " + std::to_string(kMaxYamlNodes) +
+                       " YAML nodes (aliases counted each time they are used)");
+    }
+    if (node.IsSequence()) {
+      for (const YAML::Node& item : node) Walk(item);
+    } else if (node.IsMap()) {
+      std::vector<std::pair<std::string, int>> seen;
+      for (const auto& kv : node) {
+        const std::string key = kv.first.IsScalar() ? kv.first.Scalar() : YAML::Dump(kv.first);
+        const int line = kv.first.Mark().line + 1;
+        for (const auto& [earlier, earlier_line] : seen) {
+          if (earlier == key) {
+            throw InputError(path_.string() + ":" + std::to_string(line) + ": duplicate key '" + key +
+                             "' (first given on line " + std::to_string(earlier_line) + ")");
+          }
+        }
+        seen.emplace_back(key, line);
+        Walk(kv.second);
+      }
+    }
+  }
+
+ private:
+  const std::filesystem::path& path_;
+  std::size_t visited_ = 0;
+};
+
+}  // namespace
+
+YAML::Node LoadYamlDocument(const std::filesystem::path& path, const std::string& what) {
+  std::error_code error;
+  if (!std::filesystem::is_regular_file(path, error)) throw InputError(what + " '" + path.string() + "' does not exist");
+  YAML::Node root;
   try {
-    root_ = YAML::LoadFile(path.string());
+    root = YAML::LoadFile(path.string());
   } catch (const YAML::ParserException& e) {
     throw InputError(path.string() + ":" + std::to_string(e.mark.line + 1) + ":" + std::to_string(e.mark.column + 1) +
                      ": malformed YAML: " + e.msg);
   } catch (const YAML::Exception& e) {
     throw InputError(path.string() + ": cannot read YAML: " + e.what());
   }
+  DuplicateKeyCheck(path).Walk(root);
+  return root;
 }
+
+std::vector<std::string> MapKeys(const YAML::Node& map) {
+  std::vector<std::string> keys;
+  for (const auto& kv : map) keys.push_back(kv.first.IsScalar() ? kv.first.Scalar() : YAML::Dump(kv.first));
+  return keys;
+}
+
+YamlFile::YamlFile(const std::filesystem::path& path) : path_(path), root_(LoadYamlDocument(path, "world file")) {}
 
 std::string YamlFile::Where(const YAML::Node& node) const {
   const YAML::Mark mark = node.Mark();
@@ -29,22 +86,25 @@ void YamlFile::RequireMap(const YAML::Node& node, const std::string& context) co
 
 void YamlFile::CheckKeys(const YAML::Node& map, std::initializer_list<const char*> allowed, const std::string& context) const {
   RequireMap(map, context);
+  const std::vector<std::string> names(allowed.begin(), allowed.end());
   for (const auto& kv : map) {
     const std::string key = kv.first.Scalar();
-    bool known = false;
+    if (std::find(names.begin(), names.end(), key) != names.end()) continue;
     std::string list;
-    for (const char* a : allowed) {
-      known = known || key == a;
-      if (!list.empty()) list += ", ";
-      list += a;
-    }
-    if (!known) Fail(kv.first, "unknown key '" + key + "' in " + context + " (allowed: " + list + ")");
+    for (const std::string& a : names) list += (list.empty() ? "" : ", ") + a;
+    Fail(kv.first, "unknown key '" + key + "' in " + context + DidYouMean(key, names) + " (allowed: " + list + ")");
   }
 }
 
 std::filesystem::path YamlFile::PathField(const YAML::Node& map, const char* key, const std::string& context) const {
   const std::filesystem::path p(Require<std::string>(map, key, context));
   return p.is_absolute() ? p : path_.parent_path() / p;
+}
+
+std::string Number(double value) {
+  std::ostringstream os;
+  os << value;
+  return os.str();
 }
 
 std::string YamlFile::Dump(const YAML::Node& node) {

@@ -11,6 +11,9 @@
 
 namespace fpas::worlds {
 
+/// A number as messages print it (%g: 1e+09, 0.35).
+std::string Number(double value);
+
 class YamlFile {
  public:
   /// Parses the file; malformed YAML throws InputError with file:line:column.
@@ -50,8 +53,10 @@ class YamlFile {
   /// A path field, resolved against the file's folder when relative.
   std::filesystem::path PathField(const YAML::Node& map, const char* key, const std::string& context) const;
 
- private:
+  /// A node as it was written, in flow style, cut to 60 characters (for "value: ..." in messages).
   static std::string Dump(const YAML::Node& node);
+
+ private:
   std::filesystem::path path_;
   YAML::Node root_;
 };

@@ -30,7 +30,7 @@ class WorldFileReader {
     if (const YAML::Node b = root["bounds"]) {
       file_.CheckKeys(b, {"min", "max"}, "bounds");
       world.bounds = {Vector2(b, "min", "bounds"), Vector2(b, "max", "bounds")};
-      if ((world.bounds.max_m.array() <= world.bounds.min_m.array()).any()) file_.Fail(b, "bounds: max must exceed min in x and y");
+      if (const std::string problem = BoundsProblem(world.bounds); !problem.empty()) file_.Fail(b, "bounds " + problem);
     }
     if (const YAML::Node t = root["terrain"]) {
       world.terrain = Terrain(t, world);
@@ -108,7 +108,7 @@ class WorldFileReader {
     if (v.size() != n) file_.Fail(node, "field '" + field + "' needs " + std::to_string(n) + " numbers");
     Eigen::VectorXd out(static_cast<Eigen::Index>(n));
     for (std::size_t k = 0; k < n; ++k) {
-      if (!std::isfinite(v[k])) file_.Fail(node, "field '" + field + "' has a value that is not finite");
+      if (!std::isfinite(v[k])) file_.Fail(node, "field '" + field + "' has a value that is not finite (value: " + YamlFile::Dump(node) + ")");
       out[static_cast<Eigen::Index>(k)] = v[k];
     }
     return out;
@@ -151,7 +151,7 @@ class WorldFileReader {
     const double cell = PositiveOr(t, "cell", fallback, "terrain");
     const Vec2 n = (world.bounds.Size() / cell).array().ceil() + 1.0;
     if (n.x() * n.y() > static_cast<double>(kMaxTerrainSamples)) {
-      file_.Fail(t["cell"] ? t["cell"] : t, "terrain.cell is too small for the bounds (more than " +
+      file_.Fail(t["cell"] ? t["cell"] : t, "terrain.cell is too small for the bounds (value: " + Number(cell) + " m; more than " +
                                                 std::to_string(kMaxTerrainSamples) + " samples)");
     }
     return cell;
@@ -178,8 +178,21 @@ class WorldFileReader {
       NoiseTerrainOptions o;
       o.cell_size_m = TerrainCell(t, o.cell_size_m, world);
       o.amplitude_m = file_.Get<double>(t, "amplitude", o.amplitude_m, "terrain");
+      if (!(o.amplitude_m >= 0.0 && o.amplitude_m <= kMaxNoiseAmplitude_m)) {
+        file_.Fail(t["amplitude"], "terrain.amplitude must be from 0 to " + Number(kMaxNoiseAmplitude_m) + " m (value: " +
+                                       Number(o.amplitude_m) + ")");
+      }
       o.wavelength_m = PositiveOr(t, "wavelength", o.wavelength_m, "terrain");
-      o.octaves = file_.Get<int>(t, "octaves", o.octaves, "terrain");
+      const double octaves = file_.Get<double>(t, "octaves", o.octaves, "terrain");
+      // Each octave halves the wavelength: below the cell it adds only aliasing noise, and its
+      // lattice grows four-fold (1e9 octaves took minutes and gigabytes).
+      const double finest = std::max(1.0, std::floor(std::log2(o.wavelength_m / o.cell_size_m)) + 1.0);
+      if (!(octaves >= 1.0 && octaves <= finest) || octaves != std::floor(octaves)) {
+        file_.Fail(t["octaves"], "terrain.octaves must be a whole number from 1 to " + Number(finest) +
+                                     " (the finest octave's wavelength, wavelength / 2^(octaves - 1), at least one cell; value: " +
+                                     YamlFile::Dump(t["octaves"]) + ")");
+      }
+      o.octaves = static_cast<int>(octaves);
       return MakeNoiseTerrain(world.bounds, o, seed_);
     }
     if (type == "heightmap") {
@@ -187,7 +200,7 @@ class WorldFileReader {
       const std::filesystem::path image_path = file_.PathField(t, "image", "terrain");
       GrayImage image;
       try {
-        image = LoadGrayImage(image_path);
+        image = LoadGrayImage(image_path, {}, kMaxTerrainSamples);
       } catch (const InputError& e) {
         file_.Fail(t["image"], std::string("terrain.image: ") + e.what());
       }
@@ -207,7 +220,12 @@ class WorldFileReader {
               static_cast<float>(offset + scale * image.At(col, image.height - 1 - row) / 255.0);
         }
       }
-      if (!has_bounds) world.bounds = {grid.origin_m, grid.origin_m + grid.Extent()};
+      if (!has_bounds) {
+        world.bounds = {grid.origin_m, grid.origin_m + grid.Extent()};
+        if (const std::string problem = BoundsProblem(world.bounds); !problem.empty()) {
+          file_.Fail(t, "the bounds the heightmap gives, " + problem);
+        }
+      }
       return grid;
     }
     file_.Fail(t["type"], "terrain.type must be flat, heightmap or noise (got '" + type + "')");

@@ -11,7 +11,9 @@
 #include "fpas/app/records/json_file.h"
 #include "fpas/app/sweep/sweep.h"
 #include "fpas/common/error.h"
+#include "fpas/common/names.h"
 #include "fpas/worlds/registry.h"
+#include "fpas/worlds/yaml_document.h"
 
 namespace fpas::app::sweep {
 
@@ -56,14 +58,7 @@ class SuiteReader {
   SuiteReader(fs::path file, const std::vector<std::string>& builtin) : file_(std::move(file)), builtin_(builtin) {}
 
   std::vector<SweepWorld> Read() {
-    std::error_code error;
-    if (!fs::is_regular_file(file_, error)) throw InputError("suite file " + records::Quoted(file_) + " does not exist");
-    YAML::Node root;
-    try {
-      root = YAML::LoadFile(file_.string());
-    } catch (const YAML::Exception& e) {
-      throw InputError(file_.string() + ":" + std::to_string(e.mark.line + 1) + ": not valid YAML: " + e.msg);
-    }
+    const YAML::Node root = worlds::LoadYamlDocument(file_, "suite file");
     if (!root.IsMap()) Fail(root, "the suite", "must be a map with 'entries' (and optionally 'description')");
     CheckKeys(root, "the suite", {"description", "entries"});
     const YAML::Node entries = root["entries"];
@@ -84,7 +79,8 @@ class SuiteReader {
     for (const auto& item : map) {
       const std::string key = item.first.as<std::string>();
       if (!Contains(allowed, key)) {
-        Fail(item.first, field, "has an unknown key " + records::Quoted(key) + " (allowed: " + JoinNames(allowed, ", ") + ")");
+        Fail(item.first, field,
+             "has an unknown key " + records::Quoted(key) + DidYouMean(key, allowed) + " (allowed: " + JoinNames(allowed, ", ") + ")");
       }
     }
   }

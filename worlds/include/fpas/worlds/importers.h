@@ -101,6 +101,17 @@ WorldSpec LoadRosMap(const std::filesystem::path& yaml_path, const OccupancyExtr
 /// when that exists); empty when there is none.
 std::filesystem::path RosMapScenarioFile(const std::filesystem::path& yaml_path, const std::filesystem::path& scenario_file);
 
+/// Occupancy maps (ROS images, MovingAI grids) may have at most this many cells (4096 x 4096;
+/// the largest MovingAI benchmark maps have about 1.6 M), checked from the header before anything
+/// is allocated.
+inline constexpr std::size_t kMaxOccupancyMapCells = 16'777'216;
+/// An occupancy map's cell (a ROS map's resolution times its scale, a MovingAI cell) must lie in
+/// [kMinMapCell_m, kMaxMapCell_m]: 1 mm to 100 m.
+inline constexpr double kMinMapCell_m = 1e-3;
+inline constexpr double kMaxMapCell_m = 100.0;
+/// A MovingAI header's height or width may be at most this.
+inline constexpr int kMaxMovingAiSide = 1 << 16;
+
 struct MovingAiOptions {
   double cell_size_m = 1.0;  ///< edge of one map cell
   OccupancyExtrusionOptions extrusion;
@@ -108,7 +119,8 @@ struct MovingAiOptions {
 };
 
 /// A MovingAI benchmark map (.map: type octile, height, width, map). '.', 'G', 'S' are free,
-/// everything else ('@', 'O', 'T', 'W') blocked. If `scen_path` names an existing .scen file
+/// '@', 'O', 'T', 'W' blocked; any other character, a row of another width, fewer or more rows
+/// than the header's height, or more than kMaxOccupancyMapCells cells are errors naming file:line. If `scen_path` names an existing .scen file
 /// (default: the .map path + ".scen"), its rows give the start and goals (options.scenarios).
 /// Map row 0 is the top (largest y) row; cell (x, y) of the file has its centre at
 /// ((x + 0.5) * cell, (height - y - 0.5) * cell).

@@ -99,6 +99,15 @@ struct WorldSpec {
   std::vector<Vec2> goals;  ///< goal sequence, reached in order
 };
 
+/// A world's bounds may be at most this on each side (2 km): the ground truth's 0.2 m grid then
+/// holds at most 1e8 cells. The largest worlds we know of (AEDE's tunnel, 252 x 327 m; a 1024-cell
+/// MovingAI map at 1 m) are well inside it.
+inline constexpr double kMaxWorldSide_m = 2000.0;
+
+/// Empty when the bounds are finite, have max > min and sides of at most kMaxWorldSide_m; else
+/// what is wrong with them, numbers included (callers prefix the file and field).
+std::string BoundsProblem(const Bounds2& bounds);
+
 /// Terrain grids beyond this many samples are rejected: the physics ground would be a mesh of
 /// twice as many triangles (4M samples = 2000 x 2000, e.g. 2 km square at 1 m).
 inline constexpr std::size_t kMaxTerrainSamples = 4'000'000;

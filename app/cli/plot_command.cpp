@@ -13,6 +13,7 @@
 #include "fpas/app/records/files.h"
 #include "fpas/app/records/run_folder.h"
 #include "fpas/common/error.h"
+#include "fpas/common/input_file.h"
 #include "fpas/render/bar_chart.h"
 #include "fpas/render/top_down_plot.h"
 #include "fpas/worlds/ground_truth.h"
@@ -30,6 +31,7 @@ struct PlotArguments {
 };
 
 nlohmann::json ReadJson(const fs::path& file) {
+  CheckInputFile(file, "JSON file");
   std::ifstream in(file);
   if (!in) throw InputError("cannot read '" + file.string() + "'");
   try {

@@ -6,9 +6,7 @@ namespace fpas {
 
 namespace fs = std::filesystem;
 
-namespace {
-
-std::string KindOf(fs::file_type type) {
+std::string FileKindName(fs::file_type type) {
   switch (type) {
     case fs::file_type::directory: return "a directory";
     case fs::file_type::symlink: return "a symbolic link";
@@ -20,12 +18,14 @@ std::string KindOf(fs::file_type type) {
   }
 }
 
+namespace {
+
 void CheckOne(const fs::path& path, const fs::path& named, const std::string& what) {
   std::error_code error;
   const fs::file_status status = fs::symlink_status(path, error);
   if (error || status.type() == fs::file_type::not_found || status.type() == fs::file_type::regular) return;
   throw InputError(what + " '" + named.string() + "': " + (path == named ? "" : "'" + path.string() + "' ") + "is " +
-                   KindOf(status.type()) + ", not a regular file; fpas replaces only regular files (its own output)");
+                   FileKindName(status.type()) + ", not a regular file; fpas replaces only regular files (its own output)");
 }
 
 }  // namespace

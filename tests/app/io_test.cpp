@@ -35,7 +35,7 @@ TEST(PathFile, NamesFileAndLineOfBadInput) {
   EXPECT_NE(ErrorOf(WriteTemp("nan.txt", "0 0\nnan 1\n")).find(":2: 'nan' is not finite"), std::string::npos);
   EXPECT_NE(ErrorOf(WriteTemp("three.txt", "1 2 3\n")).find(":1: expected 'x y'"), std::string::npos);
   EXPECT_NE(ErrorOf(WriteTemp("empty.txt", "# nothing\n")).find("has no waypoints"), std::string::npos);
-  EXPECT_NE(ErrorOf("/nonexistent/path.txt").find("cannot read path file '/nonexistent/path.txt'"), std::string::npos);
+  EXPECT_NE(ErrorOf("/nonexistent/path.txt").find("path file '/nonexistent/path.txt' does not exist"), std::string::npos);
   EXPECT_NE(ErrorOf(WriteTemp("suffix.txt", "1m 2\n")).find("'1m' is not a number"), std::string::npos);
 }
 

@@ -34,7 +34,7 @@ expect "version"            0 "^fpas [0-9]+\.[0-9]+\.[0-9]+( \(git [^)]+\))?$" -
 expect "drive help"         0 "--path"                      -- "$fpas" drive --help
 expect "no subcommand"      2 "subcommand"                  -- "$fpas"
 expect "missing --path"     2 "--path is required"          -- "$fpas" drive
-expect "missing path file"  2 "cannot read path file '$tmp/none.txt'" -- "$fpas" drive --path "$tmp/none.txt"
+expect "missing path file"  2 "path file '$tmp/none.txt' does not exist" -- "$fpas" drive --path "$tmp/none.txt"
 expect "unparsable line"    2 "bad.txt:2: 'abc' is not a number" -- "$fpas" drive --path "$tmp/bad.txt"
 expect "nan waypoint"       2 "nan.txt:2: 'nan' is not finite" -- "$fpas" drive --path "$tmp/nan.txt"
 expect "outside world"      2 "waypoint 2 .* outside the bounds of world 'flat'" -- "$fpas" drive --path "$tmp/outside.txt"

@@ -160,9 +160,11 @@ printf 'entries:\n  - world: %s\n    label: a\n    lable: b\n' "$in/ok.yaml" > "
 printf 'entries:\n  - world: %s\nentries:\n  - world: %s\n' "$in/ok.yaml" "$in/ok.yaml" > "$in/dup_suite.yaml"
 printf '{"lidar": {"rate_hz": "fast"}}' > "$in/bad_options.json"
 printf '{"lidar": {"rate_hz": 5' > "$in/cut_options.json"
+printf '{"lidar": {"rate_hz": 5, "rate_hz": 10}}' > "$in/dup_options.json"
 refuse suite "unknown key, did you mean" "typo_suite.yaml:4: .*'lable'.*did you mean 'label'" -- "$fpas" bench --suite "$in/typo_suite.yaml" --planners grid --out "$tmp/work/b"
 refuse suite "duplicate key"             "dup_suite.yaml:3: .*duplicate key 'entries'"        -- "$fpas" bench --suite "$in/dup_suite.yaml" --planners grid --out "$tmp/work/b"
 refuse options "options value of the wrong type" "bad_options.json.*rate_hz.*fast"           -- "$fpas" run --world flat --goals 6,2 --options "$in/bad_options.json" --no-record
+refuse options "options key given twice"  "dup_options.json.*'rate_hz' twice"                   -- "$fpas" run --world flat --goals 6,2 --options "$in/dup_options.json" --no-record
 refuse options "options file cut short"  "cut_options.json"                                   -- "$fpas" run --world flat --goals 6,2 --options "$in/cut_options.json" --no-record
 
 # ---------------------------------------------------------------------------------------------
@@ -183,6 +185,14 @@ refuse option "unknown --set key"            "stage_dwel_s.*closest: planner_opt
 refuse option "--camera bogus"               "camera.*bogus"               -- "$fpas" run --world flat --goals 6,2 --camera bogus --no-record
 refuse option "bench --jobs 0"               "jobs"                        -- "$fpas" bench --worlds flat --planners grid --seeds 1 --jobs 0 --out "$tmp/work/b"
 refuse option "bench --seeds -1"             "seeds.*-1"                   -- "$fpas" bench --worlds flat --planners grid --seeds -1 --out "$tmp/work/b"
+
+# ---------------------------------------------------------------------------------------------
+# Input files that are not regular files (a device or a fifo read line by line never ends)
+printf 'type octile\nheight 2\nwidth 4\nmap\n....\n....\n' > "$in/small.map"
+refuse input "--path /dev/zero"          "path file '/dev/zero' is a character device"    -- "$fpas" drive --path /dev/zero
+refuse input "--options /dev/zero"       "/dev/zero.*not a regular file"                  -- "$fpas" run --world flat --goals 6,2 --options /dev/zero --no-record
+refuse input "--scen /dev/zero"          "MovingAI scenario '/dev/zero' is a character device" -- "$fpas" world show "$in/small.map" --scen /dev/zero
+refuse input "world file /dev/zero.yaml" "does not exist|not a regular file"              -- "$fpas" world show /dev/zero.yaml
 
 # ---------------------------------------------------------------------------------------------
 # Episode logs (fpas render) and run folders

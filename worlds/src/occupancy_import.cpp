@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "fpas/common/error.h"
+#include "fpas/common/input_file.h"
 #include "fpas/worlds/ground_truth.h"
 #include "fpas/worlds/importers.h"
 #include "grid_extrusion.h"
@@ -178,6 +179,7 @@ WorldSpec LoadMovingAiMap(const std::filesystem::path& map_path, const MovingAiO
     throw InputError("MovingAI map '" + map_path.string() + "': the cell size must be from " + Number(kMinMapCell_m) + " to " +
                      Number(kMaxMapCell_m) + " m (value: " + Number(options.cell_size_m) + ")");
   }
+  CheckInputFile(map_path, "MovingAI map");
   std::ifstream in(map_path);
   if (!in) throw InputError("MovingAI map '" + map_path.string() + "' does not exist or cannot be read");
   int width = -1, height = -1, line_no = 0;
@@ -261,7 +263,7 @@ WorldSpec LoadMovingAiMap(const std::filesystem::path& map_path, const MovingAiO
   const std::filesystem::path scen = scen_path.empty() ? std::filesystem::path(map_path.string() + ".scen") : scen_path;
   std::error_code error;
   if (!std::filesystem::is_regular_file(scen, error)) {
-    if (!scen_path.empty()) throw InputError("MovingAI scenario '" + scen.string() + "' does not exist");
+    if (!scen_path.empty()) CheckInputFile(scen, "MovingAI scenario");  // names what it is instead
     if (options.scenarios.index) {
       throw InputError("MovingAI map '" + map_path.string() + "': scenario index " +
                        std::to_string(*options.scenarios.index) + " given, but there is no scenario file '" +

@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "fpas/common/error.h"
+#include "fpas/common/input_file.h"
 #include "fpas/worlds/importers.h"
 
 namespace fpas::worlds {
@@ -49,6 +50,7 @@ void ApplyScenarios(const std::vector<Scenario>& scenarios, const std::string& f
 }
 
 std::vector<Scenario> ReadMrpbConfig(const std::filesystem::path& path) {
+  CheckInputFile(path, "MRPB config");
   std::ifstream in(path);
   if (!in) throw InputError("MRPB config " + Quoted(path.string()) + " does not exist or cannot be read");
   static const std::array<std::string, 6> kKeys = {"initial_pose_x", "initial_pose_y", "initial_pose_a",
@@ -94,6 +96,7 @@ std::vector<Scenario> ReadMrpbConfig(const std::filesystem::path& path) {
 }
 
 std::vector<Scenario> ReadMovingAiScenarios(const std::filesystem::path& path, int width, int height) {
+  CheckInputFile(path, "MovingAI scenario");
   std::ifstream in(path);
   if (!in) throw InputError("MovingAI scenario " + Quoted(path.string()) + " does not exist or cannot be read");
   std::vector<Scenario> scenarios;

@@ -6,11 +6,13 @@
 #include <system_error>
 
 #include "fpas/common/error.h"
+#include "fpas/common/input_file.h"
 #include "fpas/common/output_file.h"
 
 namespace fpas::app {
 
 Path2 ReadPathFile(const std::filesystem::path& file) {
+  CheckInputFile(file, "path file");
   std::ifstream in(file);
   if (!in) throw InputError("cannot read path file '" + file.string() + "'");
   Path2 path;
@@ -95,6 +97,7 @@ std::string TrajectoryCsv(const std::vector<TrajectorySample>& trajectory) {
 }
 
 std::vector<TrajectorySample> ReadTrajectoryCsv(const std::filesystem::path& file) {
+  CheckInputFile(file, "trajectory");
   std::ifstream in(file);
   if (!in) throw InputError("cannot read '" + file.string() + "'");
   std::vector<TrajectorySample> samples;

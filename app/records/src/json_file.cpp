@@ -2,7 +2,11 @@
 
 #include <fstream>
 #include <limits>
+#include <set>
 #include <sstream>
+#include <vector>
+
+#include "fpas/common/output_file.h"
 
 namespace fpas::app::records {
 
@@ -70,6 +74,11 @@ std::string Quoted(const std::filesystem::path& path) {
 }
 
 std::optional<json> ParseJsonFile(const std::filesystem::path& file, std::string* problem) {
+  std::error_code error;
+  if (std::filesystem::exists(file, error) && !std::filesystem::is_regular_file(file, error)) {
+    *problem = "is " + FileKindName(std::filesystem::status(file, error).type()) + ", not a regular file";
+    return std::nullopt;
+  }
   std::ifstream in(file, std::ios::binary);
   if (!in) {
     *problem = std::filesystem::exists(file) ? "cannot be read" : "is missing";
@@ -77,8 +86,26 @@ std::optional<json> ParseJsonFile(const std::filesystem::path& file, std::string
   }
   std::stringstream text;
   text << in.rdbuf();
+  // nlohmann keeps the last of two equal keys silently; an options file that sets a field twice
+  // is a mistake to report, as in YAML files.
+  std::vector<std::set<std::string>> keys_per_object;
+  std::string duplicate;
+  const json::parser_callback_t check = [&](int /*depth*/, json::parse_event_t event, json& parsed) {
+    if (event == json::parse_event_t::object_start) keys_per_object.emplace_back();
+    if (event == json::parse_event_t::object_end && !keys_per_object.empty()) keys_per_object.pop_back();
+    if (event == json::parse_event_t::key && !keys_per_object.empty() && duplicate.empty() &&
+        !keys_per_object.back().insert(parsed.get<std::string>()).second) {
+      duplicate = parsed.get<std::string>();
+    }
+    return true;
+  };
   try {
-    return json::parse(text.str());
+    json parsed = json::parse(text.str(), check);
+    if (!duplicate.empty()) {
+      *problem = "gives the key '" + duplicate + "' twice in one object";
+      return std::nullopt;
+    }
+    return parsed;
   } catch (const json::parse_error& e) {
     *problem = "is not valid JSON (parse error at byte " + std::to_string(e.byte) + ")";
     return std::nullopt;

@@ -9,6 +9,9 @@
 
 namespace fpas {
 
+/// "a directory", "a character device", ...: what a file that is not regular is, for messages.
+std::string FileKindName(std::filesystem::file_type type);
+
 /// Throws InputError naming `what` (e.g. "--out") and the file when `file`, or its FILE.partial,
 /// exists and is not a regular file.
 void CheckOutputFile(const std::filesystem::path& file, const std::string& what);

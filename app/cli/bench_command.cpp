@@ -114,17 +114,18 @@ void AddBenchOptions(CLI::App& cmd, BenchArguments& args) {
                  "A suite file (YAML: world files, importer options, scenario indices) instead of --worlds")
       ->excludes(worlds);
   cmd.add_option("--planners", args.planners, "Comma-separated planners")->capture_default_str();
-  cmd.add_option("--seeds", args.seeds, "Seeds 1..N per world and planner")->capture_default_str();
+  // Ranges: a nonsense value is refused here, never passed on to fail in every episode.
+  AddRangedOption(cmd, "--seeds", FieldInfo{"seeds", "", 1, 100000}, args.seeds, "Seeds 1..N per world and planner");
   AddSeedOption(cmd, "--world-seed", args.world_seed, "Seed of the procedural worlds (the same for every episode)");
-  cmd.add_option("--jobs", args.jobs, "Episodes run in parallel (default: hardware cores)")->capture_default_str();
+  // More processes than a few per core only thrash; each episode keeps about one core busy.
+  AddRangedOption(cmd, "--jobs", FieldInfo{"jobs", "", 1, 8.0 * HardwareCores()}, args.jobs,
+                  "Episodes run in parallel (default: hardware cores)");
   cmd.add_option("--shard", args.shard,
                  "Run only slice i of N (0-based): the episodes at positions k with k % N == i");
-  cmd.add_option("--timeout", args.timeout_s,
-                 "Wall-clock limit per episode in seconds; the episode is killed and recorded failed (0: none)")
-      ->capture_default_str();
-  cmd.add_option("--max-sim-time", args.max_sim_time_s,
-                 "Sim-time budget per episode, passed to run (0: run's default)")
-      ->capture_default_str();
+  AddRangedOption(cmd, "--timeout", FieldInfo{"timeout_s", "", 0.0, 1e7}, args.timeout_s,
+                  "Wall-clock limit per episode in seconds; the episode is killed and recorded failed (0: none)");
+  AddRangedOption(cmd, "--max-sim-time", FieldInfo{"max_sim_time_s", "", 0.0, 1e7}, args.max_sim_time_s,
+                  "Sim-time budget per episode, passed to run (0: run's default)");
   cmd.add_option("--run-args", args.run_args,
                  "Extra fpas run options for every episode, e.g. '--stage-margin favour-reactive' (an A/B of a parameter)");
   cmd.add_option("--out", args.out_dir, "Sweep folder: <world>/<planner>/seed-<S>/ per episode, bench.json")

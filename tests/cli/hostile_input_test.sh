@@ -185,6 +185,9 @@ refuse option "unknown --set key"            "stage_dwel_s.*closest: planner_opt
 refuse option "--camera bogus"               "camera.*bogus"               -- "$fpas" run --world flat --goals 6,2 --camera bogus --no-record
 refuse option "bench --jobs 0"               "jobs"                        -- "$fpas" bench --worlds flat --planners grid --seeds 1 --jobs 0 --out "$tmp/work/b"
 refuse option "bench --seeds -1"             "seeds.*-1"                   -- "$fpas" bench --worlds flat --planners grid --seeds -1 --out "$tmp/work/b"
+refuse option "bench --jobs 100000"          "jobs.*100000.*must be from 1" -- "$fpas" bench --worlds flat --planners grid --seeds 1 --jobs 100000 --out "$tmp/work/b"
+refuse option "bench --timeout inf"          "timeout.*inf"                -- "$fpas" bench --worlds flat --planners grid --seeds 1 --timeout inf --out "$tmp/work/b"
+refuse option "bench --max-sim-time 1e300"   "max-sim-time.*must be from 0" -- "$fpas" bench --worlds flat --planners grid --seeds 1 --max-sim-time 1e300 --out "$tmp/work/b"
 
 # ---------------------------------------------------------------------------------------------
 # Input files that are not regular files (a device or a fifo read line by line never ends)

@@ -221,5 +221,15 @@ if [ "$(head -1 "$tmp/in/map.pgm")" = "P2" ]; then echo "ok   [output] symlink t
 refuse output "render --video /dev/full"     "/dev/full"                             -- "$fpas" render "$tmp/in/run" --video /dev/full
 refuse output "run --save-map to a directory" "existing_dir"                         -- "$fpas" run --world flat --goals 6,2 --no-record --save-map "$tmp/work/existing_dir"
 
+# A run into an old run folder never leaves the old run's files to be mistaken for the new run.
+cp -r "$tmp/in/run" "$tmp/in/reused"
+"$fpas" run --world flat --goals 3,1 --no-record --out "$tmp/in/reused" >/dev/null 2>&1
+if [ ! -e "$tmp/in/reused/episode.fpaslog" ] && [ -s "$tmp/in/reused/metrics.json" ]; then
+  echo "ok   [output] --no-record into an old run folder removes its episode log"; passes=$((passes + 1))
+else
+  echo "FAIL [output] an old episode.fpaslog survived a --no-record run"; failures=$((failures + 1))
+fi
+refuse output "render of a folder without a log" "has no episode.fpaslog"  -- "$fpas" render "$tmp/in/reused" --video "$tmp/work/v.mp4"
+
 echo "$passes passed, $failures failed"
 [ "$failures" -eq 0 ]

@@ -1,6 +1,7 @@
 #include "fpas/worlds/ground_truth.h"
 
 #include <algorithm>
+#include <cstdio>
 #include <array>
 #include <cmath>
 #include <limits>
@@ -313,6 +314,9 @@ std::string PointName(int index) { return index == 0 ? "the start" : "goal " + s
 
 }  // namespace
 
+/// Above this many cells the ground truth prints a note that it is working (about 3 s here).
+constexpr double kLargeGroundTruthCells = 1e7;
+
 OccupancyGrid2 RasterizeObstacles(const WorldSpec& world, const GroundTruthOptions& options,
                                   const std::optional<Bounds2>& window) {
   if (!(options.cell_size_m > 0.0)) throw InputError("ground truth: cell_size_m must be positive");
@@ -322,6 +326,13 @@ OccupancyGrid2 RasterizeObstacles(const WorldSpec& world, const GroundTruthOptio
     os << "ground truth: a " << options.cell_size_m << " m grid over " << world.bounds.Size().x() << " x "
        << world.bounds.Size().y() << " m has " << cells.x() * cells.y() << " cells (limit 1e8); use a larger grid cell";
     throw InputError(os.str());
+  }
+  if (cells.x() * cells.y() > kLargeGroundTruthCells) {
+    // Legitimate but slow (a 2 km square: ~30 s and 3 GB on a 2-core VM): say so rather than
+    // leave the user guessing whether fpas hangs.
+    std::fprintf(stderr, "fpas: note: the ground truth's %g m grid over %.0f x %.0f m has %.3g cells; this takes a while\n",
+                 options.cell_size_m, window.value_or(world.bounds).Size().x(), window.value_or(world.bounds).Size().y(),
+                 cells.x() * cells.y());
   }
   BandRasterizer raster(world, options, window.value_or(world.bounds));
   if (!world.meshes.empty()) {

@@ -67,9 +67,13 @@ Command AddDriveCommand(CLI::App& app) {
   return {cmd, [args]() {
             DriveOptions options = args->options;
             options.vehicle = vehicles::VehiclePreset(args->vehicle);
-            // Check everything the user gave before any work starts.
+            // Check everything the user gave before any work starts: every option against its
+            // field's range (as run does), the path, the world, the output's name.
+            CheckAllFields(options, "fpas drive: options");
+            CheckFieldValue(FieldInfo{"max_sim_time_s", "", 0.0, 1e7}, "--max-sim-time", "max_sim_time_s", options.max_sim_time_s);
             const Path2 path = ReadPathFile(args->path_file);
             const worlds::WorldSpec world = worlds::LoadWorld(args->source);
+            if (!args->out_dir.empty()) records::RunFolder(args->out_dir).CheckRunFilesReplaceable();
             // A folder reused from an earlier run: its files go, so none is plotted as this drive's.
             if (!args->out_dir.empty()) records::RunFolder(args->out_dir).PrepareForRun();
 

@@ -3,6 +3,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include <filesystem>
 #include <iostream>
 
 #include "bench_command.h"
@@ -49,6 +50,11 @@ int main(int argc, char** argv) {
     }
   } catch (const fpas::InputError& e) {
     std::cerr << "fpas: error: " << e.what() << "\n";
+    return 2;
+  } catch (const std::filesystem::filesystem_error& e) {
+    // A path the system cannot resolve (a symlink loop, a name too long, no permission) is the
+    // input's fault, wherever it was met: name the path and the reason.
+    std::cerr << "fpas: error: '" << e.path1().string() << "': " << e.code().message() << "\n";
     return 2;
   } catch (const std::exception& e) {
     std::cerr << "fpas: internal error: " << e.what() << "\n";

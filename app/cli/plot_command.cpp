@@ -11,6 +11,7 @@
 
 #include "fpas/app/sweep/report.h"
 #include "fpas/app/records/files.h"
+#include "fpas/app/records/json_file.h"
 #include "fpas/app/records/run_folder.h"
 #include "fpas/common/error.h"
 #include "fpas/common/input_file.h"
@@ -31,14 +32,10 @@ struct PlotArguments {
 };
 
 nlohmann::json ReadJson(const fs::path& file) {
-  CheckInputFile(file, "JSON file");
-  std::ifstream in(file);
-  if (!in) throw InputError("cannot read '" + file.string() + "'");
-  try {
-    return nlohmann::json::parse(in);
-  } catch (const nlohmann::json::exception& e) {
-    throw InputError("'" + file.string() + "' is not valid JSON: " + e.what());
-  }
+  std::string problem;
+  std::optional<nlohmann::json> json = records::ParseJsonFile(file, &problem);  // the one JSON reader
+  if (!json) throw InputError("'" + file.string() + "' " + problem);
+  return *json;
 }
 
 /// The world a run drove in, with its goals (run.json; a folder from before run.json by the

@@ -15,6 +15,7 @@
 #include "fpas/app/film/frame_state.h"
 #include "fpas/app/records/files.h"
 #include "fpas/common/error.h"
+#include "fpas/common/output_file.h"
 #include "fpas/planner/occupancy_map.h"
 #include "fpas/planner/registry.h"
 #include "fpas/worlds/ground_truth.h"
@@ -158,6 +159,16 @@ VideoSettings CheckFilmingArguments(const RunArguments& args) {
   if (args.record_fps < 1 || args.record_fps > 240) {
     throw InputError("--record-fps " + std::to_string(args.record_fps) + ": must be from 1 to 240");
   }
+  // Every output is checked before the run folder is touched or the episode runs: a refused
+  // target must not cost the old run's files, nor the new run's results at its end.
+  if (!args.video_file.empty()) {
+    if (std::filesystem::path(args.video_file).extension() != ".mp4") {
+      throw InputError("--video '" + args.video_file + "': the file must end in .mp4");
+    }
+    CheckOutputFile(std::filesystem::absolute(args.video_file), "--video");
+  }
+  if (!args.save_map.empty()) CheckOutputFile(std::filesystem::absolute(args.save_map), "--save-map");
+  if (!args.out_dir.empty()) records::RunFolder(args.out_dir).CheckRunFilesReplaceable();
   return settings;
 }
 

@@ -11,7 +11,9 @@
 #include <sstream>
 
 #include "fpas/common/error.h"
+#include "fpas/common/output_file.h"
 #include "fpas/common/stopwatch.h"
+#include "fpas/render/png_file.h"
 #include "fpas/worlds/ground_truth.h"
 #include "fpas/worlds/registry.h"
 #include "world_options.h"
@@ -214,6 +216,7 @@ void DrawScaleBar(cairo_t* c, double scale, int width, int height) {
 int Export(const WorldArgs& args) {
   if (args.png.empty()) throw InputError("world export: --png FILE is required");
   if (args.png_size_px < 16 || args.png_size_px > 16384) throw InputError("--size must be within 16 .. 16384 pixels");
+  CheckOutputFile(std::filesystem::absolute(args.png), "--png");  // before the work, not after
   const worlds::GroundTruthOptions options = Truth(args);
   const worlds::WorldSpec world = worlds::LoadWorld(args.source);
   const worlds::GroundTruth truth = worlds::ComputeGroundTruth(world, options);
@@ -237,10 +240,7 @@ int Export(const WorldArgs& args) {
   cairo_identity_matrix(c);
   DrawCaption(c, args, world, truth);
   DrawScaleBar(c, scale, width, height);
-  cairo_surface_flush(surface.get());
-  if (cairo_surface_write_to_png(surface.get(), args.png.c_str()) != CAIRO_STATUS_SUCCESS) {
-    throw InputError("cannot write '" + args.png + "'");
-  }
+  render::WriteSurfacePng(surface.get(), args.png);
   std::cout << "wrote " << args.png << " (" << width << " x " << height << " px, " << world.goals.size() << " goals, optimum "
             << std::fixed << std::setprecision(2) << truth.total_length_m << " m)\n";
   return ReportUnreachable(truth);

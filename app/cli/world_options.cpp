@@ -23,7 +23,7 @@ std::string RangeText(const FieldInfo& info) {
 }
 
 void AddWorldFileOptions(CLI::App& cmd, worlds::WorldSource& source) {
-  AddRangedOption(cmd, "--wall-height", FieldInfo{"wall_height_m", "", 0.01, 100.0}, source.wall_height_m,
+  AddRangedOption(cmd, "--wall-height", FieldInfo{"wall_height_m", "", worlds::kMinWallHeight_m, worlds::kMaxWallHeight_m}, source.wall_height_m,
                   "Wall height for ROS / MovingAI maps [m]");
   AddRangedOption(cmd, "--map-cell", FieldInfo{"map_cell_m", "", worlds::kMinMapCell_m, worlds::kMaxMapCell_m}, source.map_cell_m,
                   "Cell size of a MovingAI map [m]");

@@ -5,15 +5,18 @@
 
 namespace fpas {
 
-void CheckInputFile(const std::filesystem::path& file, const std::string& what) {
+std::string InputFileProblem(const std::filesystem::path& file) {
   std::error_code error;
   const std::filesystem::file_status status = std::filesystem::status(file, error);  // follows links
-  if (status.type() == std::filesystem::file_type::not_found || (error && !std::filesystem::exists(status))) {
-    throw InputError(what + " '" + file.string() + "' does not exist");
-  }
-  if (status.type() != std::filesystem::file_type::regular) {
-    throw InputError(what + " '" + file.string() + "' is " + FileKindName(status.type()) + ", not a regular file");
-  }
+  if (status.type() == std::filesystem::file_type::not_found) return "does not exist";
+  if (error) return "cannot be resolved: " + error.message();  // a link loop, a name too long
+  if (status.type() != std::filesystem::file_type::regular) return "is " + FileKindName(status.type()) + ", not a regular file";
+  return {};
+}
+
+void CheckInputFile(const std::filesystem::path& file, const std::string& what) {
+  const std::string problem = InputFileProblem(file);
+  if (!problem.empty()) throw InputError(what + " '" + file.string() + "' " + problem);
 }
 
 }  // namespace fpas

@@ -26,6 +26,7 @@ std::size_t EditDistance(const std::string& a, const std::string& b) {
 }
 
 std::string LikelyMeant(const std::string& name, const std::vector<std::string>& candidates) {
+  if (name.size() < 3) return {};  // one edit turns 'x' into any one-letter key: no real guess
   const std::size_t allowed = std::max<std::size_t>(1, name.size() / 3);
   std::size_t best = std::numeric_limits<std::size_t>::max();
   std::string meant;

@@ -8,7 +8,7 @@
 #include <memory>
 
 #include "fpas/common/error.h"
-#include "png_file.h"
+#include "fpas/render/png_file.h"
 
 namespace fpas::render {
 

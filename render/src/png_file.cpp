@@ -1,4 +1,4 @@
-#include "png_file.h"
+#include "fpas/render/png_file.h"
 
 #include <system_error>
 

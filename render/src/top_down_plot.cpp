@@ -7,7 +7,7 @@
 #include <cstdio>
 
 #include "fpas/common/error.h"
-#include "png_file.h"
+#include "fpas/render/png_file.h"
 
 namespace fpas::render {
 

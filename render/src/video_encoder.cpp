@@ -71,42 +71,48 @@ VideoEncoder::VideoEncoder(const std::filesystem::path& file, int width, int hei
   if (options.fps < 1 || options.fps > 240) throw InputError("video fps " + std::to_string(options.fps) + " must be in [1, 240]");
   CheckOutputFile(file_, "video");
   partial_ = PartialPathOf(file_);
-  av_log_set_level(AV_LOG_ERROR);  // x264's statistics are noise on a CLI's stderr
-  Codec& c = *codec_;
-  if (avformat_alloc_output_context2(&c.format, nullptr, "mp4", partial_.c_str()) < 0 || c.format == nullptr) {
-    throw std::runtime_error("video: no MP4 muxer in this FFmpeg build");
+  try {  // a constructor that throws runs no destructor: remove the partial file here
+    av_log_set_level(AV_LOG_ERROR);  // x264's statistics are noise on a CLI's stderr
+    Codec& c = *codec_;
+    if (avformat_alloc_output_context2(&c.format, nullptr, "mp4", partial_.c_str()) < 0 || c.format == nullptr) {
+      throw std::runtime_error("video: no MP4 muxer in this FFmpeg build");
+    }
+    const AVCodec* h264 = avcodec_find_encoder_by_name("libx264");
+    if (h264 == nullptr) h264 = avcodec_find_encoder(AV_CODEC_ID_H264);
+    if (h264 == nullptr) throw std::runtime_error("video: no H.264 encoder in this FFmpeg build");
+    c.stream = avformat_new_stream(c.format, nullptr);
+    c.encoder = avcodec_alloc_context3(h264);
+    c.encoder->width = width;
+    c.encoder->height = height;
+    c.encoder->time_base = AVRational{1, options.fps};
+    c.encoder->framerate = AVRational{options.fps, 1};
+    c.encoder->pix_fmt = AV_PIX_FMT_YUV420P;  // without it x264 writes 4:4:4, which many players refuse
+    c.encoder->gop_size = 2 * options.fps;
+    if (c.format->oformat->flags & AVFMT_GLOBALHEADER) c.encoder->flags |= AV_CODEC_FLAG_GLOBAL_HEADER;
+    av_opt_set(c.encoder->priv_data, "preset", options.preset, 0);
+    av_opt_set(c.encoder->priv_data, "crf", std::to_string(options.crf).c_str(), 0);
+    int status = avcodec_open2(c.encoder, h264, nullptr);
+    if (status < 0) throw std::runtime_error("video: cannot open the H.264 encoder: " + AvError(status));
+    avcodec_parameters_from_context(c.stream->codecpar, c.encoder);
+    c.stream->time_base = c.encoder->time_base;
+    status = avio_open(&c.format->pb, partial_.c_str(), AVIO_FLAG_WRITE);
+    if (status < 0) throw InputError("video: cannot write '" + partial_.string() + "': " + AvError(status));
+    status = avformat_write_header(c.format, nullptr);
+    if (status < 0) throw std::runtime_error("video: cannot write the MP4 header: " + AvError(status));
+    c.header_written = true;
+    c.frame = av_frame_alloc();
+    c.frame->format = AV_PIX_FMT_YUV420P;
+    c.frame->width = width;
+    c.frame->height = height;
+    if (av_frame_get_buffer(c.frame, 0) < 0) throw std::runtime_error("video: out of memory");
+    c.packet = av_packet_alloc();
+    c.scaler = sws_getContext(width, height, AV_PIX_FMT_BGRA, width, height, AV_PIX_FMT_YUV420P, SWS_BILINEAR, nullptr,
+                              nullptr, nullptr);
+  } catch (...) {
+    codec_.reset();
+    RemovePartialFile(file_);
+    throw;
   }
-  const AVCodec* h264 = avcodec_find_encoder_by_name("libx264");
-  if (h264 == nullptr) h264 = avcodec_find_encoder(AV_CODEC_ID_H264);
-  if (h264 == nullptr) throw std::runtime_error("video: no H.264 encoder in this FFmpeg build");
-  c.stream = avformat_new_stream(c.format, nullptr);
-  c.encoder = avcodec_alloc_context3(h264);
-  c.encoder->width = width;
-  c.encoder->height = height;
-  c.encoder->time_base = AVRational{1, options.fps};
-  c.encoder->framerate = AVRational{options.fps, 1};
-  c.encoder->pix_fmt = AV_PIX_FMT_YUV420P;  // without it x264 writes 4:4:4, which many players refuse
-  c.encoder->gop_size = 2 * options.fps;
-  if (c.format->oformat->flags & AVFMT_GLOBALHEADER) c.encoder->flags |= AV_CODEC_FLAG_GLOBAL_HEADER;
-  av_opt_set(c.encoder->priv_data, "preset", options.preset, 0);
-  av_opt_set(c.encoder->priv_data, "crf", std::to_string(options.crf).c_str(), 0);
-  int status = avcodec_open2(c.encoder, h264, nullptr);
-  if (status < 0) throw std::runtime_error("video: cannot open the H.264 encoder: " + AvError(status));
-  avcodec_parameters_from_context(c.stream->codecpar, c.encoder);
-  c.stream->time_base = c.encoder->time_base;
-  status = avio_open(&c.format->pb, partial_.c_str(), AVIO_FLAG_WRITE);
-  if (status < 0) throw InputError("video: cannot write '" + partial_.string() + "': " + AvError(status));
-  status = avformat_write_header(c.format, nullptr);
-  if (status < 0) throw std::runtime_error("video: cannot write the MP4 header: " + AvError(status));
-  c.header_written = true;
-  c.frame = av_frame_alloc();
-  c.frame->format = AV_PIX_FMT_YUV420P;
-  c.frame->width = width;
-  c.frame->height = height;
-  if (av_frame_get_buffer(c.frame, 0) < 0) throw std::runtime_error("video: out of memory");
-  c.packet = av_packet_alloc();
-  c.scaler = sws_getContext(width, height, AV_PIX_FMT_BGRA, width, height, AV_PIX_FMT_YUV420P, SWS_BILINEAR, nullptr,
-                            nullptr, nullptr);
 }
 
 VideoEncoder::~VideoEncoder() {
@@ -131,9 +137,19 @@ void VideoEncoder::AddFrame(const Image& image) {
 
 void VideoEncoder::Finish() {
   if (finished_) return;
-  codec_->Encode(nullptr);
-  av_write_trailer(codec_->format);
+  try {
+    codec_->Encode(nullptr);
+  } catch (...) {
+    codec_.reset();
+    RemovePartialFile(file_);
+    throw;
+  }
+  const int trailer = av_write_trailer(codec_->format);
   codec_.reset();
+  if (trailer < 0) {
+    RemovePartialFile(file_);
+    throw InputError("video: cannot finish '" + file_.string() + "': " + AvError(trailer) + " (disk full?)");
+  }
   finished_ = true;  // committed or removed below, never left
   CommitPartialFile(file_, "video");
 }

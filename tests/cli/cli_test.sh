@@ -39,11 +39,11 @@ expect "unparsable line"    2 "bad.txt:2: 'abc' is not a number" -- "$fpas" driv
 expect "nan waypoint"       2 "nan.txt:2: 'nan' is not finite" -- "$fpas" drive --path "$tmp/nan.txt"
 expect "outside world"      2 "waypoint 2 .* outside the bounds of world 'flat'" -- "$fpas" drive --path "$tmp/outside.txt"
 expect "unknown world"      2 "unknown world 'mars'; built-in worlds: .*flat" -- "$fpas" drive --world mars --path "$tmp/short.txt"
-expect "bad lidar option"   2 "azimuth_samples' = 0" -- "$fpas" drive --path "$tmp/short.txt" --lidar-azimuth-samples 0
+expect "bad lidar option"   2 "lidar.azimuth_samples = '0': must be from 1" -- "$fpas" drive --path "$tmp/short.txt" --lidar-azimuth-samples 0
 expect "unknown vehicle"    2 "unknown vehicle preset 'tank'" -- "$fpas" drive --path "$tmp/short.txt" --vehicle tank
 expect "not a number arg"   2 "speed"                       -- "$fpas" drive --path "$tmp/short.txt" --speed fast
-expect "negative speed"     2 "cruise_speed_mps. = -1"      -- "$fpas" drive --path "$tmp/short.txt" --speed -1
-expect "negative budget"    2 "max_sim_time_s = -5"         -- "$fpas" drive --path "$tmp/short.txt" --max-sim-time -5
+expect "negative speed"     2 "follower.cruise_speed_mps = '-1'"      -- "$fpas" drive --path "$tmp/short.txt" --speed -1
+expect "negative budget"    2 "max_sim_time_s = '-5'"         -- "$fpas" drive --path "$tmp/short.txt" --max-sim-time -5
 expect "unwritable out"     2 "cannot create output directory" -- "$fpas" drive --path "$tmp/short.txt" --out /proc/nope
 expect "good drive"         0 "reached end +yes"            -- "$fpas" drive --path "$tmp/short.txt" --out "$tmp/run"
 if [ -f "$tmp/run/trajectory.csv" ] && head -1 "$tmp/run/trajectory.csv" | grep -q '^t,x,y,z,yaw,speed$' \
@@ -174,10 +174,10 @@ expect "bench unknown planner"  2 "--planners: unknown name 'magic'; valid: fpas
 expect "bench twice a planner"  2 "'fpas' is listed twice"  -- "$fpas" bench --planners fpas,fpas --out "$tmp/b"
 expect "bench shard too high"   2 "--shard '4/4': the shard index is 0-based" -- "$fpas" bench --planners fpas --shard 4/4 --out "$tmp/b"
 expect "bench shard malformed"  2 "--shard '1-4' is not 'i/N'" -- "$fpas" bench --planners fpas --shard 1-4 --out "$tmp/b"
-expect "bench zero jobs"        2 "--jobs 0: must be at least 1" -- "$fpas" bench --planners fpas --jobs 0 --out "$tmp/b"
+expect "bench zero jobs"        2 "--jobs: jobs = '0': must be from 1" -- "$fpas" bench --planners fpas --jobs 0 --out "$tmp/b"
 expect "bench jobs not a number" 2 "jobs"                   -- "$fpas" bench --planners fpas --jobs many --out "$tmp/b"
-expect "bench zero seeds"       2 "--seeds 0: must be at least 1" -- "$fpas" bench --planners fpas --seeds 0 --out "$tmp/b"
-expect "bench negative timeout" 2 "--timeout -1: must be >= 0" -- "$fpas" bench --planners fpas --timeout -1 --out "$tmp/b"
+expect "bench zero seeds"       2 "--seeds: seeds = '0': must be from 1" -- "$fpas" bench --planners fpas --seeds 0 --out "$tmp/b"
+expect "bench negative timeout" 2 "--timeout: timeout_s = '-1': must be from 0" -- "$fpas" bench --planners fpas --timeout -1 --out "$tmp/b"
 expect "bench needs --out"      2 "--out is required"       -- "$fpas" bench --planners fpas
 expect "bench bad run args"     2 "--run-args '--stage-margin sideways'" -- "$fpas" bench --planners fpas --run-args "--stage-margin sideways" --out "$tmp/b"
 expect "bench run args reserved" 2 "--seed is set by fpas bench itself" -- "$fpas" bench --planners fpas --run-args "--seed 4" --out "$tmp/b"

@@ -11,8 +11,8 @@ tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 failures=0
 passes=0
-# Budgets for one refusal: a bad input is answered in seconds, with at most 2 GiB of address
-# space beyond what the binary maps at start (ulimit -v is per process, in KiB).
+# Budgets for one refusal: a bad input is answered in seconds, within 3 GiB of address space
+# (ulimit -v is per process, in KiB; the binary maps a few hundred MiB of libraries at start).
 time_limit_s=20
 memory_limit_kib=$((3 * 1024 * 1024))
 
@@ -118,7 +118,7 @@ refuse world "negative octaves"         "neg_octaves.yaml.*octaves.*-2"         
 refuse world "1e9 octaves"              "many_octaves.yaml.*octaves.*1000000000"              -- "$fpas" world show "$in/many_octaves.yaml"
 refuse world "terrain cell of 1e-9 m"   "tiny_cell.yaml.*cell.*1e-09"                         -- "$fpas" world show "$in/tiny_cell.yaml"
 refuse world "missing mesh"             "missing_mesh.yaml.*nowhere.dae"                      -- "$fpas" world show "$in/missing_mesh.yaml"
-refuse world "goal inside a box"        "goal 1"                                              -- "$fpas" run --world "$in/goal_in_box.yaml" --no-record
+refuse world "goal inside a box"        "goal 1 .*(inside|obstacle|blocked)"                                              -- "$fpas" run --world "$in/goal_in_box.yaml" --no-record
 refuse world "goal off the map"         "goal 1.*outside"                                     -- "$fpas" run --world "$in/goal_off_map.yaml" --no-record
 refuse world "not a map"                "not_a_map.yaml"                                      -- "$fpas" world show "$in/not_a_map.yaml"
 refuse world "malformed YAML"           "malformed.yaml:[0-9]+:[0-9]+: malformed YAML"        -- "$fpas" world show "$in/malformed.yaml"
@@ -132,13 +132,16 @@ printf 'type octile\nheight 2\nwidth 4\nmap\n....\n....\n....\n' > "$in/extrarow
 printf 'type octile\nheight 3\nwidth 4\nmap\n....\n....\n' > "$in/shortrows.map"
 printf 'type octile\nheight 2\nwidth 4\nmap\n....\n......\n' > "$in/longrow.map"
 printf 'type octile\nheight -2\nwidth 4\nmap\n....\n' > "$in/negheight.map"
+printf 'type octile\nheight 2\nwidth 4\nmap\n....\n....\n' > "$in/small.map"
 refuse movingai "header claims 1e10 cells"  "giant.map.*100000"              -- "$fpas" world show "$in/giant.map"
 refuse movingai "unknown cell character"   "badchar.map:6.*'\?'"            -- "$fpas" world show "$in/badchar.map"
 refuse movingai "rows beyond the height"   "extrarow.map:7.*(row|height)"   -- "$fpas" world show "$in/extrarow.map"
 refuse movingai "fewer rows than height"   "shortrows.map.*(row|height)"    -- "$fpas" world show "$in/shortrows.map"
 refuse movingai "row longer than width"    "longrow.map:6.*width"           -- "$fpas" world show "$in/longrow.map"
 refuse movingai "negative height"          "negheight.map:2.*height.*-2"    -- "$fpas" world show "$in/negheight.map"
-refuse movingai "cell size NaN"            "map.cell|map_cell_m|cell"       -- "$fpas" world show "$in/badchar.map" --map-cell nan
+refuse movingai "cell size NaN"            "--map-cell.*nan.*finite"        -- "$fpas" world show "$in/small.map" --map-cell nan
+printf 'type octile\nheight 1\nwidth 30\nmap\n..............................\n' > "$in/long.map"
+refuse movingai "map over 2000 m a side"   "long.map:4: .*3000 m a side"    -- "$fpas" world show "$in/long.map" --map-cell 100
 
 # ---------------------------------------------------------------------------------------------
 # ROS map_server maps
@@ -183,7 +186,7 @@ refuse option "--vehicle-radius -1"          "vehicle.radius.*-1"          -- "$
 refuse option "--goals with NaN"             "goals.*nan"                  -- "$fpas" run --world flat --goals nan,2 --no-record
 refuse option "unknown --set key"            "stage_dwel_s.*closest: planner_options.fpas.stage_dwell_m"                -- "$fpas" run --world flat --goals 6,2 --set planner.fpas.stage_dwel_s=1 --no-record
 refuse option "--camera bogus"               "camera.*bogus"               -- "$fpas" run --world flat --goals 6,2 --camera bogus --no-record
-refuse option "bench --jobs 0"               "jobs"                        -- "$fpas" bench --worlds flat --planners grid --seeds 1 --jobs 0 --out "$tmp/work/b"
+refuse option "bench --jobs 0"               "--jobs.*'0'.*must be from 1"                        -- "$fpas" bench --worlds flat --planners grid --seeds 1 --jobs 0 --out "$tmp/work/b"
 refuse option "bench --seeds -1"             "seeds.*-1"                   -- "$fpas" bench --worlds flat --planners grid --seeds -1 --out "$tmp/work/b"
 refuse option "bench --jobs 100000"          "jobs.*100000.*must be from 1" -- "$fpas" bench --worlds flat --planners grid --seeds 1 --jobs 100000 --out "$tmp/work/b"
 refuse option "bench --timeout inf"          "timeout.*inf"                -- "$fpas" bench --worlds flat --planners grid --seeds 1 --timeout inf --out "$tmp/work/b"
@@ -191,11 +194,13 @@ refuse option "bench --max-sim-time 1e300"   "max-sim-time.*must be from 0" -- "
 
 # ---------------------------------------------------------------------------------------------
 # Input files that are not regular files (a device or a fifo read line by line never ends)
-printf 'type octile\nheight 2\nwidth 4\nmap\n....\n....\n' > "$in/small.map"
+mkfifo "$in/fifo.yaml"
 refuse input "--path /dev/zero"          "path file '/dev/zero' is a character device"    -- "$fpas" drive --path /dev/zero
 refuse input "--options /dev/zero"       "/dev/zero.*not a regular file"                  -- "$fpas" run --world flat --goals 6,2 --options /dev/zero --no-record
 refuse input "--scen /dev/zero"          "MovingAI scenario '/dev/zero' is a character device" -- "$fpas" world show "$in/small.map" --scen /dev/zero
-refuse input "world file /dev/zero.yaml" "does not exist|not a regular file"              -- "$fpas" world show /dev/zero.yaml
+refuse input "world file that is a fifo" "fifo.yaml' is a fifo, not a regular file"      -- "$fpas" world show "$in/fifo.yaml"
+ln -s loop.yaml "$in/loop.yaml"
+refuse input "world file that loops"     "loop.yaml' cannot be resolved"                  -- "$fpas" world show "$in/loop.yaml"
 
 # ---------------------------------------------------------------------------------------------
 # Episode logs (fpas render) and run folders
@@ -219,7 +224,16 @@ ln -s "$tmp/in/map.pgm" "$tmp/work/link.md"
 refuse output "report --out a symlink"       "link.md.*(symbolic link|symlink)"       -- "$fpas" report "$src/tests/fixtures/report" --out "$tmp/work/link.md"
 if [ "$(head -1 "$tmp/in/map.pgm")" = "P2" ]; then echo "ok   [output] symlink target untouched"; passes=$((passes + 1)); else echo "FAIL [output] symlink target replaced"; failures=$((failures + 1)); fi
 refuse output "render --video /dev/full"     "/dev/full"                             -- "$fpas" render "$tmp/in/run" --video /dev/full
-refuse output "run --save-map to a directory" "existing_dir"                         -- "$fpas" run --world flat --goals 6,2 --no-record --save-map "$tmp/work/existing_dir"
+refuse output "run --save-map to a directory" "existing_dir.*is a directory"          -- "$fpas" run --world flat --goals 6,2 --no-record --save-map "$tmp/work/existing_dir"
+refuse output "run --save-map /dev/null"     "/dev/null.*character device"             -- "$fpas" run --world flat --goals 6,2 --no-record --save-map /dev/null
+mkdir -p "$tmp/work/taken.mp4"
+cp -r "$tmp/in/run" "$tmp/work/old_run"
+refuse output "run --video onto a folder, into an old run folder" "taken.mp4.*is a directory" -- "$fpas" run --world flat --goals 6,2 --out "$tmp/work/old_run" --video "$tmp/work/taken.mp4"
+refuse output "run --video not .mp4"         "adir.*must end in .mp4"                  -- "$fpas" run --world flat --goals 6,2 --out "$tmp/work/new_run" --video "$tmp/work/adir"
+echo precious > "$tmp/work/victim.txt"
+ln -s victim.txt "$tmp/work/export.png"
+refuse output "world export --png onto a symlink" "export.png.*symbolic link"          -- "$fpas" world export flat --png "$tmp/work/export.png"
+if [ "$(cat "$tmp/work/victim.txt")" = "precious" ]; then echo "ok   [output] the symlink's target is untouched"; passes=$((passes + 1)); else echo "FAIL [output] world export wrote through a symlink"; failures=$((failures + 1)); fi
 
 # A run into an old run folder never leaves the old run's files to be mistaken for the new run.
 cp -r "$tmp/in/run" "$tmp/in/reused"
@@ -230,6 +244,35 @@ else
   echo "FAIL [output] an old episode.fpaslog survived a --no-record run"; failures=$((failures + 1))
 fi
 refuse output "render of a folder without a log" "has no episode.fpaslog"  -- "$fpas" render "$tmp/in/reused" --video "$tmp/work/v.mp4"
+
+# ---------------------------------------------------------------------------------------------
+# What must keep loading: every shipped world file and the public maps the suites read (CRLF
+# line ends, no final newline, big MovingAI maps). Strictness must never refuse real data.
+accept() {  # accept <name> -- command...: the file reads (a goal the rover cannot reach at the
+  local name="$1"  # map's native scale is the scenario's business, not a refusal of the file)
+  shift 2
+  local output status
+  output=$("$@" 2>&1)
+  status=$?
+  local errors
+  errors=$(grep "fpas: error:" <<<"$output" | grep -Ev "(goal [0-9]+|the start) \(.*\) (lies inside|is closer|cannot be reached|lies outside)")
+  if [ "$status" -eq 0 ] || { [ "$status" -eq 2 ] && [ -z "$errors" ]; }; then echo "ok   [accept] $name"; passes=$((passes + 1));
+  else echo "FAIL [accept] $name: exit $status"; echo "$output" | tail -3; failures=$((failures + 1)); fi
+}
+for f in "$src"/worlds/examples/*.yaml; do
+  case "$f" in *aede-*) [ -d "$src/../shared/data/aede" ] || continue ;; esac
+  accept "$(basename "$f")" -- "$fpas" world show "$f"
+done
+shared="$src/../shared/data/external"
+if [ -d "$shared" ]; then
+  for f in "$shared"/movingai/*.map; do accept "$(basename "$f") at 0.4 m" -- "$fpas" world show "$f" --map-cell 0.4; done
+  for f in "$shared"/mrpb/*/*.yaml; do accept "mrpb $(basename "$(dirname "$f")")" -- "$fpas" world show "$f"; done
+  for f in "$src"/worlds/suites/*.yaml; do
+    accept "suite $(basename "$f")" -- "$fpas" bench --suite "$f" --planners grid --seeds 1 --shard 999/1000 --out "$tmp/suite-$(basename "$f")"
+  done
+else
+  echo "skip [accept] the public maps: $shared not found (the data lives beside the project)"
+fi
 
 echo "$passes passed, $failures failed"
 [ "$failures" -eq 0 ]

@@ -6,14 +6,15 @@
 #include <stb_image.h>
 
 #include "fpas/common/error.h"
+#include "fpas/common/input_file.h"
 
 namespace fpas::worlds {
 
 GrayImage LoadGrayImage(const std::filesystem::path& path, const std::string& referred_by, std::size_t max_pixels) {
   const std::string where = referred_by.empty() ? "" : " (named in " + referred_by + ")";
-  if (!std::filesystem::is_regular_file(path)) {
-    throw InputError("image '" + path.string() + "' does not exist" + where);
-  }
+  std::error_code error;
+  if (!std::filesystem::exists(path, error)) throw InputError("image '" + path.string() + "' does not exist" + where);
+  CheckInputFile(path, "image");
   int width = 0, height = 0, channels = 0;
   if (!stbi_info(path.c_str(), &width, &height, &channels)) {
     throw InputError("image '" + path.string() + "' cannot be read: " + stbi_failure_reason() + where);

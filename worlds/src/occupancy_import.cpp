@@ -73,7 +73,10 @@ namespace {
 WorldSpec ExtrudedWorld(const std::string& name, const std::string& description, const std::vector<std::uint8_t>& mask,
                         int cols, int rows, const Vec2& origin_m, double cell_size_m, double yaw_rad,
                         const OccupancyExtrusionOptions& options) {
-  if (!(options.wall_height_m > 0.0)) throw InputError(name + ": wall height must be positive");
+  if (!(options.wall_height_m >= kMinWallHeight_m && options.wall_height_m <= kMaxWallHeight_m)) {
+    throw InputError(name + ": the wall height (--wall-height, base_options.wall_height) must be from " + Number(kMinWallHeight_m) +
+                     " to " + Number(kMaxWallHeight_m) + " m (value: " + Number(options.wall_height_m) + ")");
+  }
   WorldSpec world;
   world.name = name;
   world.description = description;
@@ -139,6 +142,12 @@ WorldSpec LoadRosMap(const std::filesystem::path& yaml_path, const RosMapOptions
   }
 
   const GrayImage image = LoadGrayImage(image_path, yaml_path.string() + ": image", kMaxOccupancyMapCells);
+  if (std::max(image.width, image.height) * cell_m > kMaxWorldSide_m) {
+    file.Fail(root["resolution"], "the map's " + std::to_string(image.width) + " x " + std::to_string(image.height) +
+                                      " pixels at resolution x scale = " + Number(cell_m) + " m are " +
+                                      Number(std::max(image.width, image.height) * cell_m) + " m a side, more than the limit of " +
+                                      Number(kMaxWorldSide_m) + " m");
+  }
   std::vector<std::uint8_t> mask(static_cast<std::size_t>(image.width) * image.height, 0);
   for (int y = 0; y < image.height; ++y) {
     for (int x = 0; x < image.width; ++x) {
@@ -225,6 +234,12 @@ WorldSpec LoadMovingAiMap(const std::filesystem::path& map_path, const MovingAiO
   if (static_cast<long long>(width) * height > static_cast<long long>(kMaxOccupancyMapCells)) {
     fail("a map of " + std::to_string(width) + " x " + std::to_string(height) + " cells is more than the limit of " +
          std::to_string(kMaxOccupancyMapCells) + " cells");
+  }
+  const double side_m = std::max(width, height) * options.cell_size_m;
+  if (side_m > kMaxWorldSide_m) {
+    fail("a map of " + std::to_string(width) + " x " + std::to_string(height) + " cells of " + Number(options.cell_size_m) +
+         " m (--map-cell, base_options.cell_size) is " + Number(side_m) + " m a side, more than the limit of " +
+         Number(kMaxWorldSide_m) + " m");
   }
   std::vector<std::uint8_t> mask(static_cast<std::size_t>(width) * height, 0);
   for (int y = 0; y < height; ++y) {

@@ -6,6 +6,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include "fpas/common/error.h"
+#include "fpas/common/input_file.h"
 #include "fpas/worlds/ground_truth.h"
 #include "fpas/worlds/procedural.h"
 
@@ -132,10 +133,11 @@ WorldSpec LoadWorldUnchecked(const std::string& name_or_path, std::uint64_t worl
   WorldSpec world;
   // No extension and no such file: a built-in name (even if a folder of that name exists, as
   // AEDE's models/forest does).
-  if (ext.empty() && !std::filesystem::is_regular_file(path)) {
+  std::error_code error;
+  const bool builtin_name = ext.empty() && !std::filesystem::is_regular_file(path, error);
+  if (!builtin_name) CheckInputFile(path, "world file");  // names a loop, a device, a folder
+  if (builtin_name) {
     world = MakeBuiltinWorld(name_or_path, world_seed);
-  } else if (!std::filesystem::is_regular_file(path)) {
-    throw InputError("world file '" + name_or_path + "' does not exist");
   } else if (ext == ".yaml" || ext == ".yml") {
     world = IsRosMapYaml(path) ? LoadRosMap(path, RosMapOptionsOf(options)) : LoadYamlWorld(path, world_seed);
   } else if (ext == ".world" || ext == ".sdf") {

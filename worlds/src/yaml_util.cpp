@@ -1,9 +1,11 @@
 #include "yaml_util.h"
 
 #include <algorithm>
+#include <unordered_map>
 #include <sstream>
 #include <utility>
 
+#include "fpas/common/input_file.h"
 #include "fpas/common/names.h"
 #include "fpas/worlds/yaml_document.h"
 
@@ -17,30 +19,33 @@ class DuplicateKeyCheck {
   explicit DuplicateKeyCheck(const std::filesystem::path& path) : path_(path) {}
 
   void Walk(const YAML::Node& node) {
-    if (++visited_ > kMaxYamlNodes) {
-      throw InputError(path_.string() + ": more than " + std::to_string(kMaxYamlNodes) +
-                       " YAML nodes (aliases counted each time they are used)");
-    }
+    Count();
     if (node.IsSequence()) {
       for (const YAML::Node& item : node) Walk(item);
     } else if (node.IsMap()) {
-      std::vector<std::pair<std::string, int>> seen;
+      std::unordered_map<std::string, int> first_line;  // key -> line: linear in the map's size
       for (const auto& kv : node) {
+        Count();  // the key
         const std::string key = kv.first.IsScalar() ? kv.first.Scalar() : YAML::Dump(kv.first);
         const int line = kv.first.Mark().line + 1;
-        for (const auto& [earlier, earlier_line] : seen) {
-          if (earlier == key) {
-            throw InputError(path_.string() + ":" + std::to_string(line) + ": duplicate key '" + key +
-                             "' (first given on line " + std::to_string(earlier_line) + ")");
-          }
+        const auto [it, added] = first_line.emplace(key, line);
+        if (!added) {
+          throw InputError(path_.string() + ":" + std::to_string(line) + ": duplicate key '" + key +
+                           "' (first given on line " + std::to_string(it->second) + ")");
         }
-        seen.emplace_back(key, line);
         Walk(kv.second);
       }
     }
   }
 
  private:
+  void Count() {
+    if (++visited_ > kMaxYamlNodes) {
+      throw InputError(path_.string() + ": more than " + std::to_string(kMaxYamlNodes) +
+                       " YAML nodes (keys and values; aliases counted each time they are used)");
+    }
+  }
+
   const std::filesystem::path& path_;
   std::size_t visited_ = 0;
 };
@@ -48,8 +53,7 @@ class DuplicateKeyCheck {
 }  // namespace
 
 YAML::Node LoadYamlDocument(const std::filesystem::path& path, const std::string& what) {
-  std::error_code error;
-  if (!std::filesystem::is_regular_file(path, error)) throw InputError(what + " '" + path.string() + "' does not exist");
+  CheckInputFile(path, what);
   YAML::Node root;
   try {
     root = YAML::LoadFile(path.string());

@@ -7,6 +7,7 @@
 
 #include "episode_log_format.h"
 #include "fpas/common/error.h"
+#include "fpas/common/input_file.h"
 #include "fpas/common/output_file.h"
 #include "fpas/common/stopwatch.h"
 #include "zlib_stream.h"
@@ -34,11 +35,17 @@ EpisodeLogWriter::EpisodeLogWriter(const std::filesystem::path& file, const Epis
     RemovePartialFile(file_);
     throw InputError("cannot write episode log '" + partial_.string() + "'");
   }
-  deflater_ = std::make_unique<DeflateWriter>(out_, kCompressionLevel);
-  out_.write(kEpisodeLogMagic.data(), kEpisodeLogMagic.size());
-  out_.write(reinterpret_cast<const char*>(&kEpisodeLogVersion), sizeof kEpisodeLogVersion);
-  compressed_bytes_ = kPrefixBytes;
-  Emit(false);
+  try {  // a constructor that throws runs no destructor: remove the partial file here
+    deflater_ = std::make_unique<DeflateWriter>(out_, kCompressionLevel);
+    out_.write(kEpisodeLogMagic.data(), kEpisodeLogMagic.size());
+    out_.write(reinterpret_cast<const char*>(&kEpisodeLogVersion), sizeof kEpisodeLogVersion);
+    compressed_bytes_ = kPrefixBytes;
+    Emit(false);
+  } catch (...) {
+    out_.close();
+    RemovePartialFile(file_);
+    throw;
+  }
 }
 
 EpisodeLogWriter::~EpisodeLogWriter() {
@@ -129,9 +136,10 @@ struct EpisodeLogReader::Decoder {
 
 EpisodeLogReader::EpisodeLogReader(const std::filesystem::path& file) : file_(file) {
   std::error_code error;
-  if (!std::filesystem::is_regular_file(file, error)) {
+  if (!std::filesystem::exists(file, error)) {
     throw InputError("episode log '" + file.string() + "' does not exist (fpas run --out DIR records it unless --no-record)");
   }
+  CheckInputFile(file, "episode log");  // a fifo or a folder of that name
   std::int64_t frames_read = 0;
   try {
     // One full pass to check the whole file, so rendering never stops half-way on a bad byte.

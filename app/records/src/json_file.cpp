@@ -6,7 +6,7 @@
 #include <sstream>
 #include <vector>
 
-#include "fpas/common/output_file.h"
+#include "fpas/common/input_file.h"
 
 namespace fpas::app::records {
 
@@ -74,14 +74,13 @@ std::string Quoted(const std::filesystem::path& path) {
 }
 
 std::optional<json> ParseJsonFile(const std::filesystem::path& file, std::string* problem) {
-  std::error_code error;
-  if (std::filesystem::exists(file, error) && !std::filesystem::is_regular_file(file, error)) {
-    *problem = "is " + FileKindName(std::filesystem::status(file, error).type()) + ", not a regular file";
+  if (const std::string why = InputFileProblem(file); !why.empty()) {
+    *problem = why == "does not exist" ? "is missing" : why;  // a fifo, a folder, a link loop: never read
     return std::nullopt;
   }
   std::ifstream in(file, std::ios::binary);
   if (!in) {
-    *problem = std::filesystem::exists(file) ? "cannot be read" : "is missing";
+    *problem = "cannot be read";
     return std::nullopt;
   }
   std::stringstream text;

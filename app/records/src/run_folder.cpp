@@ -5,6 +5,7 @@
 #include "fpas/app/records/options_json.h"
 #include "fpas/app/records/version.h"
 #include "fpas/common/error.h"
+#include "fpas/common/output_file.h"
 #include "fpas/worlds/registry.h"
 
 namespace fpas::app::records {
@@ -24,6 +25,13 @@ worlds::WorldSource AbsoluteWorldSource(worlds::WorldSource source) {
   absolute_if(source.scenario, false);
   for (std::string& d : source.mesh_dirs) absolute_if(d, true);
   return source;
+}
+
+void RunFolder::CheckRunFilesReplaceable() const {
+  for (const char* name : {RunFiles::kRun, RunFiles::kMetrics, RunFiles::kTrajectory, RunFiles::kGraph,
+                           RunFiles::kPlanTrace, RunFiles::kEpisodeLog}) {
+    CheckOutputFile(dir_ / name, "--out");
+  }
 }
 
 void RunFolder::PrepareForRun() const {

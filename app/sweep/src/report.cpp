@@ -1,6 +1,7 @@
 // Reading a sweep folder and merging its episodes into the report's tables.
 #include "fpas/app/sweep/report.h"
 
+#include "fpas/app/records/json_file.h"
 #include "fpas/app/records/run_folder.h"
 
 #include <algorithm>
@@ -50,13 +51,10 @@ bool IsSweepRecordName(const std::string& name) {
 }
 
 std::optional<SweepRecord> ReadSweepRecord(const fs::path& file, std::string* problem) {
-  std::ifstream in(file);
-  if (!in) {
-    *problem = "cannot be read";
-    return std::nullopt;
-  }
+  const std::optional<nlohmann::json> parsed = records::ParseJsonFile(file, problem);  // the one JSON reader
+  if (!parsed) return std::nullopt;
   try {
-    const nlohmann::json j = nlohmann::json::parse(in);
+    const nlohmann::json& j = *parsed;
     SweepRecord r;
     r.file = file.filename().string();
     r.command = j.value("command", "");

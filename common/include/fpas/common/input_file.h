@@ -7,8 +7,11 @@
 
 namespace fpas {
 
-/// Throws InputError "WHAT 'FILE' does not exist" or "... is a character device, not a regular
-/// file" when the file cannot be read as one.
+/// "" when the file can be read as a regular file; else what is wrong, to follow its name:
+/// "does not exist", "is a character device, not a regular file", "cannot be resolved: <reason>".
+std::string InputFileProblem(const std::filesystem::path& file);
+
+/// Throws InputError "WHAT 'FILE' <InputFileProblem>" when there is a problem.
 void CheckInputFile(const std::filesystem::path& file, const std::string& what);
 
 }  // namespace fpas

@@ -42,6 +42,11 @@ struct SdfImportOptions {
 WorldSpec LoadSdfWorld(const std::filesystem::path& path, const SdfImportOptions& options = {},
                        std::vector<std::string>* missing_meshes = nullptr);
 
+/// An occupancy map's walls are from 1 cm to 100 m high (every source: --wall-height, a world
+/// file's base_options.wall_height, a suite's wall_height).
+inline constexpr double kMinWallHeight_m = 0.01;
+inline constexpr double kMaxWallHeight_m = 100.0;
+
 struct OccupancyExtrusionOptions {
   double wall_height_m = 2.0;  ///< height of the boxes occupied cells become
 };

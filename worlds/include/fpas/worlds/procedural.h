@@ -8,11 +8,11 @@
 
 namespace fpas::worlds {
 
-/// Smooth value noise (octaves of a seeded lattice, cosine-interpolated) as terrain.
 /// A noise terrain's first-octave amplitude may be at most this (hills of 100 m; the vehicle
 /// climbs about 12 degrees).
 inline constexpr double kMaxNoiseAmplitude_m = 100.0;
 
+/// Smooth value noise (octaves of a seeded lattice, cosine-interpolated) as terrain.
 struct NoiseTerrainOptions {
   double cell_size_m = 2.0;    ///< grid cell; >= 1 m keeps the physics ground's triangle count low
   double amplitude_m = 0.6;    ///< peak deviation from 0 of the first octave

@@ -58,6 +58,9 @@ class RunFolder {
   /// in it (only fpas's own file names, only regular files), so nothing stale is ever taken for
   /// this run's output. Call after every input check, before the run.
   void PrepareForRun() const;
+  /// Throws InputError when any of the run's file names in the folder is taken by something that
+  /// is not a regular file (a directory, a device, a link): called before PrepareForRun touches it.
+  void CheckRunFilesReplaceable() const;
 
   void WriteDescription(const RunDescription& run) const;
   /// metrics.json, trajectory.csv, graph.json and planner_trace.csv, each written atomically.

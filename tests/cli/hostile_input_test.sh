@@ -99,6 +99,10 @@ goals: [[5, 0]]'
 world goal_in_box 'bounds: {min: [-20, -20], max: [20, 20]}
 boxes: [{pose: [5, 0, 1], size: [2, 2, 2]}]
 goals: [[5, 0]]'
+world start_in_wall 'bounds: {min: [-20, -20], max: [20, 20]}
+boxes: [{pose: [0.4, 0, 1], size: [0.2, 2, 2]}]
+start: {position: [0, 0]}
+goals: [[-5, 0]]'
 world goal_off_map 'bounds: {min: [-20, -20], max: [20, 20]}
 goals: [[50, 0]]'
 world not_a_map '- just
@@ -119,6 +123,7 @@ refuse world "1e9 octaves"              "many_octaves.yaml.*octaves.*1000000000"
 refuse world "terrain cell of 1e-9 m"   "tiny_cell.yaml.*cell.*1e-09"                         -- "$fpas" world show "$in/tiny_cell.yaml"
 refuse world "missing mesh"             "missing_mesh.yaml.*nowhere.dae"                      -- "$fpas" world show "$in/missing_mesh.yaml"
 refuse world "goal inside a box"        "goal 1 .*(inside|obstacle|blocked)"                                              -- "$fpas" run --world "$in/goal_in_box.yaml" --no-record
+refuse world "start whose body overlaps a wall" "at the start \(0, 0\).*body overlaps an obstacle by 0.1" -- "$fpas" run --world "$in/start_in_wall.yaml" --no-record
 refuse world "goal off the map"         "goal 1.*outside"                                     -- "$fpas" run --world "$in/goal_off_map.yaml" --no-record
 refuse world "not a map"                "not_a_map.yaml"                                      -- "$fpas" world show "$in/not_a_map.yaml"
 refuse world "malformed YAML"           "malformed.yaml:[0-9]+:[0-9]+: malformed YAML"        -- "$fpas" world show "$in/malformed.yaml"

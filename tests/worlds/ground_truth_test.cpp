@@ -249,5 +249,42 @@ TEST(ShortestPath, RandomWorldsPathsAreFreeAndNoLongerThanGridPaths) {
   EXPECT_GE(compared, 10);
 }
 
+TEST(BodyFits, TheRealFootprintRefusesAStartInsideAnObstacleAndAGoalNoHeadingFits) {
+  const BodyRectangle rover{0.4, 0.3};
+  WorldSpec w = Empty(20, 10);
+  w.start = Pose2{Vec2(5, 5), 0.0};
+  // A wall whose face is 0.30 m ahead of the start: inside the 0.35 m disc's warning, and the
+  // body's nose (0.40 m) overlaps it by 0.10 m.
+  w.boxes.push_back(Box(Vec3(5.4, 5, 1), Vec3(0.2, 4, 2)));
+  EXPECT_NEAR(BodyClearance(w, w.start.position_m, 0.0, rover), -0.10, 0.02);
+  // Turned 90 degrees and 0.15 m back, the body's side (0.30 m from its centre) is 0.15 m from
+  // the face (less the raster's half cell diagonal, 0.014 m).
+  EXPECT_NEAR(BodyClearance(w, Vec2(4.85, 5), kPi / 2, rover), 0.15, 0.02);
+  try {
+    CheckBodyFits(w, rover);
+    ADD_FAILURE() << "a start whose body overlaps a wall was accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("at the start (5, 5)"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("overlaps an obstacle by 0.1"), std::string::npos) << e.what();
+  }
+  w.start = Pose2{Vec2(2, 5), 0.0};
+  EXPECT_NO_THROW(CheckBodyFits(w, rover));
+  // A goal in a 0.55 m gap between two walls: narrower than the 0.60 m body at any heading.
+  w.boxes.push_back(Box(Vec3(12, 5, 1), Vec3(4, 0.2, 2)));
+  w.boxes.push_back(Box(Vec3(12, 5.75, 1), Vec3(4, 0.2, 2)));  // faces 0.55 m apart
+  w.goals = {Vec2(12, 5.375)};
+  try {
+    CheckBodyFits(w, rover);
+    ADD_FAILURE() << "a goal no footprint fits at was accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("goal 1 (12, 5.375)"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("at every heading"), std::string::npos) << e.what();
+  }
+  // Open ground: fits, with the search distance as the clearance.
+  w.goals = {Vec2(17, 5)};
+  EXPECT_NO_THROW(CheckBodyFits(w, rover));
+  EXPECT_DOUBLE_EQ(BodyClearance(w, Vec2(17, 5), 0.3, rover), 0.5);
+}
+
 }  // namespace
 }  // namespace fpas::worlds

@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <array>
 #include <cmath>
+#include <iomanip>
 #include <limits>
 #include <map>
 #include <queue>
@@ -398,6 +399,73 @@ void CheckStartAndGoalsFree(const WorldSpec& world, const GroundTruthOptions& op
     if (local.BlockedAt(p)) {
       throw InputError("world '" + world.name + "': " + PointName(static_cast<int>(k)) + " " + Format(p) +
                        " lies inside an obstacle");
+    }
+  }
+}
+
+namespace {
+
+/// The window BodyClearance rasterizes, at 2 cm (the disc rule's 0.2 m cells would misjudge a body
+/// by up to a cell), covering the body at every heading.
+OccupancyGrid2 BodyWindow(const WorldSpec& world, const Vec2& p, const BodyRectangle& body, const GroundTruthOptions& options,
+                          double search_m) {
+  GroundTruthOptions fine = options;
+  fine.cell_size_m = 0.02;
+  const double reach_m = std::hypot(body.half_length_m, body.half_width_m) + search_m;
+  return RasterizeObstacles(world, fine, Bounds2{p - Vec2::Constant(reach_m), p + Vec2::Constant(reach_m)});
+}
+
+double ClearanceOn(const OccupancyGrid2& local, const Vec2& p, double yaw_rad, const BodyRectangle& body, double search_m) {
+  const Eigen::Rotation2Dd to_body(-yaw_rad);
+  double clearance_m = search_m;
+  for (int row = 0; row < local.rows; ++row) {
+    for (int col = 0; col < local.cols; ++col) {
+      if (!local.Occupied(col, row)) continue;
+      // Signed distance from the cell's centre to the rectangle, less half the cell's diagonal
+      // (the geometry may lie anywhere in the cell).
+      const Vec2 q = to_body * (local.CellCenter(col, row) - p);
+      const Vec2 d(std::abs(q.x()) - body.half_length_m, std::abs(q.y()) - body.half_width_m);
+      const double signed_m = d.cwiseMax(0.0).norm() + std::min(d.maxCoeff(), 0.0) - 0.5 * std::sqrt(2.0) * local.cell_size_m;
+      clearance_m = std::min(clearance_m, signed_m);
+    }
+  }
+  return clearance_m;
+}
+
+}  // namespace
+
+double BodyClearance(const WorldSpec& world, const Vec2& p, double yaw_rad, const BodyRectangle& body,
+                     const GroundTruthOptions& options, double search_m) {
+  return ClearanceOn(BodyWindow(world, p, body, options, search_m), p, yaw_rad, body, search_m);
+}
+
+void CheckBodyFits(const WorldSpec& world, const BodyRectangle& body, const GroundTruthOptions& options) {
+  auto size = [&] {
+    std::ostringstream os;
+    os << std::fixed << std::setprecision(2) << 2.0 * body.half_length_m << " x " << 2.0 * body.half_width_m << " m";
+    return os.str();
+  };
+  constexpr double kSearch_m = 0.5;
+  const double start_m = BodyClearance(world, world.start.position_m, world.start.yaw_rad, body, options, kSearch_m);
+  if (start_m < 0.0) {
+    std::ostringstream os;
+    os << "world '" << world.name << "': at the start " << Format(world.start.position_m) << ", heading " << std::setprecision(3)
+       << world.start.yaw_rad << " rad, the vehicle's " << size() << " body overlaps an obstacle by " << std::fixed
+       << std::setprecision(2) << -start_m << " m; move the start or turn it";
+    throw InputError(os.str());
+  }
+  for (std::size_t k = 0; k < world.goals.size(); ++k) {
+    const OccupancyGrid2 local = BodyWindow(world, world.goals[k], body, options, kSearch_m);
+    double best_m = -std::numeric_limits<double>::infinity();
+    for (int step = 0; step < 18 && best_m < 0.0; ++step) {  // 0..170 deg: the body is symmetric
+      best_m = std::max(best_m, ClearanceOn(local, world.goals[k], step * kPi / 18.0, body, kSearch_m));
+    }
+    if (best_m < 0.0) {
+      std::ostringstream os;
+      os << "world '" << world.name << "': at goal " << k + 1 << " " << Format(world.goals[k]) << " the vehicle's " << size()
+         << " body overlaps an obstacle at every heading (by at least " << std::fixed << std::setprecision(2) << -best_m
+         << " m); no footprint fits there";
+      throw InputError(os.str());
     }
   }
 }

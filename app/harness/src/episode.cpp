@@ -349,6 +349,8 @@ EpisodeResult EpisodeRun::Finish(double wall_time_s) {
 
 std::pair<int, int> CheckEpisodeInputs(const worlds::WorldSpec& world, const EpisodeOptions& options) {
   CheckEpisodeOptionValues(world, options);
+  // The real footprint refuses a start inside an obstacle and a goal no footprint fits at.
+  worlds::CheckBodyFits(world, {0.5 * options.vehicle.body_length_m, 0.5 * options.vehicle.body_width_m});
   FollowerFor(options.follower, options.vehicle);  // the follower's speeds within the vehicle's
   return {StepsPerPeriod(options.physics.step_s, options.control_rate_hz, "control_rate_hz"),
           StepsPerPeriod(options.physics.step_s, options.lidar.rate_hz, "lidar.rate_hz (--lidar-rate)")};

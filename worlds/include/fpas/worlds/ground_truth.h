@@ -74,4 +74,22 @@ Vec2 NearestFreePoint(const WorldSpec& world, const Vec2& wanted, const GroundTr
 /// height band. Rasterizes only small windows around the points, so it is cheap for any world.
 void CheckStartAndGoalsFree(const WorldSpec& world, const GroundTruthOptions& options = {});
 
+/// The vehicle's body as the start and goal checks see it: the chassis box seen from above.
+struct BodyRectangle {
+  double half_length_m = 0.4;
+  double half_width_m = 0.3;
+};
+
+/// Smallest distance from the body centred at p with heading yaw to geometry of the height band
+/// (negative: the body overlaps it by that much), measured on a 2 cm raster of a window reaching
+/// `search_m` beyond the body; search_m when nothing is that near.
+double BodyClearance(const WorldSpec& world, const Vec2& p, double yaw_rad, const BodyRectangle& body,
+                     const GroundTruthOptions& options = {}, double search_m = 0.5);
+
+/// Throws InputError when the body overlaps an obstacle at the start pose, or when at a goal it
+/// overlaps one at every heading (every 10 degrees): the vehicle would begin inside an obstacle,
+/// or could never stand at the goal. The message gives the clearance found. (The ground truth's
+/// optimum keeps its disc rule; this check uses the real footprint only to refuse such points.)
+void CheckBodyFits(const WorldSpec& world, const BodyRectangle& body, const GroundTruthOptions& options = {});
+
 }  // namespace fpas::worlds

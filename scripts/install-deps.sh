@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Installs every Debian 12 package fpas needs to build, test and run. Idempotent: packages that
 # are already installed are skipped, and apt-get is not touched at all when nothing is missing.
+# With --fuzz, also clang and its libFuzzer runtime for scripts/fuzz.sh (docs/hardening.md).
 set -euo pipefail
 
 packages=(
@@ -22,6 +23,9 @@ packages=(
   libgtest-dev libgmock-dev
   libbenchmark-dev
 )
+if [ "${1:-}" = --fuzz ]; then
+  packages+=(clang-14 libclang-rt-14-dev)  # libFuzzer (-fsanitize=fuzzer), ASan + UBSan for clang
+fi
 
 missing=()
 for p in "${packages[@]}"; do

@@ -1,0 +1,4 @@
+entries:
+  - world: tiny.map
+  - world: room/map.yaml
+    label: forest

@@ -124,11 +124,14 @@ class SdfReader {
     return values;
   }
 
-  double Number(const tinyxml2::XMLElement* parent, const char* child) const {
+  /// The numbers of a required child element (<box><size>, <cylinder><radius>, ...).
+  std::vector<double> ChildNumbers(const tinyxml2::XMLElement* parent, const char* child, std::size_t count) const {
     const auto* e = parent->FirstChildElement(child);
     if (e == nullptr) throw InputError(Where(parent) + ": <" + parent->Name() + "> needs <" + child + ">");
-    return Numbers(e, 1)[0];
+    return Numbers(e, count);
   }
+
+  double Number(const tinyxml2::XMLElement* parent, const char* child) const { return ChildNumbers(parent, child, 1)[0]; }
 
   Eigen::Isometry3d ParsePose(const tinyxml2::XMLElement* pose) const {
     Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
@@ -150,7 +153,7 @@ class SdfReader {
 
   void AddGeometry(const std::string& name, const Eigen::Isometry3d& T, const tinyxml2::XMLElement& geometry) {
     if (const auto* box = geometry.FirstChildElement("box")) {
-      const std::vector<double> s = Numbers(box->FirstChildElement("size"), 3);
+      const std::vector<double> s = ChildNumbers(box, "size", 3);
       AddBox(name, T, Vec3(s[0], s[1], s[2]));
     } else if (const auto* cyl = geometry.FirstChildElement("cylinder")) {
       const double radius = Number(cyl, "radius"), length = Number(cyl, "length");
@@ -163,7 +166,7 @@ class SdfReader {
       const double radius = Number(sphere, "radius");
       world_.cylinders.push_back({T.translation(), radius, 2 * radius, name});
     } else if (const auto* plane = geometry.FirstChildElement("plane")) {
-      const std::vector<double> s = Numbers(plane->FirstChildElement("size"), 2);
+      const std::vector<double> s = ChildNumbers(plane, "size", 2);
       const Vec2 c = T.translation().head<2>();
       Bounds2 b{c - 0.5 * Vec2(s[0], s[1]), c + 0.5 * Vec2(s[0], s[1])};
       plane_ = b;

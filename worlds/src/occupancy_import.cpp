@@ -168,11 +168,21 @@ WorldSpec LoadMovingAiMap(const std::filesystem::path& map_path, const MovingAiO
     if (!(ls >> key)) continue;
     if (key == "map") break;
     if (key == "type") ls >> type;
-    else if (key == "height") ls >> height;
-    else if (key == "width") ls >> width;
-    else fail("unknown header line '" + line + "' (expected type, height, width, map)");
+    else if (key == "height" || key == "width") {
+      int& value = key == "height" ? height : width;
+      // A number too large for int would read as INT_MAX: refuse it rather than allocate for it.
+      if (!(ls >> value)) fail("header '" + key + "' must be a whole number that fits an int ('" + line + "')");
+    } else fail("unknown header line '" + line + "' (expected type, height, width, map)");
   }
   if (width <= 0 || height <= 0) fail("header needs positive 'height' and 'width' before 'map'");
+  // Every cell is a byte of the file: a header claiming more cells than the file holds is refused
+  // before the grid is allocated (a 100 KB file claiming 100000 x 100000 took 10 GB).
+  std::error_code size_error;
+  const std::uintmax_t file_bytes = std::filesystem::file_size(map_path, size_error);
+  if (!size_error && static_cast<std::uintmax_t>(width) * static_cast<std::uintmax_t>(height) > file_bytes) {
+    fail("header claims " + std::to_string(width) + " x " + std::to_string(height) + " cells, more than the file's " +
+         std::to_string(file_bytes) + " bytes hold");
+  }
   std::vector<std::uint8_t> mask(static_cast<std::size_t>(width) * height, 0);
   for (int y = 0; y < height; ++y) {
     ++line_no;

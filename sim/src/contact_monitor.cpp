@@ -47,7 +47,9 @@ void ContactMonitor::Update() {
   });
   // Open events for newly touched parts.
   for (const auto& [part, point] : touching) {
-    const bool open = std::any_of(open_events_.begin(), open_events_.end(), [&](const auto& o) { return o.first == part; });
+    // A named copy: clang before 16 cannot capture a structured binding (the fuzz build uses clang 14).
+    const int touched = part;
+    const bool open = std::any_of(open_events_.begin(), open_events_.end(), [&](const auto& o) { return o.first == touched; });
     if (open) continue;
     events_.push_back({now_s, -1.0, world_.geometry().ObstacleName(part), point});
     open_events_.emplace_back(part, events_.size() - 1);

@@ -16,8 +16,18 @@ HeightGrid HeightGrid::Flat(const Bounds2& bounds, double cell_size_m) {
   grid.origin_m = bounds.min_m;
   grid.cell_size_m = cell_size_m;
   const Vec2 size = bounds.Size();
-  grid.cols = std::max(2, static_cast<int>(std::ceil(size.x() / cell_size_m)) + 1);
-  grid.rows = std::max(2, static_cast<int>(std::ceil(size.y() / cell_size_m)) + 1);
+  // Counted in double before any cast or allocation: bounds read from a file can be anything
+  // (1e7 m at 5 m cells asked for 4e12 samples and ended in std::bad_alloc).
+  const double cols = std::max(2.0, std::ceil(size.x() / cell_size_m) + 1.0);
+  const double rows = std::max(2.0, std::ceil(size.y() / cell_size_m) + 1.0);
+  if (!(cols * rows <= static_cast<double>(kMaxTerrainSamples))) {
+    std::ostringstream os;
+    os << "bounds of " << size.x() << " x " << size.y() << " m at a " << cell_size_m << " m terrain cell need " << cols * rows
+       << " terrain samples (more than " << kMaxTerrainSamples << "); give smaller bounds or a larger terrain cell";
+    throw InputError(os.str());
+  }
+  grid.cols = static_cast<int>(cols);
+  grid.rows = static_cast<int>(rows);
   grid.heights_m.assign(static_cast<std::size_t>(grid.cols) * grid.rows, 0.0f);
   return grid;
 }

@@ -36,7 +36,8 @@ struct HeightGrid {
   int rows = 0;  ///< samples along y (>= 2)
   std::vector<float> heights_m;
 
-  /// A flat grid covering the bounds at height 0.
+  /// A flat grid covering the bounds at height 0. Throws InputError for a grid of more than
+  /// kMaxTerrainSamples samples (checked before anything is allocated).
   static HeightGrid Flat(const Bounds2& bounds, double cell_size_m);
 
   float At(int col, int row) const { return heights_m[static_cast<std::size_t>(row) * cols + col]; }

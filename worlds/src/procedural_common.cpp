@@ -1,7 +1,9 @@
 #include "procedural_common.h"
 
 #include <cmath>
+#include <string>
 
+#include "fpas/common/error.h"
 #include "fpas/worlds/procedural.h"
 
 namespace fpas::worlds {
@@ -17,6 +19,17 @@ void AddStandingBox(WorldSpec& world, const Vec2& center_m, double z_bottom_m, c
 }
 
 HeightGrid MakeNoiseTerrain(const Bounds2& bounds, const NoiseTerrainOptions& options, std::uint64_t seed) {
+  // Each octave is a pass over the grid and a lattice of (extent / wavelength)^2 points: an octave
+  // finer than the terrain cell adds only aliasing, and 1e9 octaves took minutes and gigabytes.
+  if (options.octaves > kMaxNoiseOctaves) {
+    throw InputError("noise terrain: " + std::to_string(options.octaves) + " octaves, more than " +
+                     std::to_string(kMaxNoiseOctaves));
+  }
+  if (options.octaves > 0 && !(std::ldexp(options.wavelength_m, 1 - options.octaves) >= options.cell_size_m)) {
+    throw InputError("noise terrain: the last of " + std::to_string(options.octaves) + " octaves would have a wavelength of " +
+                     std::to_string(std::ldexp(options.wavelength_m, 1 - options.octaves)) + " m, below the terrain cell of " +
+                     std::to_string(options.cell_size_m) + " m; give fewer octaves or a longer wavelength");
+  }
   HeightGrid grid = HeightGrid::Flat(bounds, options.cell_size_m);
   Rng rng(seed);
   double amplitude = options.amplitude_m, wavelength = options.wavelength_m;

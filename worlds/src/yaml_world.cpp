@@ -180,7 +180,11 @@ class WorldFileReader {
       o.amplitude_m = file_.Get<double>(t, "amplitude", o.amplitude_m, "terrain");
       o.wavelength_m = PositiveOr(t, "wavelength", o.wavelength_m, "terrain");
       o.octaves = file_.Get<int>(t, "octaves", o.octaves, "terrain");
-      return MakeNoiseTerrain(world.bounds, o, seed_);
+      try {
+        return MakeNoiseTerrain(world.bounds, o, seed_);
+      } catch (const InputError& e) {
+        file_.Fail(t, e.what());
+      }
     }
     if (type == "heightmap") {
       file_.CheckKeys(t, {"type", "image", "cell", "height_scale", "height_offset", "origin"}, "terrain (heightmap)");

@@ -16,6 +16,10 @@ struct NoiseTerrainOptions {
   int octaves = 2;             ///< each further octave: half the wavelength, half the amplitude
 };
 /// Steepest slope <= 3 * amplitude / wavelength per octave (smoothstep): the defaults stay below 6 deg.
+/// At most this many octaves (the 16th of a 40 m wavelength is 1.2 mm).
+inline constexpr int kMaxNoiseOctaves = 16;
+/// Throws InputError for more than kMaxNoiseOctaves octaves, for a last octave whose wavelength
+/// is below the cell size, and (HeightGrid::Flat) for a grid over kMaxTerrainSamples samples.
 HeightGrid MakeNoiseTerrain(const Bounds2& bounds, const NoiseTerrainOptions& options, std::uint64_t seed);
 
 struct ForestOptions {

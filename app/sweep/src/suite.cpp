@@ -82,7 +82,9 @@ class SuiteReader {
 
   void CheckKeys(const YAML::Node& map, const std::string& field, const std::vector<std::string>& allowed) const {
     for (const auto& item : map) {
-      const std::string key = item.first.as<std::string>();
+      // A list or map as a key ("? [a]: 1") has no string value: as<std::string>() threw YAML::Exception.
+      if (!item.first.IsScalar()) Fail(item.first, field, "has a key that is not a name (a list or map used as a key)");
+      const std::string key = item.first.Scalar();
       if (!Contains(allowed, key)) {
         Fail(item.first, field, "has an unknown key " + records::Quoted(key) + " (allowed: " + JoinNames(allowed, ", ") + ")");
       }

@@ -62,7 +62,9 @@ for t in "${targets[@]}"; do
   mkdir -p "$found" "$crashes"
   echo "fuzz: $t for ${seconds} s (log $log)"
   rc=0
-  build-fuzz/bin/fuzz_"$t" -max_total_time="$seconds" -rss_limit_mb=2048 -timeout=10 -print_final_stats=1 \
+  # -close_fd_mask=2: the readers' own warnings (an SDF mesh not found) stay out of the log; libFuzzer
+  # and the sanitizers still report there.
+  build-fuzz/bin/fuzz_"$t" -max_total_time="$seconds" -rss_limit_mb=2048 -timeout=10 -print_final_stats=1 -close_fd_mask=2 \
     -artifact_prefix="$crashes/" "${extra[@]}" "$found" "fuzz/corpus/$t" "fuzz/regressions/$t" >"$log" 2>&1 || rc=$?
   grep -E '^#[0-9]+ +DONE|^stat::|cov: ' "$log" | tail -3 || true
   if [ $rc -ne 0 ]; then

@@ -241,6 +241,14 @@ WorldSpec LoadMovingAiMap(const std::filesystem::path& map_path, const MovingAiO
          " m (--map-cell, base_options.cell_size) is " + Number(side_m) + " m a side, more than the limit of " +
          Number(kMaxWorldSide_m) + " m");
   }
+  // Every cell is a byte of the file: a header claiming more cells than the file holds is refused
+  // before the grid is allocated.
+  std::error_code size_error;
+  const std::uintmax_t file_bytes = std::filesystem::file_size(map_path, size_error);
+  if (!size_error && static_cast<std::uintmax_t>(width) * static_cast<std::uintmax_t>(height) > file_bytes) {
+    fail("header claims " + std::to_string(width) + " x " + std::to_string(height) + " cells, more than the file's " +
+         std::to_string(file_bytes) + " bytes hold");
+  }
   std::vector<std::uint8_t> mask(static_cast<std::size_t>(width) * height, 0);
   for (int y = 0; y < height; ++y) {
     ++line_no;

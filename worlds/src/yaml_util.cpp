@@ -107,6 +107,7 @@ std::filesystem::path YamlFile::PathField(const YAML::Node& map, const char* key
 
 std::string Number(double value) {
   std::ostringstream os;
+  os.precision(15);  // whole numbers in full (1000000000, not 1e+09), fractions without noise
   os << value;
   return os.str();
 }

@@ -11,7 +11,7 @@
 
 namespace fpas::worlds {
 
-/// A number as messages print it (%g: 1e+09, 0.35).
+/// A number as messages print it (15 significant digits: 1000000000, 0.35, 1e-09).
 std::string Number(double value);
 
 class YamlFile {

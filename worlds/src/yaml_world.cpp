@@ -179,7 +179,7 @@ class WorldFileReader {
       o.cell_size_m = TerrainCell(t, o.cell_size_m, world);
       o.amplitude_m = file_.Get<double>(t, "amplitude", o.amplitude_m, "terrain");
       if (!(o.amplitude_m >= 0.0 && o.amplitude_m <= kMaxNoiseAmplitude_m)) {
-        file_.Fail(t["amplitude"], "terrain.amplitude must be from 0 to " + Number(kMaxNoiseAmplitude_m) + " m (value: " +
+        file_.Fail(t["amplitude"] ? t["amplitude"] : t, "terrain.amplitude must be from 0 to " + Number(kMaxNoiseAmplitude_m) + " m (value: " +
                                        Number(o.amplitude_m) + ")");
       }
       o.wavelength_m = PositiveOr(t, "wavelength", o.wavelength_m, "terrain");
@@ -188,12 +188,17 @@ class WorldFileReader {
       // lattice grows four-fold (1e9 octaves took minutes and gigabytes).
       const double finest = std::max(1.0, std::floor(std::log2(o.wavelength_m / o.cell_size_m)) + 1.0);
       if (!(octaves >= 1.0 && octaves <= finest) || octaves != std::floor(octaves)) {
-        file_.Fail(t["octaves"], "terrain.octaves must be a whole number from 1 to " + Number(finest) +
+        // The default octave count can fail too (a wavelength under two cells): the node may be absent.
+        file_.Fail(t["octaves"] ? t["octaves"] : t, "terrain.octaves must be a whole number from 1 to " + Number(finest) +
                                      " (the finest octave's wavelength, wavelength / 2^(octaves - 1), at least one cell; value: " +
-                                     YamlFile::Dump(t["octaves"]) + ")");
+                                     Number(octaves) + ")");
       }
       o.octaves = static_cast<int>(octaves);
-      return MakeNoiseTerrain(world.bounds, o, seed_);
+      try {
+        return MakeNoiseTerrain(world.bounds, o, seed_);
+      } catch (const InputError& e) {
+        file_.Fail(t, e.what());
+      }
     }
     if (type == "heightmap") {
       file_.CheckKeys(t, {"type", "image", "cell", "height_scale", "height_offset", "origin"}, "terrain (heightmap)");

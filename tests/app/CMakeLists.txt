@@ -9,3 +9,4 @@ fpas_add_test(report_test SOURCES report_test.cpp DEPS fpas::app LABEL unit)
 # Every baseline planner in the small test worlds (each case well under a minute).
 fpas_add_test(baselines_loop_test SOURCES baselines_loop_test.cpp DEPS fpas::app LABEL loop TIMEOUT 900)
 fpas_add_test(run_folder_test SOURCES run_folder_test.cpp DEPS fpas::app LABEL unit)
+fpas_add_test(leg_resources_test SOURCES leg_resources_test.cpp DEPS fpas::app nlohmann_json::nlohmann_json LABEL unit)

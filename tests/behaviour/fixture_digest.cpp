@@ -1,7 +1,7 @@
 // fpas_fixture_digest SWEEP_DIR: one canonical text line per file of every run in a bench folder,
 // for the behaviour fixture (tests/behaviour/README.md). metrics.json appears with its wall-clock
-// fields removed (they differ from run to run: `*_ms_*`, `wall_time_s`, `real_time_factor`) and
-// the version fields removed (they differ from commit to commit); trajectory.csv and graph.json
+// fields removed (they differ from run to run: `*_ms_*`, `wall_time_s`, `real_time_factor`, and
+// each leg's `resources`, whose RSS figures are the process's) and the version fields removed (they differ from commit to commit); trajectory.csv and graph.json
 // appear as their size and CRC-32, so a single changed bit in any row shows.
 
 #include <zlib.h>
@@ -20,7 +20,7 @@ namespace {
 
 bool IsUnstableKey(const std::string& key) {
   return key.find("_ms_") != std::string::npos || key.ends_with("_ms") || key == "wall_time_s" ||
-         key == "real_time_factor" || key.find("version") != std::string::npos;
+         key == "real_time_factor" || key == "resources" || key.find("version") != std::string::npos;
 }
 
 void StripUnstable(nlohmann::ordered_json& json) {

@@ -8,6 +8,7 @@
 
 #include "fpas/app/harness/closed_loop.h"
 #include "fpas/app/harness/pose_estimator.h"
+#include "fpas/app/harness/process_memory.h"
 #include "fpas/app/harness/sim_rig.h"
 #include "fpas/common/error.h"
 #include "fpas/common/stats.h"
@@ -144,6 +145,9 @@ class EpisodeRun final : public LoopController {
 
  private:
   void FinishLeg(GoalStatus status);
+  /// The episode's state now (once per leg: the known area and the OcTree's size are walks over
+  /// the map, a few milliseconds on a large one).
+  LegResources MeasureResources() const;
   /// Acts on the planner's answer; false when the episode ends.
   bool Follow(const planner::PlanResult& plan);
 
@@ -220,6 +224,7 @@ void EpisodeRun::FinishLeg(GoalStatus status) {
   leg_start_recoveries_ = follower_.status().recoveries;
   g.sim_time_s = rig_.time_s() - leg_start_s_;
   g.final_distance_to_goal_m = (rig_.vehicle().State().pose.position_m - g.goal_m).norm();
+  g.resources = MeasureResources();
   plan_ms_.clear();
   map_ms_.clear();
   leg_start_s_ = rig_.time_s();
@@ -227,6 +232,27 @@ void EpisodeRun::FinishLeg(GoalStatus status) {
   leg_start_contact_s_ = rig_.contacts().contact_time_s();
   leg_min_clearance_m_ = rig_.contacts().clearance_m();
   have_path_ = false;
+}
+
+LegResources EpisodeRun::MeasureResources() const {
+  LegResources r;
+  const ProcessMemory memory = ReadProcessMemory();
+  r.peak_rss_mib = memory.peak_rss_mib;
+  r.rss_mib = memory.rss_mib;
+  const planner::PlannerDiagnostics& d = planner_->Diagnostics();
+  r.graph_nodes = d.graph_node_count;
+  r.graph_edges = d.graph_edges.size();
+  const planner::OccupancyMap& map = planner_->Map();
+  r.octree_mib = static_cast<double>(map.MemoryUsageBytes()) / (1024.0 * 1024.0);
+  r.octree_leaves = map.LeafCount();
+  const planner::TraversabilityGrid& grid = map.Grid();
+  r.grid_tiles = grid.TileCount();
+  const double cell_m2 = grid.resolution_m() * grid.resolution_m();
+  r.known_area_m2 =
+      static_cast<double>(grid.CountState(planner::CellState::kFree) + grid.CountState(planner::CellState::kObstacle)) * cell_m2;
+  r.trajectory_samples = result_.trajectory.size();
+  r.plan_trace_rows = result_.plan_trace.size();
+  return r;
 }
 
 bool EpisodeRun::Sense(const vehicles::VehicleState& state) {

@@ -44,6 +44,22 @@ std::optional<double> OptionalNumber(const JsonFields& f, const std::string& nam
   return f.Number(name);
 }
 
+/// A leg never driven measured nothing: null. The RSS figures are the process's (docs/metrics.md).
+nlohmann::ordered_json Resources(const GoalMetrics& g) {
+  if (g.status == GoalStatus::kNotAttempted) return nullptr;
+  const LegResources& r = g.resources;
+  return {{"peak_rss_mib", r.peak_rss_mib},
+          {"rss_mib", r.rss_mib},
+          {"graph_nodes", r.graph_nodes},
+          {"graph_edges", r.graph_edges},
+          {"octree_mib", r.octree_mib},
+          {"octree_leaves", r.octree_leaves},
+          {"grid_tiles", r.grid_tiles},
+          {"known_area_m2", r.known_area_m2},
+          {"trajectory_samples", r.trajectory_samples},
+          {"plan_trace_rows", r.plan_trace_rows}};
+}
+
 }  // namespace
 
 std::string MetricsJson(const EpisodeResult& r) {
@@ -68,7 +84,8 @@ std::string MetricsJson(const EpisodeResult& r) {
                      {"min_clearance_m", MeasuredClearance(g)},
                      {"recoveries", g.recoveries},
                      {"sim_time_s", g.sim_time_s},
-                     {"final_distance_to_goal_m", g.final_distance_to_goal_m}});
+                     {"final_distance_to_goal_m", g.final_distance_to_goal_m},
+                     {"resources", Resources(g)}});
     // Only where there is one: the key's absence keeps every other leg's record as it was.
     if (g.status == GoalStatus::kUnreachable) goals.back()["unreachable_reason"] = g.unreachable_reason;
   }

@@ -63,6 +63,23 @@ const char* ToString(GoalStatus status);
 /// The status of a name ToString gives; nullopt for any other text.
 std::optional<GoalStatus> ParseGoalStatus(std::string_view name);
 
+/// What the episode's state costs when a leg ends (metrics.json goals[].resources): how a long
+/// episode's memory grows with the ground it has explored. The RSS figures are the process's (in
+/// `fpas run` and `fpas bench` the episode has its process to itself) and differ from run to run;
+/// the others are deterministic.
+struct LegResources {
+  double peak_rss_mib = 0.0;       ///< process peak RSS so far (VmHWM)
+  double rss_mib = 0.0;            ///< process RSS now (VmRSS)
+  std::size_t graph_nodes = 0;     ///< the planner's global graph (as GoalMetrics::graph_nodes)
+  std::size_t graph_edges = 0;
+  double octree_mib = 0.0;         ///< the OcTree's own count (octomap's memoryUsage())
+  std::size_t octree_leaves = 0;
+  std::size_t grid_tiles = 0;      ///< 64 x 64-cell tiles of the 2.5D traversability grid
+  double known_area_m2 = 0.0;      ///< 2.5D cells classified free or obstacle, as area
+  std::size_t trajectory_samples = 0;  ///< rows kept in memory for trajectory.csv so far
+  std::size_t plan_trace_rows = 0;     ///< rows kept in memory for planner_trace.csv so far
+};
+
 struct GoalMetrics {
   int index = 0;  ///< 1-based
   Vec2 goal_m = Vec2::Zero();
@@ -88,6 +105,8 @@ struct GoalMetrics {
   double final_distance_to_goal_m = 0.0;  ///< true distance when the leg ended
   /// kUnreachable only: the planner's reason (planner::PlanResult::unreachable_reason).
   std::string unreachable_reason;
+  /// Memory and state size when the leg ended (for a leg never driven: all 0).
+  LegResources resources;
 };
 
 /// One planning cycle as the planner saw it (estimated pose) and answered (planner_trace.csv).

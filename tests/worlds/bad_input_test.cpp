@@ -138,7 +138,7 @@ TEST(BadInput, BadMapFiles) {
               "thresh.yaml:1: thresholds must satisfy 0 <= free_thresh <= occupied_thresh <= 1");
   ExpectError(WriteWorld("ros_key.yaml", "image: room.pgm\nresolution: 0.05\norigin: [0, 0, 0]\nnegat: 1\n"),
               "ros_key.yaml:4: unknown key 'negat' in ROS map");
-  ExpectError("atlantis", "unknown world 'atlantis'; built-in worlds: forest, forest-small, tunnel, garage, flat");
+  ExpectError("atlantis", "unknown world 'atlantis'; built-in worlds: forest, forest-small, forest-large, tunnel, garage, flat");
 }
 
 }  // namespace

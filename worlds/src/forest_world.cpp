@@ -17,6 +17,15 @@ ForestOptions SmallForestOptions() {
   return o;
 }
 
+ForestOptions LargeForestOptions() {
+  ForestOptions o;
+  o.size_m = 300.0;
+  o.tree_count = 4 * 340;
+  o.wall_count = 4 * 24;
+  o.building_count = 4 * 3;
+  return o;
+}
+
 WorldSpec MakeForestWorld(std::uint64_t seed, const ForestOptions& options) {
   WorldSpec world;
   const double half = 0.5 * options.size_m;

@@ -28,6 +28,12 @@ const std::vector<BuiltinWorld>& Registry() {
          w.name = "forest-small";
          return w;
        }},
+      {{"forest-large", "300 x 300 m seeded forest at the forest's density (~1360 trees, 96 walls, 12 buildings); 3 goals"},
+       [](std::uint64_t seed) {
+         WorldSpec w = MakeForestWorld(seed, LargeForestOptions());
+         w.name = "forest-large";
+         return w;
+       }},
       {{"tunnel", "~200 x 270 m seeded maze of 3-6 m wide, 2.8 m high corridors with loops and dead ends; 4 goals"},
        [](std::uint64_t seed) { return MakeTunnelWorld(seed); }},
       {{"garage", "120 x 80 m seeded garage: pillared hall, ramp to a deck, rooms, a narrow-passage shortcut; 2 goals"},

@@ -28,6 +28,9 @@ struct ForestOptions {
 };
 /// Options of the built-in `forest-small`: a 40 m forest for quick closed-loop runs.
 ForestOptions SmallForestOptions();
+/// Options of the built-in `forest-large`: the forest's density on 300 x 300 m (4x the area), for
+/// long episodes (the soak tour, worlds/examples/soak-tour.yaml).
+ForestOptions LargeForestOptions();
 /// Trees (cylinder trunks, canopies from >= 2 m), walls, buildings on gently uneven ground;
 /// start near the south-west corner, 3 goals around the forest (long open runs).
 WorldSpec MakeForestWorld(std::uint64_t seed, const ForestOptions& options = {});

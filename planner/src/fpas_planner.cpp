@@ -515,6 +515,13 @@ void FpasPlanner::UpdateGlobalGraph(const Vec2& vehicle_m, double openness) {
   } else {
     TryAddGraphNode(keypose, openness);
   }
+  // The tree feeds the graph only while the vehicle explores (the paper's two stages): while it
+  // drives straight to a goal it already sees (the direct stage, not in the paper), the tree's
+  // branches still reach the permanent fringe of the known map (unknown beyond the free range, in
+  // trunks' shadows), which makes them "informative", and each cycle's fresh random samples there
+  // would pack the whole band at delta_min spacing: the graph grew with the time spent driving
+  // known ground (the soak, docs/performance.md: +11 % nodes in one lap of a known circuit).
+  if (path_stage_ == Stage::kDirectToGoal) return;
   const auto& nodes = tree_.Nodes();
   std::vector<bool> on_informative_path(nodes.size(), false);
   for (std::size_t i = nodes.size(); i-- > 1;) {

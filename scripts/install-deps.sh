@@ -22,6 +22,7 @@ packages=(
   libopencv-core-dev libopencv-imgproc-dev  # contour extraction for the far baseline
   libgtest-dev libgmock-dev
   libbenchmark-dev
+  jq                     # scripts/soak.sh reads metrics.json
 )
 if [ "${1:-}" = --fuzz ]; then
   packages+=(clang-14 libclang-rt-14-dev)  # libFuzzer (-fsanitize=fuzzer), ASan + UBSan for clang

@@ -15,6 +15,9 @@ passes=0
 # (ulimit -v is per process, in KiB; the binary maps a few hundred MiB of libraries at start).
 time_limit_s=20
 memory_limit_kib=$((3 * 1024 * 1024))
+# Under AddressSanitizer (scripts/sanitize.sh sets ASAN_OPTIONS) the shadow memory needs terabytes
+# of address space and everything runs slower: the budgets are the normal build's to check.
+if [ -n "${ASAN_OPTIONS:-}" ]; then memory_limit_kib=unlimited; time_limit_s=120; fi
 
 listing() { (cd "$tmp/work" && find . -mindepth 1 -printf '%p %s %y\n' | LC_ALL=C sort); }
 

@@ -5,6 +5,7 @@ fpas_add_module(planner
   SOURCES
     src/traversability_grid.cpp
     src/occupancy_map.cpp
+    src/ground_surface.cpp
     src/frontiers.cpp
     src/graph.cpp
     src/grid_search.cpp

@@ -151,7 +151,8 @@ OccupancyMap::OccupancyMap(const MapOptions& options)
     : options_(options),
       tree_(std::make_unique<octomap::OcTree>(options.resolution_m)),
       grid_(options.resolution_m, options.traversability),
-      scratch_(std::make_unique<Scratch>()) {
+      scratch_(std::make_unique<Scratch>()),
+      ground_surface_(options.resolution_m) {
   if (tree_->getTreeDepth() != 16) throw std::logic_error("OccupancyMap: VoxelKey assumes OctoMap's 16-level tree");
   if (options.free_range_m <= 0.0 || options.hit_range_m <= 0.0) {
     throw InputError("MapOptions: free_range_m and hit_range_m must be > 0");
@@ -273,6 +274,7 @@ InsertStats OccupancyMap::InsertScan(const PointScan& scan) {
   stats.occupied_keys = occupied_keys.size();
 
   ApplyUpdates(free_only, occupied_keys, stats);
+  if (options_.low_obstacle_height_m > 0.0) RecordGroundSurface(scan, band);
   for (std::uint32_t column : changed_columns_) ReclassifyColumn(column, band, origin.head<2>());
   stats.changed_columns = changed_columns_.size();
 
@@ -320,6 +322,31 @@ void OccupancyMap::ApplyUpdates(const std::vector<std::uint64_t>& free_keys,
   std::sort(changed_columns_.begin(), changed_columns_.end());
   changed_columns_.erase(std::unique(changed_columns_.begin(), changed_columns_.end()),
                          changed_columns_.end());
+}
+
+// The hits the voxels keep, at their real heights: the cells whose record moved (and their
+// neighbours, see GroundSurface::AddHit) join this scan's columns to re-derive.
+void OccupancyMap::RecordGroundSurface(const PointScan& scan, const Band& band) {
+  surface_changed_.clear();
+  const Vec3 origin = scan.origin_world;
+  for (std::size_t i = 0; i < scan.size(); ++i) {
+    if (scan.is_return[i] == 0) continue;
+    const Vec3 p = scan.points_world[i].cast<double>();
+    const double length_m = (p - origin).norm();
+    if (length_m < options_.min_range_m || length_m > options_.hit_range_m) continue;
+    const double d_m = (p - origin).head<2>().norm();
+    if (p.z() < band.LoAt(d_m) || p.z() > band.HiAt(d_m)) continue;
+    ground_surface_.AddHit(p, surface_changed_);
+  }
+  if (surface_changed_.empty()) return;
+  for (const CellIndex& cell : surface_changed_) {
+    const std::int32_t kx = cell.x + kKeyOffset;
+    const std::int32_t ky = cell.y + kKeyOffset;
+    if (kx < 0 || kx > 0xFFFF || ky < 0 || ky > 0xFFFF) continue;
+    changed_columns_.push_back((static_cast<std::uint32_t>(kx) << 16) | static_cast<std::uint32_t>(ky));
+  }
+  std::sort(changed_columns_.begin(), changed_columns_.end());
+  changed_columns_.erase(std::unique(changed_columns_.begin(), changed_columns_.end()), changed_columns_.end());
 }
 
 void OccupancyMap::UpdateVoxels(const std::vector<Vec3>& occupied_world,
@@ -424,7 +451,13 @@ void OccupancyMap::ReclassifyColumn(std::uint32_t column, const Band& band, cons
     int run = 1;
     while (ground - run >= 0 && states[ground - run] == VoxelState::kOccupied) ++run;
     const bool tall = run * res >= options_.obstacle_run_m;
-    grid_.SetCell(index, tall ? CellState::kObstacle : CellState::kFree, center_z(ground), /*ground_observed=*/true);
+    // Lower than a voxel, higher than the body's underside: a root, a kerb (ground_surface.h).
+    // The record keeps what it saw (static worlds): rays that pass over a root clear its voxel
+    // without contradicting it, so the voxels cannot say when a low obstacle has gone.
+    const bool low_obstacle = options_.low_obstacle_height_m > 0.0 &&
+                              ground_surface_.ProtrusionM(index).value_or(0.0) > options_.low_obstacle_height_m;
+    grid_.SetCell(index, tall || low_obstacle ? CellState::kObstacle : CellState::kFree, center_z(ground),
+                  /*ground_observed=*/true);
     return;
   }
   // No ground seen: classify the body band above the reference height.

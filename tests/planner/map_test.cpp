@@ -8,6 +8,7 @@
 #include <octomap/OcTree.h>
 
 #include "fpas/common/error.h"
+#include "fpas/planner/ground_surface.h"
 #include "fpas/planner/occupancy_map.h"
 #include "fpas/planner/testing/synthetic_scan.h"
 
@@ -93,13 +94,74 @@ TEST(OccupancyMap, LowBoxIsAStepTallBoxAnObstacle) {
   EXPECT_FALSE(grid.SegmentTraversable(Vec2(1.5, 0.1), Vec2(3.6, 0.1)));
 }
 
+// Hits on a 3 x 3 block of 0.3 m cells around the origin's cell, 5 x 5 per cell, at z(x, y).
+template <class Height>
+void AddBlock(GroundSurface& surface, Height z) {
+  std::vector<CellIndex> changed;
+  for (int i = -7; i < 8; ++i) {
+    for (int j = -7; j < 8; ++j) {
+      const double x = 0.15 + 0.06 * i;
+      const double y = 0.15 + 0.06 * j;
+      surface.AddHit(Vec3(x, y, z(x, y)), changed);
+    }
+  }
+}
+
+TEST(GroundSurface, ARootStandsItsHeightAboveFlatGround) {
+  GroundSurface surface(0.3);
+  AddBlock(surface, [](double, double) { return 0.0; });
+  std::vector<CellIndex> changed;
+  surface.AddHit(Vec3(0.16, 0.14, 0.17), changed);  // a root tip in the middle cell
+  EXPECT_FALSE(changed.empty());
+  EXPECT_NEAR(surface.ProtrusionM({0, 0}).value(), 0.17, 1e-6);
+  EXPECT_NEAR(surface.ProtrusionM({1, 0}).value(), 0.0, 1e-6);
+  EXPECT_FALSE(surface.ProtrusionM({5, 5}).has_value());  // never seen
+}
+
+TEST(GroundSurface, APlanarSlopeStandsNothingAboveItsPlane) {
+  // 25 deg, the steepest slope the map lets the planners drive, along a diagonal: each cell's hits
+  // span 0.24 m, more than the rover's 0.12 m clearance, yet nothing stands above the plane.
+  GroundSurface surface(0.3);
+  const double slope = std::tan(25.0 * M_PI / 180.0) / std::sqrt(2.0);
+  AddBlock(surface, [&](double x, double y) { return slope * (x + y); });
+  for (int x = -1; x <= 1; ++x) {
+    for (int y = -1; y <= 1; ++y) EXPECT_NEAR(surface.ProtrusionM({x, y}).value(), 0.0, 0.02) << x << ", " << y;
+  }
+}
+
+TEST(OccupancyMap, ARootLowerThanAVoxelButAboveTheBodyIsAnObstacle) {
+  // A root 6 cm wide and 0.17 m high, 3 m east: in one 0.3 m voxel with the ground, it reads as
+  // ground by its column; the rover's body clears 0.12 m. A 0.06 m kerb stays drivable.
+  SyntheticWorld world;
+  world.boxes.push_back(Box{Vec3(3.02, -1.0, 0.0), Vec3(3.08, 1.0, 0.17)});
+  world.boxes.push_back(Box{Vec3(-3.08, -1.0, 0.0), Vec3(-3.02, 1.0, 0.06)});
+  for (double low_obstacle_height_m : {0.10, 0.0}) {
+    OccupancyMap map([&] {
+      MapOptions options;
+      options.low_obstacle_height_m = low_obstacle_height_m;
+      return options;
+    }());
+    LidarLayout layout;
+    layout.azimuth_samples = 900;
+    for (int i = 0; i < 6; ++i) map.InsertScan(SimulateScan(world, kSensor + Vec3(0.3 * i, 0.0, 0.0), layout));
+    const GridCell& root = map.Grid().CellAt(Vec2(3.05, 0.15));
+    EXPECT_EQ(root.state, low_obstacle_height_m > 0.0 ? CellState::kObstacle : CellState::kFree)
+        << "low_obstacle_height_m " << low_obstacle_height_m;
+    EXPECT_EQ(map.Grid().CellAt(Vec2(-3.05, 0.15)).state, CellState::kFree);
+    EXPECT_EQ(map.Grid().CellAt(Vec2(2.0, 0.15)).state, CellState::kFree);
+  }
+}
+
 TEST(OccupancyMap, SaturatedFreeSpaceStillTakesNewHitsAndClearsAgain) {
   // Free space saturated over many scans, then a wall appears, then it goes away again: the
   // saturated-free shortcut must neither hide the hits nor keep the wall forever.
   SyntheticWorld empty;
   SyntheticWorld walled;
   walled.boxes.push_back(Box{Vec3(5.05, -3.0, 0.0), Vec3(5.35, 3.0, 2.5)});
-  OccupancyMap map;
+  // The voxels only: the low-obstacle record keeps what it saw (a static world's assumption).
+  MapOptions voxels_only;
+  voxels_only.low_obstacle_height_m = 0.0;
+  OccupancyMap map(voxels_only);
   const Vec2 wall_cell(4.95, 0.15);  // the voxel [4.8, 5.1) holds the face at x = 5.05
   for (int i = 0; i < 10; ++i) map.InsertScan(SimulateScan(empty, kSensor));
   EXPECT_EQ(map.Grid().CellAt(wall_cell).state, CellState::kFree);

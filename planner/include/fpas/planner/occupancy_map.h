@@ -16,6 +16,7 @@
 
 #include "fpas/common/geometry.h"
 #include "fpas/common/scan.h"
+#include "fpas/planner/ground_surface.h"
 #include "fpas/planner/traversability_grid.h"
 
 namespace octomap {
@@ -61,6 +62,13 @@ struct MapOptions {
   /// A vertical run of occupied voxels at least this tall is an obstacle even when its top has
   /// free space above (a wall seen over its top). Sloped ground stacks at most ~2 voxels.
   double obstacle_run_m = 0.75;
+  /// A cell whose column reads as ground is still an obstacle where a hit stands more than this
+  /// above the local ground surface (planner/ground_surface.h): roots, kerbs and rocks lower than
+  /// a voxel but higher than the body's underside. The loop sets it to the vehicle's ground
+  /// clearance less 2 cm (suspension travel and pitch). It assumes range noise well below it
+  /// (the default LiDAR is exact) and a static world: what it saw low stays (the voxels cannot
+  /// tell when a sub-voxel obstacle has gone). 0 = off.
+  double low_obstacle_height_m = 0.10;
   /// Beyond free_range_m nothing is cleared, so hits alone cannot tell rising ground (a ramp seen
   /// from its foot, one hit per column) from an obstacle. true: such a column is an obstacle only
   /// if its hits span obstacle_run_m vertically, else unknown until the vehicle is near enough to
@@ -105,6 +113,7 @@ struct MapOptions {
     v(FieldInfo{"band_slope_deg", "the height band widens by tan(this) per metre from the sensor (deg)", 0.0, 89.0},
       band_slope_deg);
     v(FieldInfo{"obstacle_run_m", "an occupied vertical run this tall is an obstacle (m)", 0.0}, obstacle_run_m);
+    // low_obstacle_height_m is not listed: the closed loop sets it from the vehicle's ground clearance.
     v(FieldInfo{"far_obstacles_need_span", "beyond free_range_m only hits spanning obstacle_run_m make an obstacle"},
       far_obstacles_need_span);
     v(FieldInfo{"overhangs_unknown", "a column with free space under its lowest hit and no ground is unknown"},
@@ -191,6 +200,8 @@ class OccupancyMap {
   /// it changed them (each at most once). Direct writes (UpdateVoxels) are not recorded.
   const std::vector<VoxelChange>& LastChangedVoxels() const { return changed_voxels_; }
   const TraversabilityGrid& Grid() const { return grid_; }
+  /// Hit heights finer than the voxels (low obstacles; ground_surface.h).
+  const GroundSurface& Surface() const { return ground_surface_; }
   /// For tests and baselines that write the 2.5D view directly.
   TraversabilityGrid& MutableGrid() { return grid_; }
   const MapOptions& options() const { return options_; }
@@ -212,6 +223,7 @@ class OccupancyMap {
   struct Band;
   Band MakeBand(double ref_z_m) const;
   void ReclassifyColumn(std::uint32_t column, const Band& band, const Vec2& sensor_xy);
+  void RecordGroundSurface(const PointScan& scan, const Band& band);
 
   MapOptions options_;
   std::unique_ptr<octomap::OcTree> tree_;
@@ -231,6 +243,8 @@ class OccupancyMap {
   bool IsSaturatedFree(std::uint64_t packed_key) const;
   void SetSaturatedFree(std::uint64_t packed_key, bool saturated);
   TiledGrid<SaturatedFreeColumn> saturated_free_;
+  GroundSurface ground_surface_;
+  std::vector<CellIndex> surface_changed_;  // scratch: cells whose ground record moved this scan
 };
 
 }  // namespace fpas::planner

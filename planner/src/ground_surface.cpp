@@ -1,0 +1,95 @@
+#include "fpas/planner/ground_surface.h"
+
+#include <Eigen/Dense>
+#include <algorithm>
+#include <cmath>
+
+namespace fpas::planner {
+
+void GroundSurface::AddHit(const Vec3& p_world, std::vector<CellIndex>& changed) {
+  const CellIndex cell{static_cast<std::int32_t>(std::floor(p_world.x() / resolution_m_)),
+                       static_cast<std::int32_t>(std::floor(p_world.y() / resolution_m_))};
+  Record& r = records_.Mutable(cell);
+  const auto x = static_cast<float>(p_world.x());
+  const auto y = static_cast<float>(p_world.y());
+  const auto z = static_cast<float>(p_world.z());
+  if (!r.seen) {
+    r = Record{x, y, z, x, y, z, true};
+  } else if (z < r.low_z) {
+    const bool moved = r.low_z - z > kChangeTolerance_m;
+    r.low_x = x, r.low_y = y, r.low_z = z;
+    // The old high hit is above the new band: forget it (the next scans see what is there).
+    if (r.high_z > z + kLowBand_m) r.high_x = x, r.high_y = y, r.high_z = z;
+    if (!moved) return;
+  } else if (z > r.high_z && z <= r.low_z + kLowBand_m) {
+    const bool moved = z - r.high_z > kChangeTolerance_m;
+    r.high_x = x, r.high_y = y, r.high_z = z;
+    if (moved) changed.push_back(cell);
+    return;
+  } else {
+    return;
+  }
+  for (int dx = -1; dx <= 1; ++dx) {
+    for (int dy = -1; dy <= 1; ++dy) changed.push_back({cell.x + dx, cell.y + dy});
+  }
+}
+
+std::optional<double> GroundSurface::HighHitZ(const CellIndex& cell) const {
+  const Record* r = records_.Find(cell);
+  if (r == nullptr || !r->seen) return std::nullopt;
+  return double{r->high_z};
+}
+
+std::optional<double> GroundSurface::ProtrusionM(const CellIndex& cell) const {
+  const Record* self = records_.Find(cell);
+  if (self == nullptr || !self->seen) return std::nullopt;
+  // The lowest hits of the block, relative to this cell's high hit.
+  struct Low {
+    double dx, dy, z;
+  };
+  Low lows[9];
+  int count = 0;
+  for (int dx = -1; dx <= 1; ++dx) {
+    for (int dy = -1; dy <= 1; ++dy) {
+      const Record* r = records_.Find({cell.x + dx, cell.y + dy});
+      if (r == nullptr || !r->seen) continue;
+      lows[count++] = {double{r->low_x} - self->high_x, double{r->low_y} - self->high_y, double{r->low_z}};
+    }
+  }
+  // Least squares z = a + b dx + c dy, refitted without the lowest hit that stands highest above
+  // it while one stands more than kOutlier_m above: a trunk's or a root's cell, where no ground
+  // was seen, is not the ground (a true plane fits every cell and drops none).
+  constexpr double kOutlier_m = 0.05;
+  const double cell4 = std::pow(resolution_m_, 4);
+  while (count >= 3) {
+    Eigen::Matrix3d normal = Eigen::Matrix3d::Zero();
+    Eigen::Vector3d rhs = Eigen::Vector3d::Zero();
+    for (int i = 0; i < count; ++i) {
+      const Eigen::Vector3d row(1.0, lows[i].dx, lows[i].dy);
+      normal += row * row.transpose();
+      rhs += row * lows[i].z;
+    }
+    // Well-posed when the lowest hits span an area: the determinant of their centred xy scatter
+    // is 36 cell^4 for a full 3 x 3 block and 0 for collinear points.
+    const double n = normal(0, 0);
+    const double sxx = normal(1, 1) - normal(0, 1) * normal(0, 1) / n;
+    const double syy = normal(2, 2) - normal(0, 2) * normal(0, 2) / n;
+    const double sxy = normal(1, 2) - normal(0, 1) * normal(0, 2) / n;
+    if (sxx * syy - sxy * sxy <= 0.5 * cell4) break;
+    const Eigen::Vector3d plane = normal.ldlt().solve(rhs);
+    int worst = -1;
+    double worst_residual_m = kOutlier_m;
+    for (int i = 0; i < count; ++i) {
+      const double residual_m = lows[i].z - (plane(0) + plane(1) * lows[i].dx + plane(2) * lows[i].dy);
+      if (residual_m > worst_residual_m) worst = i, worst_residual_m = residual_m;
+    }
+    if (worst < 0) return double{self->high_z} - plane(0);  // the plane under the high hit
+    lows[worst] = lows[--count];
+  }
+  // Too few or collinear: against the lowest of the lowest hits (a conservative flat ground).
+  double lowest_z = double{self->low_z};
+  for (int i = 0; i < count; ++i) lowest_z = std::min(lowest_z, lows[i].z);
+  return double{self->high_z} - lowest_z;
+}
+
+}  // namespace fpas::planner

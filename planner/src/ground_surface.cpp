@@ -34,6 +34,12 @@ void GroundSurface::AddHit(const Vec3& p_world, std::vector<CellIndex>& changed)
   }
 }
 
+std::optional<double> GroundSurface::LowHitZ(const CellIndex& cell) const {
+  const Record* r = records_.Find(cell);
+  if (r == nullptr || !r->seen) return std::nullopt;
+  return double{r->low_z};
+}
+
 std::optional<double> GroundSurface::HighHitZ(const CellIndex& cell) const {
   const Record* r = records_.Find(cell);
   if (r == nullptr || !r->seen) return std::nullopt;
@@ -52,7 +58,8 @@ std::optional<double> GroundSurface::ProtrusionM(const CellIndex& cell) const {
   for (int dx = -1; dx <= 1; ++dx) {
     for (int dy = -1; dy <= 1; ++dy) {
       const Record* r = records_.Find({cell.x + dx, cell.y + dy});
-      if (r == nullptr || !r->seen) continue;
+      // Another level (a deck above, the floor below an edge) is not this cell's ground.
+      if (r == nullptr || !r->seen || std::abs(r->low_z - self->low_z) > kLowBand_m) continue;
       lows[count++] = {double{r->low_x} - self->high_x, double{r->low_y} - self->high_y, double{r->low_z}};
     }
   }
@@ -77,6 +84,8 @@ std::optional<double> GroundSurface::ProtrusionM(const CellIndex& cell) const {
     const double sxy = normal(1, 2) - normal(0, 1) * normal(0, 2) / n;
     if (sxx * syy - sxy * sxy <= 0.5 * cell4) break;
     const Eigen::Vector3d plane = normal.ldlt().solve(rhs);
+    // Steeper than 45 degrees is no ground a vehicle stands on: too few hits to tell.
+    if (plane(1) * plane(1) + plane(2) * plane(2) > 1.0) break;
     int worst = -1;
     double worst_residual_m = kOutlier_m;
     for (int i = 0; i < count; ++i) {

@@ -454,7 +454,12 @@ void OccupancyMap::ReclassifyColumn(std::uint32_t column, const Band& band, cons
     // Lower than a voxel, higher than the body's underside: a root, a kerb (ground_surface.h).
     // The record keeps what it saw (static worlds): rays that pass over a root clear its voxel
     // without contradicting it, so the voxels cannot say when a low obstacle has gone.
-    const bool low_obstacle = options_.low_obstacle_height_m > 0.0 &&
+    // Only where the record's lowest hit is this ground (in its voxel or the one below): under a
+    // deck the record holds the floor's hits and the column the deck's.
+    const std::optional<double> low_z = ground_surface_.LowHitZ(index);
+    const double ground_bottom_z = center_z(ground) - 0.5 * res;
+    const bool low_obstacle = options_.low_obstacle_height_m > 0.0 && low_z && *low_z >= ground_bottom_z - res &&
+                              *low_z <= ground_bottom_z + res &&
                               ground_surface_.ProtrusionM(index).value_or(0.0) > options_.low_obstacle_height_m;
     grid_.SetCell(index, tall || low_obstacle ? CellState::kObstacle : CellState::kFree, center_z(ground),
                   /*ground_observed=*/true);

@@ -36,7 +36,9 @@ class GroundSurface {
   /// or root hid the ground), or the lowest of those hits where they do not span an area. Nothing
   /// for a cell with no hit.
   std::optional<double> ProtrusionM(const CellIndex& cell) const;
-  /// The height of the cell's highest low hit, or nothing for a cell with no hit.
+  /// The heights of the cell's lowest hit and of its highest low hit, or nothing for a cell with
+  /// no hit.
+  std::optional<double> LowHitZ(const CellIndex& cell) const;
   std::optional<double> HighHitZ(const CellIndex& cell) const;
 
  private:

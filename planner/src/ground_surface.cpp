@@ -6,9 +6,7 @@
 
 namespace fpas::planner {
 
-void GroundSurface::AddHit(const Vec3& p_world, std::vector<CellIndex>& changed) {
-  const CellIndex cell{static_cast<std::int32_t>(std::floor(p_world.x() / resolution_m_)),
-                       static_cast<std::int32_t>(std::floor(p_world.y() / resolution_m_))};
+void GroundSurface::AddHit(const CellIndex& cell, const Vec3& p_world, std::vector<CellIndex>& changed) {
   Record& r = records_.Mutable(cell);
   const auto x = static_cast<float>(p_world.x());
   const auto y = static_cast<float>(p_world.y());
@@ -44,6 +42,17 @@ std::optional<double> GroundSurface::HighHitZ(const CellIndex& cell) const {
   const Record* r = records_.Find(cell);
   if (r == nullptr || !r->seen) return std::nullopt;
   return double{r->high_z};
+}
+
+void GroundSurface::SetLowObstacle(const CellIndex& cell, bool low_obstacle) {
+  const Record* r = records_.Find(cell);
+  if (r == nullptr || !r->seen) return;
+  records_.Mutable(cell).low_obstacle = low_obstacle;
+}
+
+bool GroundSurface::IsLowObstacle(const CellIndex& cell) const {
+  const Record* r = records_.Find(cell);
+  return r != nullptr && r->low_obstacle;
 }
 
 std::optional<double> GroundSurface::ProtrusionM(const CellIndex& cell) const {

@@ -94,6 +94,10 @@ TEST(OccupancyMap, LowBoxIsAStepTallBoxAnObstacle) {
   EXPECT_FALSE(grid.SegmentTraversable(Vec2(1.5, 0.1), Vec2(3.6, 0.1)));
 }
 
+CellIndex CellOf(double x, double y) {
+  return {static_cast<std::int32_t>(std::floor(x / 0.3)), static_cast<std::int32_t>(std::floor(y / 0.3))};
+}
+
 // Hits on a 3 x 3 block of 0.3 m cells around the origin's cell, 5 x 5 per cell, at z(x, y).
 template <class Height>
 void AddBlock(GroundSurface& surface, Height z) {
@@ -102,7 +106,7 @@ void AddBlock(GroundSurface& surface, Height z) {
     for (int j = -7; j < 8; ++j) {
       const double x = 0.15 + 0.06 * i;
       const double y = 0.15 + 0.06 * j;
-      surface.AddHit(Vec3(x, y, z(x, y)), changed);
+      surface.AddHit(CellOf(x, y), Vec3(x, y, z(x, y)), changed);
     }
   }
 }
@@ -111,7 +115,7 @@ TEST(GroundSurface, ARootStandsItsHeightAboveFlatGround) {
   GroundSurface surface(0.3);
   AddBlock(surface, [](double, double) { return 0.0; });
   std::vector<CellIndex> changed;
-  surface.AddHit(Vec3(0.16, 0.14, 0.17), changed);  // a root tip in the middle cell
+  surface.AddHit({0, 0}, Vec3(0.16, 0.14, 0.17), changed);  // a root tip in the middle cell
   EXPECT_FALSE(changed.empty());
   EXPECT_NEAR(surface.ProtrusionM({0, 0}).value(), 0.17, 1e-6);
   EXPECT_NEAR(surface.ProtrusionM({1, 0}).value(), 0.0, 1e-6);

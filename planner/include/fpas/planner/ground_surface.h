@@ -29,7 +29,9 @@ class GroundSurface {
   /// Records one hit. Appends to changed the cells whose verdict may have changed: the hit's cell
   /// when its record moved, and its eight neighbours too when its lowest hit moved (they fit
   /// their plane through it). Duplicates are left for the caller to remove.
-  void AddHit(const Vec3& p_world, std::vector<CellIndex>& changed);
+  /// The cell is the caller's: the map bins hits exactly as OctoMap does (float coordinates), so
+  /// that a hit on a wall face on a cell boundary lands in the wall's column, not beside it.
+  void AddHit(const CellIndex& cell, const Vec3& p_world, std::vector<CellIndex>& changed);
 
   /// How far the cell's highest low hit stands above the ground: the plane through the lowest hits
   /// of the cell and its neighbours, refitted without those standing above it (cells where a trunk
@@ -40,12 +42,17 @@ class GroundSurface {
   /// no hit.
   std::optional<double> LowHitZ(const CellIndex& cell) const;
   std::optional<double> HighHitZ(const CellIndex& cell) const;
+  /// The map's verdict for the cell (an obstacle by this rule alone), remembered so that the
+  /// cells it made obstacles can be judged again when a neighbour turns out a real obstacle.
+  void SetLowObstacle(const CellIndex& cell, bool low_obstacle);
+  bool IsLowObstacle(const CellIndex& cell) const;
 
  private:
   struct Record {
     float low_x = 0, low_y = 0, low_z = 0;     // the lowest hit
     float high_x = 0, high_y = 0, high_z = 0;  // the highest hit within kLowBand_m of it
     bool seen = false;
+    bool low_obstacle = false;  // the map's verdict, kept for NeighboursToRecheck
   };
   double resolution_m_;
   TiledGrid<Record> records_;

@@ -27,17 +27,16 @@ void DStarLite::Reset(const ObstacleLayer& layer, const CellIndex& lo, int width
   goal_ = goal;
   resolution_m_ = layer.grid().resolution_m();
   max_step_m_ = layer.grid().options().max_step_m;
-  const auto n = static_cast<std::size_t>(width) * static_cast<std::size_t>(height);
-  passable_.assign(n, 0);
-  height_known_.assign(n, 0);
-  caution_.assign(n, 0);
-  ground_z_m_.assign(n, 0.0F);
-  for (std::int32_t i = 0; i < static_cast<std::int32_t>(n); ++i) Read(layer, i);
+  stride_ = width + 2;
+  for (int k = 0; k < 8; ++k) neighbour_offset_[k] = kDx[k] + kDy[k] * stride_;
+  const auto n = static_cast<std::size_t>(stride_) * static_cast<std::size_t>(height + 2);
+  cells_.assign(n, CellSnapshot{});  // the border stays impassable
+  for (std::int32_t y = lo.y; y < lo.y + height; ++y) {
+    for (std::int32_t x = lo.x; x < lo.x + width; ++x) Read(layer, IndexOf({x, y}));
+  }
   g_.assign(n, kInfinity);
   rhs_.assign(n, kInfinity);
-  open_key_.assign(n, Key{});
-  in_open_.assign(n, 0);
-  open_count_ = 0;
+  heap_position_.assign(n, -1);
   heap_.clear();
   km_ = 0.0;
   last_start_ = -1;
@@ -51,31 +50,30 @@ bool DStarLite::Contains(const CellIndex& c) const {
 }
 
 bool DStarLite::Passable(const CellIndex& c) const {
-  return Contains(c) && passable_[static_cast<std::size_t>(IndexOf(c))] != 0;
+  return Contains(c) && cells_[static_cast<std::size_t>(IndexOf(c))].passable != 0;
 }
 
 void DStarLite::Read(const ObstacleLayer& layer, std::int32_t i) {
   const CellIndex c = CellAt(i);
-  const auto k = static_cast<std::size_t>(i);
-  passable_[k] = layer.IsPassable(c) ? 1 : 0;
+  CellSnapshot& cell = cells_[static_cast<std::size_t>(i)];
+  cell.passable = layer.IsPassable(c) ? 1 : 0;
   const std::optional<double> z = layer.KnownGroundZ(c);
-  height_known_[k] = z ? 1 : 0;
-  caution_[k] = layer.InCaution(c) ? 1 : 0;
-  ground_z_m_[k] = z ? static_cast<float>(*z) : 0.0F;
+  cell.height_known = z ? 1 : 0;
+  cell.caution = layer.InCaution(c) ? 1 : 0;
+  cell.ground_z_m = z ? static_cast<float>(*z) : 0.0F;
 }
 
-double DStarLite::Cost(std::int32_t a, const CellIndex& ca, int k) const {
-  const CellIndex cb{ca.x + kDx[k], ca.y + kDy[k]};
-  if (!Contains(cb)) return kInfinity;
-  // Flat indices: b and (for a diagonal) the two corner cells lie in the window with a and b.
-  const auto ua = static_cast<std::size_t>(a);
-  const auto ub = static_cast<std::size_t>(a + kDx[k] + kDy[k] * width_);
-  if (!passable_[ua] || !passable_[ub]) return kInfinity;
-  if (height_known_[ua] && height_known_[ub] && std::abs(ground_z_m_[ua] - ground_z_m_[ub]) > max_step_m_)
-    return kInfinity;
-  const double factor = 1.0 + 0.5 * caution_cost_factor_ * (caution_[ua] + caution_[ub]);
+double DStarLite::Cost(std::int32_t a, int k) const {
+  const CellSnapshot& ca = cells_[static_cast<std::size_t>(a)];
+  if (!ca.passable) return kInfinity;  // first: a border cell's neighbours may lie outside the arrays
+  // b and (for a diagonal) the two corner cells are window or border cells, as a is a window cell.
+  const CellSnapshot& cb = cells_[static_cast<std::size_t>(a + neighbour_offset_[k])];
+  if (!cb.passable) return kInfinity;
+  if (ca.height_known && cb.height_known && std::abs(ca.ground_z_m - cb.ground_z_m) > max_step_m_) return kInfinity;
+  const double factor = 1.0 + 0.5 * caution_cost_factor_ * (ca.caution + cb.caution);
   if (k >= 4) {  // no corner cutting
-    if (!passable_[ua + static_cast<std::size_t>(kDx[k])] || !passable_[static_cast<std::size_t>(a + kDy[k] * width_)]) {
+    if (!cells_[static_cast<std::size_t>(a + kDx[k])].passable ||
+        !cells_[static_cast<std::size_t>(a + kDy[k] * stride_)].passable) {
       return kInfinity;
     }
     return factor * resolution_m_ * kSqrt2;
@@ -100,35 +98,76 @@ DStarLite::Key DStarLite::CalculateKey(std::int32_t s) const {
   return {m + h + km_, m};
 }
 
-void DStarLite::Push(std::int32_t u, const Key& key) {
-  const auto k = static_cast<std::size_t>(u);
-  // Already queued with this very key: its entry stands (a second would only go stale). In a
-  // repair most updates re-push unchanged keys; the stale entries cost a heap pop each.
-  if (in_open_[k] && open_key_[k] == key) return;
-  open_key_[k] = key;
-  if (!in_open_[k]) ++open_count_;
-  in_open_[k] = 1;
-  heap_.push_back({key, u});
-  std::push_heap(heap_.begin(), heap_.end(), std::greater<>());
+namespace {
+constexpr std::size_t kHeapArity = 4;  // shallower than binary; the children share a cache line or two
+}  // namespace
+
+void DStarLite::Place(std::size_t position, const HeapEntry& entry) {
+  heap_[position] = entry;
+  heap_position_[static_cast<std::size_t>(entry.cell)] = static_cast<std::int32_t>(position);
 }
 
-bool DStarLite::CleanTop() {
-  while (!heap_.empty()) {
-    const HeapEntry& top = heap_.front();
-    const auto k = static_cast<std::size_t>(top.cell);
-    if (in_open_[k] && open_key_[k] == top.key) return true;
-    std::pop_heap(heap_.begin(), heap_.end(), std::greater<>());
-    heap_.pop_back();
+std::size_t DStarLite::SiftUp(std::size_t position) {
+  const HeapEntry entry = heap_[position];
+  while (position > 0) {
+    const std::size_t parent = (position - 1) / kHeapArity;
+    if (!(entry < heap_[parent])) break;
+    Place(position, heap_[parent]);
+    position = parent;
   }
-  return false;
+  Place(position, entry);
+  return position;
+}
+
+void DStarLite::SiftDown(std::size_t position) {
+  const HeapEntry entry = heap_[position];
+  const std::size_t size = heap_.size();
+  for (;;) {
+    const std::size_t first_child = position * kHeapArity + 1;
+    if (first_child >= size) break;
+    std::size_t best = first_child;
+    const std::size_t last_child = std::min(first_child + kHeapArity, size);
+    for (std::size_t c = first_child + 1; c < last_child; ++c) {
+      if (heap_[c] < heap_[best]) best = c;
+    }
+    if (!(heap_[best] < entry)) break;
+    Place(position, heap_[best]);
+    position = best;
+  }
+  Place(position, entry);
+}
+
+void DStarLite::Push(std::int32_t u, const Key& key) {
+  const std::int32_t position = heap_position_[static_cast<std::size_t>(u)];
+  if (position < 0) {
+    heap_.push_back({key, u});
+    SiftUp(heap_.size() - 1);
+    return;
+  }
+  const auto p = static_cast<std::size_t>(position);
+  if (heap_[p].key == key) return;
+  heap_[p].key = key;
+  if (SiftUp(p) == p) SiftDown(p);
+}
+
+void DStarLite::Remove(std::int32_t u) {
+  const std::int32_t position = heap_position_[static_cast<std::size_t>(u)];
+  if (position < 0) return;
+  heap_position_[static_cast<std::size_t>(u)] = -1;
+  const HeapEntry last = heap_.back();
+  heap_.pop_back();
+  const auto p = static_cast<std::size_t>(position);
+  if (p == heap_.size()) return;  // u was the last entry
+  Place(p, last);
+  if (SiftUp(p) == p) SiftDown(p);
 }
 
 double DStarLite::BestSuccessor(std::int32_t u) const {
   double best = kInfinity;
-  const CellIndex c = CellAt(u);
+  if (!cells_[static_cast<std::size_t>(u)].passable) return best;  // every move costs kInfinity
   for (int k = 0; k < 8; ++k) {
-    const double cost = Cost(u, c, k);  // infinite outside the window
-    if (cost < kInfinity) best = std::min(best, cost + g_[static_cast<std::size_t>(u + kDx[k] + kDy[k] * width_)]);
+    const double cost = Cost(u, k);  // infinite onto the border
+    if (cost < kInfinity) best = std::min(best, cost + g_[static_cast<std::size_t>(u + neighbour_offset_[k])]);
   }
   return best;
 }
@@ -136,10 +175,9 @@ double DStarLite::BestSuccessor(std::int32_t u) const {
 void DStarLite::UpdateVertex(std::int32_t u) {
   const auto k = static_cast<std::size_t>(u);
   if (g_[k] != rhs_[k]) {
-    Push(u, CalculateKey(u));  // insert or update (the old heap entry goes stale)
+    Push(u, CalculateKey(u));  // insert or update
   } else {
-    if (in_open_[k]) --open_count_;
-    in_open_[k] = 0;  // remove
+    Remove(u);
   }
 }
 
@@ -151,27 +189,17 @@ std::size_t DStarLite::Sync(const ObstacleLayer& layer, const CellIndex& lo, con
   for (std::int32_t y = y0; y <= y1; ++y) {
     for (std::int32_t x = x0; x <= x1; ++x) {
       const std::int32_t i = IndexOf({x, y});
-      const auto k = static_cast<std::size_t>(i);
-      const std::uint8_t was_passable = passable_[k], was_known = height_known_[k];
-      const float was_z = ground_z_m_[k];
-      const std::uint8_t was_caution = caution_[k];
+      const CellSnapshot was = cells_[static_cast<std::size_t>(i)];
       Read(layer, i);
-      if (passable_[k] != was_passable || height_known_[k] != was_known || ground_z_m_[k] != was_z ||
-          caution_[k] != was_caution) {
-        changed.push_back(i);
-      }
+      if (!(cells_[static_cast<std::size_t>(i)] == was)) changed.push_back(i);
     }
   }
   // Every move touching a changed cell, including diagonals whose corner it is, starts at the
   // cell or one of its 8 neighbours: their one-step lookahead (rhs) is recomputed from scratch.
   std::vector<std::int32_t> affected;
   for (std::int32_t i : changed) {
-    const CellIndex c = CellAt(i);
     affected.push_back(i);
-    for (int k = 0; k < 8; ++k) {
-      const CellIndex n{c.x + kDx[k], c.y + kDy[k]};
-      if (Contains(n)) affected.push_back(IndexOf(n));
-    }
+    for (int k = 0; k < 8; ++k) affected.push_back(i + neighbour_offset_[k]);  // border cells: no-ops below
   }
   std::sort(affected.begin(), affected.end());
   affected.erase(std::unique(affected.begin(), affected.end()), affected.end());
@@ -189,10 +217,8 @@ void DStarLite::MoveStart(const CellIndex& start_cell) {
   if (last_start_ < 0) {
     last_start_ = start;
     // The goal's key was pushed without a heuristic; give it (and anything queued) proper keys.
-    std::vector<std::int32_t> queued;
-    for (const HeapEntry& e : heap_) {
-      if (in_open_[static_cast<std::size_t>(e.cell)]) queued.push_back(e.cell);
-    }
+    std::vector<std::int32_t> queued;  // first: each Push reorders the heap
+    for (const HeapEntry& e : heap_) queued.push_back(e.cell);
     for (std::int32_t u : queued) Push(u, CalculateKey(u));
   } else if (start != last_start_) {
     km_ += Heuristic(last_start_, start);
@@ -206,12 +232,11 @@ double DStarLite::Plan(const CellIndex& start_cell) {
   MoveStart(start_cell);
   const std::int32_t start = IndexOf(start_cell);
   const auto ks = static_cast<std::size_t>(start);
-  while (CleanTop()) {
+  while (!heap_.empty()) {
     const HeapEntry top = heap_.front();
     if (!(top.key < CalculateKey(start)) && rhs_[ks] <= g_[ks]) break;
     ExpandTop();
   }
-  CompactHeap();
   return rhs_[ks];
 }
 
@@ -219,12 +244,11 @@ std::size_t DStarLite::PlanAll(std::size_t max_expansions) {
   last_expansions_ = 0;
   if (!initialized()) return 0;
   if (last_start_ >= 0) throw InputError("DStarLite::PlanAll: the search already has a start (use Plan)");
-  while (last_expansions_ < max_expansions && CleanTop()) ExpandTop();
-  CompactHeap();
+  while (last_expansions_ < max_expansions && !heap_.empty()) ExpandTop();
   return last_expansions_;
 }
 
-bool DStarLite::Settled() { return !CleanTop(); }
+bool DStarLite::Settled() const { return heap_.empty(); }
 
 double DStarLite::CostToGoal(const CellIndex& cell) const {
   if (!initialized() || !Contains(cell)) return kInfinity;
@@ -245,17 +269,15 @@ void DStarLite::ExpandTop() {
     Push(u, new_key);
     return;
   }
-  const CellIndex c = CellAt(u);
+  // A border neighbour p is never queued and keeps g = rhs = kInfinity (its moves cost kInfinity):
+  // the updates below leave it as it is.
   if (g_[k] > rhs_[k]) {  // overconsistent: settle
     g_[k] = rhs_[k];
-    if (in_open_[k]) --open_count_;
-    in_open_[k] = 0;
+    Remove(u);
     for (int d = 0; d < 8; ++d) {
-      const CellIndex n{c.x + kDx[d], c.y + kDy[d]};
-      if (!Contains(n)) continue;
-      const std::int32_t p = IndexOf(n);
+      const std::int32_t p = u + neighbour_offset_[d];
       if (p == goal) continue;
-      const double cost = Cost(p, n, kOpposite[d]);  // the predecessor's move onto u
+      const double cost = Cost(p, kOpposite[d]);  // the predecessor's move onto u
       if (cost < kInfinity) {
         auto& rhs = rhs_[static_cast<std::size_t>(p)];
         rhs = std::min(rhs, cost + g_[k]);
@@ -267,27 +289,11 @@ void DStarLite::ExpandTop() {
     if (u != goal) rhs_[k] = BestSuccessor(u);
     UpdateVertex(u);
     for (int d = 0; d < 8; ++d) {
-      const CellIndex n{c.x + kDx[d], c.y + kDy[d]};
-      if (!Contains(n)) continue;
-      const std::int32_t p = IndexOf(n);
+      const std::int32_t p = u + neighbour_offset_[d];
       if (p == goal) continue;
       rhs_[static_cast<std::size_t>(p)] = BestSuccessor(p);
       UpdateVertex(p);
     }
-  }
-}
-
-void DStarLite::CompactHeap() {
-  // Compact the heap when stale entries dominate (they cost log n each on every push).
-  if (heap_.size() > 4096 &&
-      heap_.size() > 8 * open_count_) {
-    std::vector<HeapEntry> live;
-    for (const HeapEntry& e : heap_) {
-      const auto k = static_cast<std::size_t>(e.cell);
-      if (in_open_[k] && open_key_[k] == e.key) live.push_back(e);
-    }
-    heap_ = std::move(live);
-    std::make_heap(heap_.begin(), heap_.end(), std::greater<>());
   }
 }
 
@@ -302,17 +308,14 @@ std::vector<CellIndex> DStarLite::Path(const CellIndex& start_cell, const std::f
   if (!(rhs_[static_cast<std::size_t>(u)] < kInfinity)) return path;
   const std::int32_t goal = IndexOf(goal_);
   path.push_back(start_cell);
-  const std::size_t max_steps = g_.size();
+  const std::size_t max_steps = static_cast<std::size_t>(width_) * static_cast<std::size_t>(height_);
   while (u != goal && path.size() <= max_steps) {
     double best = kInfinity;
     std::int32_t next = -1;
-    const CellIndex c = CellAt(u);
     for (int k = 0; k < 8; ++k) {
-      const CellIndex n{c.x + kDx[k], c.y + kDy[k]};
-      if (!Contains(n)) continue;
-      const double cost = Cost(u, c, k);
+      const double cost = Cost(u, k);  // infinite onto the border
       if (!(cost < kInfinity)) continue;
-      const std::int32_t j = IndexOf(n);
+      const std::int32_t j = u + neighbour_offset_[k];
       const double total = cost + g_[static_cast<std::size_t>(j)];
       if (total < best) best = total, next = j;
     }

@@ -59,7 +59,7 @@ class DStarLite {
   /// costs of the cells still queued are stale meanwhile (Settled tells).
   std::size_t PlanAll(std::size_t max_expansions = std::numeric_limits<std::size_t>::max());
   /// Nothing left queued: every cost is exact for the map the search was told about.
-  bool Settled();
+  bool Settled() const;
   /// The cost from `cell` to the goal in metres (kInfinity when walled off or outside the window);
   /// exact for every cell after PlanAll, and for the start after Plan.
   double CostToGoal(const CellIndex& cell) const;
@@ -82,46 +82,63 @@ class DStarLite {
   struct HeapEntry {
     Key key;
     std::int32_t cell;
-    bool operator>(const HeapEntry& o) const { return o.key < key || (key == o.key && cell > o.cell); }
+    /// The queue's order: by key, ties by flat index (a strict total order on the queued cells,
+    /// so which cell is on top never depends on the heap's layout).
+    bool operator<(const HeapEntry& o) const { return key < o.key || (key == o.key && cell < o.cell); }
   };
 
-  std::int32_t IndexOf(const CellIndex& c) const { return (c.y - lo_.y) * width_ + (c.x - lo_.x); }
-  CellIndex CellAt(std::int32_t i) const { return {lo_.x + i % width_, lo_.y + i / width_}; }
+  // The arrays hold the window with a border of one impassable cell on every side, so a move's
+  // far end is always a valid index (a border cell: kInfinity) and no move checks bounds. Flat
+  // indices keep the window's row-major order, the heap's tie-break among equal keys.
+  std::int32_t IndexOf(const CellIndex& c) const { return (c.y - lo_.y + 1) * stride_ + (c.x - lo_.x + 1); }
+  CellIndex CellAt(std::int32_t i) const { return {lo_.x + i % stride_ - 1, lo_.y + i / stride_ - 1}; }
   void Read(const ObstacleLayer& layer, std::int32_t i);
-  /// Cost of the move from cell a (flat index a, cell ca) to its neighbour in direction k, or
-  /// kInfinity (also when that neighbour lies outside the window).
-  double Cost(std::int32_t a, const CellIndex& ca, int k) const;
+  /// Cost of the move from cell a (a window cell, or a border cell: kInfinity) to its neighbour
+  /// in direction k, or kInfinity (also when that neighbour is a border cell).
+  double Cost(std::int32_t a, int k) const;
   double Heuristic(std::int32_t a, std::int32_t b) const;
   Key CalculateKey(std::int32_t s) const;
   void UpdateVertex(std::int32_t u);
   double BestSuccessor(std::int32_t u) const;
+  bool Queued(std::int32_t u) const { return heap_position_[static_cast<std::size_t>(u)] >= 0; }
+  /// Queues u with this key, or gives a queued u this key.
   void Push(std::int32_t u, const Key& key);
-  /// Drops stale heap entries; false when the queue is empty.
-  bool CleanTop();
-  /// Settles or raises the vertex at the queue's top (call after CleanTop returned true).
+  /// Takes u off the queue (if queued).
+  void Remove(std::int32_t u);
+  /// Restore the heap order around the entry at a heap position; return where it ended up.
+  std::size_t SiftUp(std::size_t position);
+  void SiftDown(std::size_t position);
+  /// Puts an entry at a heap position, keeping heap_position_ in step.
+  void Place(std::size_t position, const HeapEntry& entry);
+  /// Settles or raises the vertex at the queue's top (call when the queue is not empty).
   void ExpandTop();
-  /// Rebuilds the heap when stale entries dominate it.
-  void CompactHeap();
 
   CellIndex lo_;
   int width_ = 0;
   int height_ = 0;
+  int stride_ = 0;  // width_ + 2: a row of the padded arrays
+  std::int32_t neighbour_offset_[8] = {};  // flat-index step to the neighbour in direction k
   CellIndex goal_;
   double resolution_m_ = 0.3;
   double max_step_m_ = 0.35;
   double caution_cost_factor_ = 0.0;
-  // Snapshot of the map per window cell.
-  std::vector<std::uint8_t> passable_;
-  std::vector<std::uint8_t> height_known_;
-  std::vector<std::uint8_t> caution_;
-  std::vector<float> ground_z_m_;
+  // Snapshot of the map per cell of the padded window (a move reads both ends' together).
+  struct CellSnapshot {
+    float ground_z_m = 0.0F;
+    std::uint8_t passable = 0;
+    std::uint8_t height_known = 0;
+    std::uint8_t caution = 0;
+    bool operator==(const CellSnapshot&) const = default;
+  };
+  std::vector<CellSnapshot> cells_;
   // Search state.
   std::vector<double> g_;
   std::vector<double> rhs_;
-  std::vector<Key> open_key_;
-  std::vector<std::uint8_t> in_open_;
-  std::size_t open_count_ = 0;  // cells with in_open_ set (the live queue's size)
-  std::vector<HeapEntry> heap_;  // binary min-heap with lazy deletion
+  // The queue: a 4-ary min-heap holding each queued cell once, its key updated in place (a lazy
+  // heap's stale entries cost a pop each). std's heap algorithms and Debian's Boost have no
+  // decrease- and increase-key on an indexed heap (boost::d_ary_heap_indirect only decreases).
+  std::vector<HeapEntry> heap_;
+  std::vector<std::int32_t> heap_position_;  // per cell: its index in heap_, or -1 when not queued
   double km_ = 0.0;
   std::int32_t last_start_ = -1;
   std::size_t last_expansions_ = 0;

@@ -285,13 +285,18 @@ void DStarLite::ExpandTop() {
       UpdateVertex(p);
     }
   } else {  // underconsistent: raise, and let u and its predecessors look again
+    const double g_old = g_[k];
     g_[k] = kInfinity;
     if (u != goal) rhs_[k] = BestSuccessor(u);
     UpdateVertex(u);
     for (int d = 0; d < 8; ++d) {
       const std::int32_t p = u + neighbour_offset_[d];
       if (p == goal) continue;
-      rhs_[static_cast<std::size_t>(p)] = BestSuccessor(p);
+      // Every rhs is exactly the least move cost + g over its cell's moves (each update keeps it
+      // so), so only a predecessor whose least went through u can change (Fig. 4's test); the
+      // others would recompute the very same value.
+      auto& rhs = rhs_[static_cast<std::size_t>(p)];
+      if (rhs == Cost(p, kOpposite[d]) + g_old) rhs = BestSuccessor(p);
       UpdateVertex(p);
     }
   }

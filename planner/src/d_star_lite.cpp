@@ -56,10 +56,11 @@ bool DStarLite::Passable(const CellIndex& c) const {
 void DStarLite::Read(const ObstacleLayer& layer, std::int32_t i) {
   const CellIndex c = CellAt(i);
   CellSnapshot& cell = cells_[static_cast<std::size_t>(i)];
-  cell.passable = layer.IsPassable(c) ? 1 : 0;
-  const std::optional<double> z = layer.KnownGroundZ(c);
+  const ObstacleLayer::CellView view = layer.View(c);
+  cell.passable = view.passable ? 1 : 0;
+  const std::optional<double>& z = view.known_ground_z_m;
   cell.height_known = z ? 1 : 0;
-  cell.caution = layer.InCaution(c) ? 1 : 0;
+  cell.caution = view.caution ? 1 : 0;
   cell.ground_z_m = z ? static_cast<float>(*z) : 0.0F;
 }
 

@@ -73,6 +73,15 @@ std::optional<double> ObstacleLayer::KnownGroundZ(const CellIndex& index) const 
   return cell.ground_z_m;
 }
 
+ObstacleLayer::CellView ObstacleLayer::View(const CellIndex& index) const {
+  const Cell* cell = cells_.Find(index);
+  CellView view;
+  view.passable = !(cell != nullptr && cell->confirmed_near > 0) && grid_.InRegion(index);  // IsPassable
+  view.caution = cell != nullptr && cell->confirmed_caution > 0;                          // InCaution
+  view.known_ground_z_m = KnownGroundZ(index);
+  return view;
+}
+
 bool ObstacleLayer::SegmentPassable(const Vec2& a_m, const Vec2& b_m, bool escape_from_start,
                                     bool avoid_caution) const {
   bool near_obstacle = false;  // some cell within the footprint's circumscribed radius of one

@@ -42,6 +42,14 @@ class ObstacleLayer {
   bool InCaution(const CellIndex& index) const;
   /// Ground height where the map observed it (free cells whose ground was hit), else nothing.
   std::optional<double> KnownGroundZ(const CellIndex& index) const;
+  /// IsPassable, InCaution and KnownGroundZ of one cell together, one lookup per map (a grid
+  /// search's snapshot re-reads thousands of cells a cycle).
+  struct CellView {
+    bool passable = false;
+    bool caution = false;
+    std::optional<double> known_ground_z_m;
+  };
+  CellView View(const CellIndex& index) const;
 
   /// Edge check: every cell under the segment passable, the padded footprint clear of confirmed
   /// obstacles at every pose along it (TraversabilityGrid::SegmentTraversable's rule), known ground heights of consecutive known

@@ -77,7 +77,7 @@ ObstacleLayer::CellView ObstacleLayer::View(const CellIndex& index) const {
   const Cell* cell = cells_.Find(index);
   CellView view;
   view.passable = !(cell != nullptr && cell->confirmed_near > 0) && grid_.InRegion(index);  // IsPassable
-  view.caution = cell != nullptr && cell->confirmed_caution > 0;                          // InCaution
+  view.caution = cell != nullptr && cell->confirmed_caution > 0;                            // InCaution
   view.known_ground_z_m = KnownGroundZ(index);
   return view;
 }

@@ -116,7 +116,7 @@ class DStarLite {
   CellIndex lo_;
   int width_ = 0;
   int height_ = 0;
-  int stride_ = 0;  // width_ + 2: a row of the padded arrays
+  int stride_ = 0;                         // width_ + 2: a row of the padded arrays
   std::int32_t neighbour_offset_[8] = {};  // flat-index step to the neighbour in direction k
   CellIndex goal_;
   double resolution_m_ = 0.3;

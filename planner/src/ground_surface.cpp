@@ -44,17 +44,6 @@ std::optional<double> GroundSurface::HighHitZ(const CellIndex& cell) const {
   return double{r->high_z};
 }
 
-void GroundSurface::SetLowObstacle(const CellIndex& cell, bool low_obstacle) {
-  const Record* r = records_.Find(cell);
-  if (r == nullptr || !r->seen) return;
-  records_.Mutable(cell).low_obstacle = low_obstacle;
-}
-
-bool GroundSurface::IsLowObstacle(const CellIndex& cell) const {
-  const Record* r = records_.Find(cell);
-  return r != nullptr && r->low_obstacle;
-}
-
 std::optional<double> GroundSurface::ProtrusionM(const CellIndex& cell) const {
   const Record* self = records_.Find(cell);
   if (self == nullptr || !self->seen) return std::nullopt;

@@ -145,7 +145,6 @@ double MedianConsecutiveAngle(const PointScan& scan) {
 struct OccupancyMap::Scratch {
   std::vector<RayBatchResult> batches;
   FlatKeySet seen;
-  std::vector<std::uint32_t> low_obstacle_recheck;
 };
 
 OccupancyMap::OccupancyMap(const MapOptions& options)
@@ -278,7 +277,6 @@ InsertStats OccupancyMap::InsertScan(const PointScan& scan) {
   if (options_.low_obstacle_height_m > 0.0) RecordGroundSurface(scan, band);
   for (std::uint32_t column : changed_columns_) ReclassifyColumn(column, band, origin.head<2>());
   stats.changed_columns = changed_columns_.size();
-  if (options_.low_obstacle_height_m > 0.0) RecheckLowObstacles(band, origin.head<2>());
 
   ++scan_count_;
   if (options_.maintenance_every_scans > 0 &&
@@ -338,6 +336,12 @@ void OccupancyMap::RecordGroundSurface(const PointScan& scan, const Band& band) 
     if (length_m < options_.min_range_m || length_m > options_.hit_range_m) continue;
     const double d_m = (p - origin).head<2>().norm();
     if (p.z() < band.LoAt(d_m) || p.z() > band.HiAt(d_m)) continue;
+    // A hit within 1 mm of a cell boundary could belong to either cell: on the MRPB maps at
+    // scale 2 every wall face lies on a 0.3 m boundary, and its hits in the cell in front made
+    // that cell a low obstacle, narrowing 2 m corridors by a cell (mrpb-track-s0: no path).
+    const double res = options_.resolution_m;
+    const auto on_boundary = [&](double v) { return std::abs(v / res - std::round(v / res)) * res < 1e-3; };
+    if (on_boundary(p.x()) || on_boundary(p.y())) continue;
     octomap::OcTreeKey key;
     if (!tree_->coordToKeyChecked(octomap::point3d(static_cast<float>(p.x()), static_cast<float>(p.y()),
                                                    static_cast<float>(p.z())),
@@ -355,28 +359,6 @@ void OccupancyMap::RecordGroundSurface(const PointScan& scan, const Band& band) 
   }
   std::sort(changed_columns_.begin(), changed_columns_.end());
   changed_columns_.erase(std::unique(changed_columns_.begin(), changed_columns_.end()), changed_columns_.end());
-}
-
-// A low obstacle made before its neighbour turned out a real one (a wall's face on the boundary)
-// is judged again, once: the rule leaves cells beside real obstacles to their inflation.
-void OccupancyMap::RecheckLowObstacles(const Band& band, const Vec2& sensor_xy) {
-  std::vector<std::uint32_t>& recheck = scratch_->low_obstacle_recheck;
-  recheck.clear();
-  for (std::uint32_t column : changed_columns_) {
-    const CellIndex index{static_cast<std::int32_t>(column >> 16) - kKeyOffset,
-                          static_cast<std::int32_t>(column & 0xFFFF) - kKeyOffset};
-    if (grid_.Cell(index).state != CellState::kObstacle || ground_surface_.IsLowObstacle(index)) continue;
-    for (int dx = -1; dx <= 1; ++dx) {
-      for (int dy = -1; dy <= 1; ++dy) {
-        if ((dx != 0 || dy != 0) && ground_surface_.IsLowObstacle({index.x + dx, index.y + dy})) {
-          recheck.push_back(column + (static_cast<std::uint32_t>(dx) << 16) + static_cast<std::uint32_t>(dy));
-        }
-      }
-    }
-  }
-  std::sort(recheck.begin(), recheck.end());
-  recheck.erase(std::unique(recheck.begin(), recheck.end()), recheck.end());
-  for (std::uint32_t column : recheck) ReclassifyColumn(column, band, sensor_xy);
 }
 
 void OccupancyMap::UpdateVoxels(const std::vector<Vec3>& occupied_world,
@@ -488,22 +470,9 @@ void OccupancyMap::ReclassifyColumn(std::uint32_t column, const Band& band, cons
     // deck the record holds the floor's hits and the column the deck's.
     const std::optional<double> low_z = ground_surface_.LowHitZ(index);
     const double ground_bottom_z = center_z(ground) - 0.5 * res;
-    // And not beside a real obstacle: a wall's face on a cell boundary leaves some of its hits in
-    // the cell in front of it (the MRPB maps' walls all lie on boundaries at 0.3 m), and that
-    // cell is in the wall's inflation anyway; as an obstacle it would narrow the corridor by a cell.
-    bool low_obstacle = options_.low_obstacle_height_m > 0.0 && low_z && *low_z >= ground_bottom_z - res &&
-                        *low_z <= ground_bottom_z + res &&
-                        ground_surface_.ProtrusionM(index).value_or(0.0) > options_.low_obstacle_height_m;
-    for (int dx = -1; dx <= 1 && low_obstacle; ++dx) {
-      for (int dy = -1; dy <= 1 && low_obstacle; ++dy) {
-        const CellIndex neighbour{index.x + dx, index.y + dy};
-        if ((dx != 0 || dy != 0) && grid_.Cell(neighbour).state == CellState::kObstacle &&
-            !ground_surface_.IsLowObstacle(neighbour)) {
-          low_obstacle = false;
-        }
-      }
-    }
-    if (options_.low_obstacle_height_m > 0.0) ground_surface_.SetLowObstacle(index, low_obstacle);
+    const bool low_obstacle = options_.low_obstacle_height_m > 0.0 && low_z && *low_z >= ground_bottom_z - res &&
+                              *low_z <= ground_bottom_z + res &&
+                              ground_surface_.ProtrusionM(index).value_or(0.0) > options_.low_obstacle_height_m;
     grid_.SetCell(index, tall || low_obstacle ? CellState::kObstacle : CellState::kFree, center_z(ground),
                   /*ground_observed=*/true);
     return;

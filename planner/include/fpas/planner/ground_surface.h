@@ -42,17 +42,12 @@ class GroundSurface {
   /// no hit.
   std::optional<double> LowHitZ(const CellIndex& cell) const;
   std::optional<double> HighHitZ(const CellIndex& cell) const;
-  /// The map's verdict for the cell (an obstacle by this rule alone), remembered so that the
-  /// cells it made obstacles can be judged again when a neighbour turns out a real obstacle.
-  void SetLowObstacle(const CellIndex& cell, bool low_obstacle);
-  bool IsLowObstacle(const CellIndex& cell) const;
 
  private:
   struct Record {
     float low_x = 0, low_y = 0, low_z = 0;     // the lowest hit
     float high_x = 0, high_y = 0, high_z = 0;  // the highest hit within kLowBand_m of it
     bool seen = false;
-    bool low_obstacle = false;  // the map's verdict, kept for NeighboursToRecheck
   };
   double resolution_m_;
   TiledGrid<Record> records_;

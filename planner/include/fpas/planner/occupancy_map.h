@@ -224,7 +224,6 @@ class OccupancyMap {
   Band MakeBand(double ref_z_m) const;
   void ReclassifyColumn(std::uint32_t column, const Band& band, const Vec2& sensor_xy);
   void RecordGroundSurface(const PointScan& scan, const Band& band);
-  void RecheckLowObstacles(const Band& band, const Vec2& sensor_xy);
 
   MapOptions options_;
   std::unique_ptr<octomap::OcTree> tree_;

@@ -80,6 +80,7 @@ void BM_InsertScan(benchmark::State& state) {
   options.key_threads = static_cast<int>(state.range(2));
   options.band_slope_deg = static_cast<double>(state.range(3));
   options.free_space_decimation = static_cast<int>(state.range(4));
+  options.low_obstacle_height_m = 0.01 * static_cast<double>(state.range(5));  // cm; 0 = off
   constexpr std::size_t kWarmup = 20;
   auto fresh_map = [&] {
     auto map = std::make_unique<OccupancyMap>(options);
@@ -110,16 +111,17 @@ void BM_InsertScan(benchmark::State& state) {
   state.counters["changed_cols"] = changed_columns / inserted;
 }
 BENCHMARK(BM_InsertScan)
-    ->ArgNames({"azimuth", "free_range_m", "threads", "band_slope_deg", "decimation"})
-    ->Args({360, 15, 1, 5, 2})  // the defaults
-    ->Args({900, 15, 1, 5, 2})
-    ->Args({360, 15, 1, 5, 1})
-    ->Args({900, 15, 1, 5, 1})
-    ->Args({360, 15, 1, 0, 2})
-    ->Args({360, 15, 1, 10, 2})
-    ->Args({360, 30, 1, 5, 2})
-    ->Args({900, 30, 1, 5, 2})
-    ->Args({900, 15, 2, 5, 2})
+    ->ArgNames({"azimuth", "free_range_m", "threads", "band_slope_deg", "decimation", "low_obstacle_cm"})
+    ->Args({360, 15, 1, 5, 2, 10})  // the defaults (the rover's low-obstacle height)
+    ->Args({360, 15, 1, 5, 2, 0})   // without the low-obstacle record
+    ->Args({900, 15, 1, 5, 2, 10})
+    ->Args({360, 15, 1, 5, 1, 10})
+    ->Args({900, 15, 1, 5, 1, 10})
+    ->Args({360, 15, 1, 0, 2, 10})
+    ->Args({360, 15, 1, 10, 2, 10})
+    ->Args({360, 30, 1, 5, 2, 10})
+    ->Args({900, 30, 1, 5, 2, 10})
+    ->Args({900, 15, 2, 5, 2, 10})
     ->Unit(benchmark::kMillisecond);
 
 // The reference without the band crop: a +-15 m band and free space cleared to 30 m.

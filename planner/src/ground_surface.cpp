@@ -12,23 +12,37 @@ void GroundSurface::AddHit(const CellIndex& cell, const Vec3& p_world, std::vect
   const auto y = static_cast<float>(p_world.y());
   const auto z = static_cast<float>(p_world.z());
   if (!r.seen) {
-    r = Record{x, y, z, x, y, z, true};
-  } else if (z < r.low_z) {
-    const bool moved = r.low_z - z > kChangeTolerance_m;
-    r.low_x = x, r.low_y = y, r.low_z = z;
-    // The old high hit is above the new band: forget it (the next scans see what is there).
-    if (r.high_z > z + kLowBand_m) r.high_x = x, r.high_y = y, r.high_z = z;
-    if (!moved) return;
-  } else if (z > r.high_z && z <= r.low_z + kLowBand_m) {
-    const bool moved = z - r.high_z > kChangeTolerance_m;
-    r.high_x = x, r.high_y = y, r.high_z = z;
-    if (moved) changed.push_back(cell);
+    r = Record{x, y, z, x, y, z, true, z, z};
+    for (int dx = -1; dx <= 1; ++dx) {
+      for (int dy = -1; dy <= 1; ++dy) changed.push_back({cell.x + dx, cell.y + dy});
+    }
     return;
+  }
+  if (z < r.low_z) {
+    // The old high hit is above the new band: the old lowest hit, inside it, is the best left.
+    if (r.high_z > z + kLowBand_m) {
+      if (r.low_z <= z + kLowBand_m) {
+        r.high_x = r.low_x, r.high_y = r.low_y, r.high_z = r.low_z;
+      } else {
+        r.high_x = x, r.high_y = y, r.high_z = z;
+      }
+    }
+    r.low_x = x, r.low_y = y, r.low_z = z;
+  } else if (z > r.high_z && z <= r.low_z + kLowBand_m) {
+    r.high_x = x, r.high_y = y, r.high_z = z;
   } else {
     return;
   }
-  for (int dx = -1; dx <= 1; ++dx) {
-    for (int dy = -1; dy <= 1; ++dy) changed.push_back({cell.x + dx, cell.y + dy});
+  // Against the heights the map last re-derived at, so that creeping in small steps still counts.
+  if (std::abs(r.high_z - r.derived_high_z) > kChangeTolerance_m) {
+    r.derived_high_z = r.high_z;
+    changed.push_back(cell);
+  }
+  if (r.derived_low_z - r.low_z > kChangeTolerance_m) {
+    r.derived_low_z = r.low_z;
+    for (int dx = -1; dx <= 1; ++dx) {
+      for (int dy = -1; dy <= 1; ++dy) changed.push_back({cell.x + dx, cell.y + dy});
+    }
   }
 }
 

@@ -470,7 +470,7 @@ void OccupancyMap::ReclassifyColumn(std::uint32_t column, const Band& band, cons
     // deck the record holds the floor's hits and the column the deck's.
     const std::optional<double> low_z = ground_surface_.LowHitZ(index);
     const double ground_bottom_z = center_z(ground) - 0.5 * res;
-    const bool low_obstacle = options_.low_obstacle_height_m > 0.0 && low_z && *low_z >= ground_bottom_z - res &&
+    const bool low_obstacle = !tall && options_.low_obstacle_height_m > 0.0 && low_z && *low_z >= ground_bottom_z - res &&
                               *low_z <= ground_bottom_z + res &&
                               ground_surface_.ProtrusionM(index).value_or(0.0) > options_.low_obstacle_height_m;
     grid_.SetCell(index, tall || low_obstacle ? CellState::kObstacle : CellState::kFree, center_z(ground),

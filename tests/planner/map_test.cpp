@@ -116,9 +116,13 @@ TEST(GroundSurface, ARootStandsItsHeightAboveFlatGround) {
   AddBlock(surface, [](double, double) { return 0.0; });
   std::vector<CellIndex> changed;
   surface.AddHit({0, 0}, Vec3(0.16, 0.14, 0.17), changed);  // a root tip in the middle cell
-  EXPECT_FALSE(changed.empty());
-  EXPECT_NEAR(surface.ProtrusionM({0, 0}).value(), 0.17, 1e-6);
-  EXPECT_NEAR(surface.ProtrusionM({1, 0}).value(), 0.0, 1e-6);
+  ASSERT_EQ(changed.size(), 1U);  // a higher high hit: only its own cell fits anew
+  EXPECT_EQ(changed[0], (CellIndex{0, 0}));
+  changed.clear();
+  surface.AddHit({0, 0}, Vec3(0.15, 0.15, -0.05), changed);  // a lower lowest hit: the block refits
+  EXPECT_EQ(changed.size(), 9U);
+  EXPECT_GT(surface.ProtrusionM({0, 0}).value(), 0.17);
+  EXPECT_NEAR(surface.ProtrusionM({1, 0}).value(), 0.0, 0.02);
   EXPECT_FALSE(surface.ProtrusionM({5, 5}).has_value());  // never seen
 }
 

@@ -62,8 +62,10 @@ std::unique_ptr<planner::Planner> MakeEpisodePlanner(const worlds::WorldSpec& wo
   // Edges near obstacles are checked with this robot's own rectangle.
   map.traversability.footprint.length_m = options.vehicle.body_length_m;
   map.traversability.footprint.width_m = options.vehicle.body_width_m;
-  // What stands higher than the body's underside is an obstacle, less 2 cm for pitch and travel.
-  map.low_obstacle_height_m = std::max(0.01, options.vehicle.ground_clearance_m - 0.02);
+  // What stands higher than the body's underside is an obstacle, less 2 cm for pitch and travel;
+  // with range noise, plus the spread the extremes of many noisy ground hits reach (6 sigma).
+  map.low_obstacle_height_m =
+      std::max(0.01, options.vehicle.ground_clearance_m - 0.02 + 6.0 * options.lidar.range_noise_stddev_m);
   // The oracle plans on the ground truth: the same rasterization as the optimum's (not inflated).
   std::optional<OccupancyGrid2> truth;
   planner::PlannerPrior prior;

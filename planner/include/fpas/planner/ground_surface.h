@@ -27,8 +27,9 @@ class GroundSurface {
   explicit GroundSurface(double resolution_m) : resolution_m_(resolution_m) {}
 
   /// Records one hit. Appends to changed the cells whose verdict may have changed: the hit's cell
-  /// when its record moved, and its eight neighbours too when its lowest hit moved (they fit
-  /// their plane through it). Duplicates are left for the caller to remove.
+  /// when its highest low hit moved by more than kChangeTolerance_m since the cell was last
+  /// appended, and its eight neighbours too when its lowest hit did (they fit their plane through
+  /// it); a first hit appends all nine. Duplicates are left for the caller to remove.
   /// The cell is the caller's: the map bins hits exactly as OctoMap does (float coordinates), so
   /// that a hit on a wall face on a cell boundary lands in the wall's column, not beside it.
   void AddHit(const CellIndex& cell, const Vec3& p_world, std::vector<CellIndex>& changed);
@@ -48,6 +49,7 @@ class GroundSurface {
     float low_x = 0, low_y = 0, low_z = 0;     // the lowest hit
     float high_x = 0, high_y = 0, high_z = 0;  // the highest hit within kLowBand_m of it
     bool seen = false;
+    float derived_low_z = 0, derived_high_z = 0;  // as the map last re-derived the cell
   };
   double resolution_m_;
   TiledGrid<Record> records_;

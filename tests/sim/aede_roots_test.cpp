@@ -113,6 +113,9 @@ TEST(AedeForestOaks, TheMapHoldsTheRootsItsScansSee) {
   options.sensor_height_m = 0.75;
   options.low_obstacle_height_m = 0.10;  // what the loop sets for the rover
   planner::OccupancyMap map(options);
+  planner::MapOptions voxels_only_options = options;  // the counter-run: the voxel columns alone
+  voxels_only_options.low_obstacle_height_m = 0.0;
+  planner::OccupancyMap voxels_only(voxels_only_options);
   const Vec2 from(30.0, 29.0), to(38.19, 37.62);
   const double yaw = std::atan2(to.y() - from.y(), to.x() - from.x());
   std::vector<planner::CellIndex> root_cells, ground_cells;
@@ -124,6 +127,7 @@ TEST(AedeForestOaks, TheMapHoldsTheRootsItsScansSee) {
     const Vec2 p = from + (to - from) * (static_cast<double>(i) / steps);
     const PointScan scan = lidar.Scan(SensorPose(Vec3(p.x(), p.y(), yaw)), 0.2 * i);
     map.InsertScan(scan);
+    voxels_only.InsertScan(scan);
     for (std::size_t k = 0; k < scan.size(); ++k) {
       const Eigen::Vector3d hit = scan.points_world[k].cast<double>();
       const double r = (hit.head<2>() - trunk).norm();
@@ -142,12 +146,18 @@ TEST(AedeForestOaks, TheMapHoldsTheRootsItsScansSee) {
       if (!near_root) add_unique(ground_cells, c);
     }
   }
-  int roots_mapped = 0, ground_free = 0;
-  for (const planner::CellIndex& c : root_cells) roots_mapped += map.Grid().Cell(c).state == planner::CellState::kObstacle;
+  int roots_mapped = 0, ground_free = 0, roots_in_voxels_only = 0;
+  for (const planner::CellIndex& c : root_cells) {
+    roots_mapped += map.Grid().Cell(c).state == planner::CellState::kObstacle;
+    roots_in_voxels_only += voxels_only.Grid().Cell(c).state == planner::CellState::kObstacle;
+  }
   for (const planner::CellIndex& c : ground_cells) ground_free += map.Grid().Cell(c).state == planner::CellState::kFree;
   std::printf("root cells: %d of %zu obstacles; ground-only cells: %d of %zu free\n", roots_mapped, root_cells.size(),
               ground_free, ground_cells.size());
+  std::printf("without the low-obstacle record: %d of %zu root cells obstacles\n", roots_in_voxels_only,
+              root_cells.size());
   ASSERT_GE(root_cells.size(), 5U);
+  EXPECT_LT(roots_in_voxels_only, roots_mapped);  // the record is what maps them
   EXPECT_GE(roots_mapped, static_cast<int>(0.9 * root_cells.size()));
   EXPECT_GE(ground_free, static_cast<int>(0.8 * ground_cells.size()));
 }

@@ -17,7 +17,7 @@ endfunction()
 
 fpas_add_room(harness
   SOURCES harness/src/sim_rig.cpp harness/src/closed_loop.cpp harness/src/pose_estimator.cpp harness/src/drive.cpp
-          harness/src/episode.cpp harness/src/process_memory.cpp
+          harness/src/episode.cpp harness/src/process_memory.cpp harness/src/grid_footprint_map.cpp
   PUBLIC_DEPS fpas::planner fpas::vehicles fpas::sim fpas::worlds fpas::common)
 fpas_add_room(records
   SOURCES records/src/files.cpp records/src/json_file.cpp records/src/metrics.cpp records/src/run_folder.cpp

@@ -152,7 +152,8 @@ OccupancyMap::OccupancyMap(const MapOptions& options)
       tree_(std::make_unique<octomap::OcTree>(options.resolution_m)),
       grid_(options.resolution_m, options.traversability),
       scratch_(std::make_unique<Scratch>()),
-      ground_surface_(options.resolution_m) {
+      ground_surface_(options.resolution_m),
+      body_hits_(options.resolution_m) {
   if (tree_->getTreeDepth() != 16) throw std::logic_error("OccupancyMap: VoxelKey assumes OctoMap's 16-level tree");
   if (options.free_range_m <= 0.0 || options.hit_range_m <= 0.0) {
     throw InputError("MapOptions: free_range_m and hit_range_m must be > 0");
@@ -275,6 +276,7 @@ InsertStats OccupancyMap::InsertScan(const PointScan& scan) {
 
   ApplyUpdates(free_only, occupied_keys, stats);
   if (options_.low_obstacle_height_m > 0.0) RecordGroundSurface(scan, band);
+  RecordBodyHits(scan);
   for (std::uint32_t column : changed_columns_) ReclassifyColumn(column, band, origin.head<2>());
   stats.changed_columns = changed_columns_.size();
 
@@ -359,6 +361,29 @@ void OccupancyMap::RecordGroundSurface(const PointScan& scan, const Band& band) 
   }
   std::sort(changed_columns_.begin(), changed_columns_.end());
   changed_columns_.erase(std::unique(changed_columns_.begin(), changed_columns_.end()), changed_columns_.end());
+}
+
+// Hits between the body's underside and the clearance height above the scan's reference ground,
+// binned as OctoMap bins them. The classification stays the columns'; this only says where in an
+// obstacle cell its surface lies (uphill ground ahead lands here too, harmless in a free cell).
+void OccupancyMap::RecordBodyHits(const PointScan& scan) {
+  const Vec3 origin = scan.origin_world;
+  const double lo_z =
+      reference_ground_z_m_ + (options_.low_obstacle_height_m > 0.0 ? options_.low_obstacle_height_m : options_.traversability.max_step_m);
+  const double hi_z = reference_ground_z_m_ + options_.clearance_height_m;
+  for (std::size_t i = 0; i < scan.size(); ++i) {
+    if (scan.is_return[i] == 0) continue;
+    const Vec3 p = scan.points_world[i].cast<double>();
+    if (p.z() < lo_z || p.z() > hi_z) continue;
+    const double length_m = (p - origin).norm();
+    if (length_m < options_.min_range_m || length_m > options_.hit_range_m) continue;
+    octomap::OcTreeKey key;
+    if (!tree_->coordToKeyChecked(octomap::point3d(static_cast<float>(p.x()), static_cast<float>(p.y()), static_cast<float>(p.z())),
+                                  key)) {
+      continue;
+    }
+    body_hits_.Add(VoxelKey{key[0], key[1], key[2]}.Column(), p.head<2>());
+  }
 }
 
 void OccupancyMap::UpdateVoxels(const std::vector<Vec3>& occupied_world,

@@ -106,6 +106,37 @@ TEST(ClosedLoop, TheGarageWithOdometryDriftEndsWithinTheDriftTolerance) {
   for (const GoalMetrics& g : r.goals) EXPECT_LT(g.final_distance_to_goal_m, 2.5) << "goal " << g.index;
 }
 
+// The office floor (worlds/examples/office.yaml): a start facing a dead end, 1.82 m corridors,
+// 90-degree turns, a 1.22 m door. Every planner drives it without touching anything; every
+// planner but far reaches the goal (far follows corridor A toward the goal's x past the turn
+// north and then finds no path: the FPAS-robustness issue's, not the driving's).
+class OfficeLoop : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(OfficeLoop, DrivesTheOfficeWithoutTouchingAnything) {
+  const worlds::WorldSpec world =
+      worlds::LoadWorld((std::filesystem::path(FPAS_SOURCE_DIR) / "worlds" / "examples" / "office.yaml").string(), 1);
+  const std::vector<double> optimal = OptimalLegs(world);
+  EpisodeOptions o = Budget(120.0);
+  o.planner = GetParam();
+  const EpisodeResult r = RunEpisode(world, o, optimal);
+  std::printf("office, %s: %s, travel %.1f m (optimal %.1f m), %d collisions, min clearance %.2f m, sim %.1f s\n",
+              o.planner.c_str(), r.end_reason.c_str(), r.travel_distance_m, optimal[0], r.collisions, r.min_clearance_m,
+              r.sim_time_s);
+  EXPECT_EQ(r.collisions, 0);
+  if (o.planner != "far") {
+    EXPECT_TRUE(r.success) << r.end_reason;
+    EXPECT_LT(r.travel_distance_m, 1.5 * optimal[0]);
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(EveryPlanner, OfficeLoop,
+                         ::testing::Values("fpas", "fpas-paper", "fpas-fixed", "dsvp-rrt", "far", "grid", "oracle"),
+                         [](const ::testing::TestParamInfo<std::string>& param) {
+                           std::string name = param.param;
+                           for (char& c : name) c = c == '-' ? '_' : c;
+                           return name;
+                         });
+
 // Every world file under worlds/examples drives: within 30 s of simulated time the vehicle gets
 // at least 10 m closer to its first goal (grid planner, seed 1). A world whose data lives in
 // ../shared is skipped, with a message, when ../shared is absent.

@@ -114,7 +114,8 @@ FollowerCommand PurePursuit::Update(const Pose2& rear_axle, double speed_mps, do
     stuck_anchor_ = p;  // a fresh stuck clock for the next attempt
     stuck_anchor_time_s_ = time_s;
     status_.stuck = false;
-  } else if (status_.stuck && o.recovery_distance_m > 0.0) {
+  } else if ((status_.stuck || recovery_requested_) && o.recovery_distance_m > 0.0 && !status_.reached_end) {
+    recovery_requested_ = false;
     // Drive the other way from what failed with the steering mirrored: the heading keeps turning
     // toward the path while the vehicle backs off (the middle leg of a three-point turn).
     status_.recovering = true;

@@ -3,13 +3,16 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <optional>
 #include <utility>
 
 #include "fpas/app/harness/closed_loop.h"
+#include "fpas/app/harness/grid_footprint_map.h"
 #include "fpas/app/harness/pose_estimator.h"
 #include "fpas/app/harness/process_memory.h"
 #include "fpas/app/harness/sim_rig.h"
+#include "fpas/app/harness/stall_monitor.h"
 #include "fpas/common/error.h"
 #include "fpas/common/stats.h"
 #include "fpas/common/stopwatch.h"
@@ -86,26 +89,6 @@ double EpisodeBudgetS(const worlds::WorldSpec& world, const EpisodeOptions& opti
   return 4.0 * reference_m / cruise_speed_mps + 60.0 * static_cast<double>(world.goals.size());
 }
 
-/// Ends the episode as stalled when the vehicle stays within a radius of one spot too long.
-class StallMonitor {
- public:
-  StallMonitor(double radius_m, double timeout_s, const Vec2& start_m) : radius_m_(radius_m), timeout_s_(timeout_s), anchor_m_(start_m) {}
-  void Update(const Vec2& position_m, double time_s) {
-    if ((position_m - anchor_m_).norm() > radius_m_) {
-      anchor_m_ = position_m;
-      anchor_s_ = time_s;
-    }
-  }
-  bool Stalled(double time_s) const { return timeout_s_ > 0.0 && time_s - anchor_s_ >= timeout_s_; }
-  const Vec2& anchor_m() const { return anchor_m_; }
-
- private:
-  double radius_m_;
-  double timeout_s_;
-  Vec2 anchor_m_;
-  double anchor_s_ = 0.0;
-};
-
 PlanCycleRecord CycleRecord(double time_s, std::size_t goal_index, const Pose2& pose, const planner::PlanResult& plan,
                             const planner::PlannerDiagnostics& d, double plan_ms, double map_ms, int recoveries) {
   PlanCycleRecord r;
@@ -161,6 +144,7 @@ class EpisodeRun final : public LoopController {
   EpisodeObserver* observer_;
   std::unique_ptr<planner::Planner> planner_;
   vehicles::PurePursuit follower_;
+  vehicles::MotionGuard guard_;
   vehicles::SpeedController speed_controller_;
   PoseEstimator estimator_;
   StallMonitor stall_;
@@ -176,6 +160,7 @@ class EpisodeRun final : public LoopController {
   double leg_min_clearance_m_;
   int leg_start_recoveries_ = 0;
   bool have_path_ = false;
+  double guard_blocked_since_s_ = -1.0;  // the guard has stopped the car since then (-1: it has not)
   Vec3 last_position_;
   PointScan last_scan_;
   double last_plan_ms_ = 0.0;
@@ -191,6 +176,7 @@ EpisodeRun::EpisodeRun(SimRig& rig, const worlds::WorldSpec& world, const Episod
       observer_(observer),
       planner_(MakeEpisodePlanner(world, options)),
       follower_(FollowerFor(options.follower, options.vehicle)),
+      guard_(options.guard, follower_.options(), options.vehicle.steering_rate_radps),
       speed_controller_(options.speed_controller),
       estimator_(options.drift, rig.vehicle().State().pose),
       stall_(options.stall_radius_m, options.stall_timeout_s, rig.vehicle().State().pose.position_m),
@@ -327,7 +313,20 @@ bool EpisodeRun::Act(const vehicles::VehicleState& state, double control_dt_s) {
   const Pose2& estimate = estimator_.estimate();
   const Pose2 rear_axle{estimate.position_m - 0.5 * options_.vehicle.wheelbase_m * HeadingVector(estimate.yaw_rad), estimate.yaw_rad};
   vehicles::FollowerCommand command;
-  if (have_path_) command = follower_.Update(rear_axle, state.speed_mps, rig_.time_s());
+  if (have_path_) {
+    command = follower_.Update(rear_axle, state.speed_mps, rig_.time_s());
+    GridFootprintMap map(planner_->Map(), options_.vehicle, options_.guard.footprint_padding_m);
+    command = guard_.Filter(command, follower_, rear_axle, state.speed_mps, state.steering_rad, rig_.time_s(), map);
+    // Stopped with no way forward for half a second: back out (the follower's recovery).
+    if (!guard_.status().blocked) {
+      guard_blocked_since_s_ = -1.0;
+    } else if (guard_blocked_since_s_ < 0.0) {
+      guard_blocked_since_s_ = rig_.time_s();
+    } else if (rig_.time_s() - guard_blocked_since_s_ >= 0.5 && !follower_.status().recovering) {
+      follower_.RequestRecovery();
+      guard_blocked_since_s_ = -1.0;
+    }
+  }
   ApplyFollowerCommand(rig_, speed_controller_, command, state.speed_mps, options_.vehicle.max_steering_rad, control_dt_s);
   return true;
 }
@@ -382,6 +381,7 @@ std::pair<int, int> CheckEpisodeInputs(const worlds::WorldSpec& world, const Epi
   // The real footprint refuses a start inside an obstacle and a goal no footprint fits at.
   worlds::CheckBodyFits(world, {0.5 * options.vehicle.body_length_m, 0.5 * options.vehicle.body_width_m});
   FollowerFor(options.follower, options.vehicle);  // the follower's speeds within the vehicle's
+  vehicles::ValidateMotionGuardOptions(options.guard);
   return {StepsPerPeriod(options.physics.step_s, options.control_rate_hz, "control_rate_hz"),
           StepsPerPeriod(options.physics.step_s, options.lidar.rate_hz, "lidar.rate_hz (--lidar-rate)")};
 }

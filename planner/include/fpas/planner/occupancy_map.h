@@ -17,6 +17,7 @@
 #include "fpas/common/geometry.h"
 #include "fpas/common/scan.h"
 #include "fpas/planner/ground_surface.h"
+#include "fpas/planner/sub_cell_hits.h"
 #include "fpas/planner/traversability_grid.h"
 
 namespace octomap {
@@ -202,6 +203,8 @@ class OccupancyMap {
   const TraversabilityGrid& Grid() const { return grid_; }
   /// Hit heights finer than the voxels (low obstacles; ground_surface.h).
   const GroundSurface& Surface() const { return ground_surface_; }
+  /// Where in each cell hits at body height fell, finer than the cells (sub_cell_hits.h).
+  const SubCellHits& BodyHits() const { return body_hits_; }
   /// For tests and baselines that write the 2.5D view directly.
   TraversabilityGrid& MutableGrid() { return grid_; }
   const MapOptions& options() const { return options_; }
@@ -224,6 +227,7 @@ class OccupancyMap {
   Band MakeBand(double ref_z_m) const;
   void ReclassifyColumn(std::uint32_t column, const Band& band, const Vec2& sensor_xy);
   void RecordGroundSurface(const PointScan& scan, const Band& band);
+  void RecordBodyHits(const PointScan& scan);
 
   MapOptions options_;
   std::unique_ptr<octomap::OcTree> tree_;
@@ -244,6 +248,7 @@ class OccupancyMap {
   void SetSaturatedFree(std::uint64_t packed_key, bool saturated);
   TiledGrid<SaturatedFreeColumn> saturated_free_;
   GroundSurface ground_surface_;
+  SubCellHits body_hits_;
   std::vector<CellIndex> surface_changed_;  // scratch: cells whose ground record moved this scan
 };
 

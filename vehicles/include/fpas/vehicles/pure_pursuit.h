@@ -96,6 +96,10 @@ class PurePursuit {
   void SetPath(const Path2& path);
   const Path2& path() const { return path_; }
 
+  /// The next Update starts the stuck recovery (back out the other way) whether or not the stuck
+  /// clock has run out: the motion guard found no way forward.
+  void RequestRecovery() { recovery_requested_ = true; }
+
   /// One control step from the rear-axle pose and the signed speed.
   FollowerCommand Update(const Pose2& rear_axle, double speed_mps, double time_s);
   const FollowerStatus& status() const { return status_; }
@@ -118,6 +122,7 @@ class PurePursuit {
   double recovery_start_time_s_ = 0.0;
   FollowerCommand recovery_command_;
   FollowerCommand last_command_;
+  bool recovery_requested_ = false;
 };
 
 /// Throws InputError naming the field if the options make no sense.

@@ -14,6 +14,7 @@
 #include "fpas/app/harness/pose_estimator.h"
 #include "fpas/app/harness/sim_rig.h"
 #include "fpas/planner/registry.h"
+#include "fpas/vehicles/motion_guard.h"
 #include "fpas/worlds/world_spec.h"
 
 namespace fpas::app {
@@ -22,6 +23,8 @@ struct EpisodeOptions : RigOptions {
   std::string planner = "fpas";
   planner::PlannerConfig planner_options;
   OdometryDriftOptions drift;
+  /// The follower's footprint check over the next second (vehicles/motion_guard.h).
+  vehicles::MotionGuardOptions guard;
   // (The planner runs once per LiDAR scan.)
   /// Sim-time budget for the whole episode; 0 picks 4 x (optimal length / cruise speed) + 60 s per goal.
   double max_sim_time_s = 0.0;
@@ -51,6 +54,7 @@ struct EpisodeOptions : RigOptions {
     v(FieldInfo{"stall_radius_m", "radius of the stall test (m)", 1e-3, 1e4}, stall_radius_m);
     RigOptions::VisitFields(v);
     v.Section("drift", drift);
+    v.Section("guard", guard);
     v.Section("planner_options", planner_options);
   }
 };

@@ -363,18 +363,20 @@ void OccupancyMap::RecordGroundSurface(const PointScan& scan, const Band& band) 
   changed_columns_.erase(std::unique(changed_columns_.begin(), changed_columns_.end()), changed_columns_.end());
 }
 
-// Hits between the body's underside and the clearance height above the scan's reference ground,
-// binned as OctoMap bins them. The classification stays the columns'; this only says where in an
-// obstacle cell its surface lies (uphill ground ahead lands here too, harmless in a free cell).
+// Hits between the body's underside and the clearance height, binned as OctoMap bins them. The
+// underside is taken from the lower of the scan's reference ground and the cell's lowest hit, so a
+// root on ground below the vehicle's is recorded too (more hits only make the guard stricter; floor
+// hits in an obstacle cell are harmless, and in a free cell the mask is never read). The
+// classification stays the columns'; this only says where in an obstacle cell its surface lies.
 void OccupancyMap::RecordBodyHits(const PointScan& scan) {
   const Vec3 origin = scan.origin_world;
-  const double lo_z =
-      reference_ground_z_m_ + (options_.low_obstacle_height_m > 0.0 ? options_.low_obstacle_height_m : options_.traversability.max_step_m);
+  const bool record_low = options_.low_obstacle_height_m > 0.0;
+  const double underside_m = record_low ? options_.low_obstacle_height_m : options_.traversability.max_step_m;
   const double hi_z = reference_ground_z_m_ + options_.clearance_height_m;
   for (std::size_t i = 0; i < scan.size(); ++i) {
     if (scan.is_return[i] == 0) continue;
     const Vec3 p = scan.points_world[i].cast<double>();
-    if (p.z() < lo_z || p.z() > hi_z) continue;
+    if (p.z() > hi_z) continue;
     const double length_m = (p - origin).norm();
     if (length_m < options_.min_range_m || length_m > options_.hit_range_m) continue;
     octomap::OcTreeKey key;
@@ -382,7 +384,13 @@ void OccupancyMap::RecordBodyHits(const PointScan& scan) {
                                   key)) {
       continue;
     }
-    body_hits_.Add(VoxelKey{key[0], key[1], key[2]}.Column(), p.head<2>());
+    const CellIndex cell = VoxelKey{key[0], key[1], key[2]}.Column();
+    double ground_z = reference_ground_z_m_;
+    if (record_low) {
+      if (const std::optional<double> low_z = ground_surface_.LowHitZ(cell)) ground_z = std::min(ground_z, *low_z);
+    }
+    if (p.z() < ground_z + underside_m) continue;
+    body_hits_.Add(cell, p.head<2>());
   }
 }
 

@@ -72,8 +72,10 @@ TEST(GridFootprintMap, WhatTheBodyTouchesAlreadyDoesNotHoldItThere) {
   EXPECT_FALSE(footprint.Blocked(beside));
   // Sliding along it touches new sub-cells of the same face: still blocked...
   EXPECT_TRUE(footprint.Blocked({beside.position_m + Vec2(0.0, 0.5), kPi / 2.0}));
-  // ...moving away from it does not.
+  // ...moving away from it does not...
   EXPECT_FALSE(footprint.Blocked({beside.position_m + Vec2(-0.3, 0.0), kPi / 2.0}));
+  // ...and pushing further into it does, however far (what it touched stays an obstacle).
+  for (double push_m : {0.05, 0.1, 0.2, 0.3}) EXPECT_TRUE(footprint.Blocked({beside.position_m + Vec2(push_m, 0.0), kPi / 2.0})) << push_m;
 }
 
 }  // namespace

@@ -25,25 +25,28 @@ struct Wall {
 /// The rover's 0.8 x 0.6 m box centred half a wheelbase ahead of the rear axle.
 struct Body {
   double half_length_m = 0.4, half_width_m = 0.3;
-  /// True when the box at rear_axle overlaps the wall (separating axes: the wall's two and the box's two).
-  bool Overlaps(const Pose2& rear_axle, const Wall& w) const {
+  /// How deep the box at rear_axle overlaps the wall: the smallest overlap over the separating
+  /// axes (the wall's two and the box's two); <= 0 when they do not overlap.
+  double Penetration(const Pose2& rear_axle, const Wall& w) const {
     const Vec2 along = HeadingVector(rear_axle.yaw_rad);
     const Vec2 across(-along.y(), along.x());
     const Vec2 centre = rear_axle.position_m + 0.5 * kWheelbase_m * along;
     const Vec2 wall_centre = 0.5 * (w.min_m + w.max_m);
     const Vec2 wall_half = 0.5 * (w.max_m - w.min_m);
     const Vec2 d = wall_centre - centre;
+    double depth = 1e9;
     for (const Vec2& axis : {Vec2(1, 0), Vec2(0, 1), along, across}) {
       const double box = half_length_m * std::abs(along.dot(axis)) + half_width_m * std::abs(across.dot(axis));
       const double wall = wall_half.x() * std::abs(axis.x()) + wall_half.y() * std::abs(axis.y());
-      if (std::abs(d.dot(axis)) > box + wall) return false;
+      depth = std::min(depth, box + wall - std::abs(d.dot(axis)));
     }
-    return true;
+    return depth;
   }
+  bool Overlaps(const Pose2& rear_axle, const Wall& w) const { return Penetration(rear_axle, w) > 0.0; }
 };
 
-/// A test double of the map: the padded body against boxes, with the guard's rule that walls the
-/// body already overlaps at BeginCheck do not block.
+/// A test double of the map: the padded body against boxes, with the real map's rule for what
+/// the body already overlaps at BeginCheck: it blocks only a pose that goes deeper into it.
 class WallMap final : public FootprintMap {
  public:
   explicit WallMap(std::vector<Wall> walls, double padding_m = 0.05) : walls_(std::move(walls)) {
@@ -51,12 +54,13 @@ class WallMap final : public FootprintMap {
     body_.half_width_m += padding_m;
   }
   void BeginCheck(const Pose2& rear_axle) override {
-    touched_.assign(walls_.size(), false);
-    for (std::size_t i = 0; i < walls_.size(); ++i) touched_[i] = body_.Overlaps(rear_axle, walls_[i]);
+    start_depth_.assign(walls_.size(), 0.0);
+    for (std::size_t i = 0; i < walls_.size(); ++i) start_depth_[i] = std::max(0.0, body_.Penetration(rear_axle, walls_[i]));
   }
   bool Blocked(const Pose2& rear_axle) const override {
     for (std::size_t i = 0; i < walls_.size(); ++i) {
-      if (!touched_[i] && body_.Overlaps(rear_axle, walls_[i])) return true;
+      const double depth = body_.Penetration(rear_axle, walls_[i]);
+      if (depth > 0.0 && depth > start_depth_[i] + 1e-3) return true;
     }
     return false;
   }
@@ -64,7 +68,7 @@ class WallMap final : public FootprintMap {
 
  private:
   std::vector<Wall> walls_;
-  std::vector<bool> touched_;
+  std::vector<double> start_depth_;
   Body body_;
 };
 
@@ -151,6 +155,7 @@ TEST(MotionGuard, ChecksReversingToo) {
   // Backing out along a path behind the car, with a wall across it.
   const Path2 path{Vec2(0, 0), Vec2(-8, 0)};
   WallMap map({{Vec2(-4.3, -3), Vec2(-4, 3)}});
+  ASSERT_TRUE(Drive(path, {Vec2(0, 0), 0.0}, map, nullptr).touched_a_wall);
   MotionGuard guard = MakeGuard();
   const LoopResult guarded = Drive(path, {Vec2(0, 0), 0.0}, map, &guard);
   EXPECT_FALSE(guarded.touched_a_wall);
@@ -168,6 +173,32 @@ TEST(MotionGuard, LetsACarThatStandsAgainstAWallDriveAway) {
   const FollowerCommand out = guard.Filter(command, follower, {Vec2(0, 0), 0.0}, 0.0, 0.0, 0.0, map);
   EXPECT_GT(out.speed_mps, 0.0);
   EXPECT_FALSE(guard.status().blocked);
+}
+
+TEST(MotionGuard, APoseDeeperIntoWhatTheBodyTouchesIsBlocked) {
+  // The padded nose 2 cm into a wall across the path: going on is refused, backing off is not.
+  WallMap map({{Vec2(0.72, -3), Vec2(1.02, 3)}});  // the padded nose reaches 0.7 + 0.05 = 0.75 m
+  MotionGuard guard = MakeGuard();
+  PurePursuit follower;
+  follower.SetPath({Vec2(0, 0), Vec2(20, 0)});
+  const FollowerCommand command = follower.Update({Vec2(0, 0), 0.0}, 0.0, 0.0);
+  const FollowerCommand out = guard.Filter(command, follower, {Vec2(0, 0), 0.0}, 0.0, 0.0, 0.0, map);
+  EXPECT_LE(out.speed_mps, 0.0);
+  EXPECT_TRUE(guard.status().adjusted);
+}
+
+TEST(MotionGuard, StopsEvenWhenTheFollowerMayCrawl) {
+  // With the follower's slowest speed at 0 the guard still reports blocked (and the loop backs out).
+  WallMap map({{Vec2(0.8, -3), Vec2(1.1, 3)}, {Vec2(-3, 0.4), Vec2(3, 1.0)}, {Vec2(-3, -1.0), Vec2(3, -0.4)}});
+  PurePursuitOptions follower_options;
+  follower_options.min_speed_mps = 0.0;
+  MotionGuard guard(MotionGuardOptions{}, follower_options, kSteeringRate_radps);
+  PurePursuit follower(follower_options);
+  follower.SetPath({Vec2(0, 0), Vec2(20, 0)});
+  const FollowerCommand command = follower.Update({Vec2(0, 0), 0.0}, 0.0, 0.0);
+  const FollowerCommand out = guard.Filter(command, follower, {Vec2(0, 0), 0.0}, 0.0, 0.0, 0.0, map);
+  EXPECT_DOUBLE_EQ(out.speed_mps, 0.0);
+  EXPECT_TRUE(guard.status().blocked);
 }
 
 TEST(MotionGuard, OffPassesEverything) {
@@ -199,6 +230,9 @@ TEST(MotionGuard, RefusesNonsenseOptionsNamingTheField) {
   o = {};
   o.sample_step_m = std::nan("");
   EXPECT_NE(message(o).find("sample_step_m"), std::string::npos);
+  o = {};
+  o.horizon_s = 11.0;  // above the range VisitFields declares
+  EXPECT_NE(message(o).find("horizon_s"), std::string::npos);
   o = {};
   o.curvature_candidates = 0;
   EXPECT_NE(message(o).find("curvature_candidates"), std::string::npos);

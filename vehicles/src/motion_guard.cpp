@@ -10,21 +10,22 @@
 namespace fpas::vehicles {
 
 void ValidateMotionGuardOptions(const MotionGuardOptions& o) {
-  auto require = [](bool ok, const char* field, double value, const char* why) {
-    if (!ok) throw InputError(std::string("guard option '") + field + "' = " + std::to_string(value) + ": " + why);
+  // The same ranges VisitFields declares (options built in code do not pass the CLI's check).
+  auto in_range = [](double value, const char* field, double lo, double hi) {
+    if (!(value >= lo && value <= hi)) {
+      throw InputError(std::string("guard option '") + field + "' = " + std::to_string(value) + ": must be " +
+                       std::to_string(lo) + " to " + std::to_string(hi));
+    }
   };
-  require(o.horizon_s >= 0.0 && std::isfinite(o.horizon_s), "horizon_s", o.horizon_s, "must be >= 0");
-  require(o.min_horizon_m > 0.0 && std::isfinite(o.min_horizon_m), "min_horizon_m", o.min_horizon_m, "must be positive");
-  require(o.stop_margin_m >= 0.0 && std::isfinite(o.stop_margin_m), "stop_margin_m", o.stop_margin_m, "must be >= 0");
-  require(o.brake_decel_mps2 > 0.0 && std::isfinite(o.brake_decel_mps2), "brake_decel_mps2", o.brake_decel_mps2, "must be positive");
-  require(o.sample_step_m > 0.0 && std::isfinite(o.sample_step_m), "sample_step_m", o.sample_step_m, "must be positive");
-  require(o.slow_speed_mps > 0.0 && std::isfinite(o.slow_speed_mps), "slow_speed_mps", o.slow_speed_mps, "must be positive");
-  require(o.crawl_speed_mps > 0.0 && o.crawl_speed_mps <= o.slow_speed_mps, "crawl_speed_mps", o.crawl_speed_mps,
-          "must be positive and at most slow_speed_mps");
-  require(o.curvature_candidates >= 1 && o.curvature_candidates <= 101, "curvature_candidates", o.curvature_candidates,
-          "must be 1 to 101");
-  require(o.footprint_padding_m >= 0.0 && o.footprint_padding_m <= 1.0, "footprint_padding_m", o.footprint_padding_m,
-          "must be 0 to 1");
+  in_range(o.horizon_s, "horizon_s", 0.0, 10.0);
+  in_range(o.min_horizon_m, "min_horizon_m", 0.01, 10.0);
+  in_range(o.stop_margin_m, "stop_margin_m", 0.0, 5.0);
+  in_range(o.brake_decel_mps2, "brake_decel_mps2", 0.01, 100.0);
+  in_range(o.sample_step_m, "sample_step_m", 0.01, 1.0);
+  in_range(o.slow_speed_mps, "slow_speed_mps", 0.01, 100.0);
+  in_range(o.crawl_speed_mps, "crawl_speed_mps", 0.01, o.slow_speed_mps);
+  in_range(o.curvature_candidates, "curvature_candidates", 1, 101);
+  in_range(o.footprint_padding_m, "footprint_padding_m", 0.0, 1.0);
 }
 
 MotionGuard::MotionGuard(const MotionGuardOptions& options, const PurePursuitOptions& follower, double steering_rate_radps)
@@ -64,7 +65,9 @@ double MotionGuard::RolloutClearDistance(PurePursuit follower, const Pose2& rear
   // steering at the servo's. Steps of sample_step_m at the cruise speed (a fixed time step keeps
   // the follower's stuck clock and lookahead as in the loop).
   const double dt_s = options_.sample_step_m / std::max(follower_.cruise_speed_mps, 0.1);
-  const double max_time_s = std::max(options_.horizon_s, 5.0);
+  // Long enough to sweep the horizon at the cap (or to accelerate to it); what it would sweep
+  // later is a later control step's to check.
+  const double max_time_s = std::max({options_.horizon_s, 5.0, 2.0 * horizon_m / speed_cap_mps});
   Pose2 pose = rear_axle;
   double speed = speed_mps;
   double steering = steering_rad;
@@ -94,7 +97,11 @@ FollowerCommand MotionGuard::Filter(const FollowerCommand& command, const PurePu
   if (!options_.enabled || std::abs(command.speed_mps) < 1e-3) return command;
   map.BeginCheck(rear_axle);
   const double direction = command.speed_mps > 0.0 ? 1.0 : -1.0;
-  auto horizon_at = [&](double speed) { return std::max(options_.min_horizon_m, speed * options_.horizon_s) + options_.stop_margin_m; };
+  // The horizon covers horizon_s and at least the stopping distance at that speed.
+  auto horizon_at = [&](double speed) {
+    return std::max({options_.min_horizon_m, speed * options_.horizon_s, speed * speed / (2.0 * options_.brake_decel_mps2)}) +
+           options_.stop_margin_m;
+  };
   auto stopping_speed = [&](double clear_m) {  // stops stop_margin_m short of clear_m
     return std::sqrt(2.0 * options_.brake_decel_mps2 * std::max(0.0, clear_m - options_.stop_margin_m));
   };
@@ -107,7 +114,7 @@ FollowerCommand MotionGuard::Filter(const FollowerCommand& command, const PurePu
   ++status_.adjustments;
   for (double cap : {options_.slow_speed_mps, options_.crawl_speed_mps}) {
     if (cap >= commanded) continue;
-    const double horizon_m = horizon_at(std::max(cap, std::min(std::abs(speed_mps), cap)));
+    const double horizon_m = horizon_at(std::max(cap, std::abs(speed_mps)));  // it must slow from its speed now
     const double capped_clear_m = RolloutClearDistance(follower, rear_axle, speed_mps, steering_rad, time_s, cap, horizon_m, map);
     if (capped_clear_m >= horizon_m) return {direction * cap, command.steering_rad, command.curvature_per_m};
     clear_m = capped_clear_m;
@@ -116,7 +123,8 @@ FollowerCommand MotionGuard::Filter(const FollowerCommand& command, const PurePu
   // least the follower's slowest speed (slower commands barely move the car: the speed
   // controller's integral takes seconds to overcome rolling resistance).
   const double allowed = std::min({commanded, options_.crawl_speed_mps, stopping_speed(clear_m)});
-  if (allowed >= std::min(follower_.min_speed_mps, options_.crawl_speed_mps)) {
+  constexpr double kSlowestMoveMps = 0.05;  // below this, a stop (also with min_speed_mps = 0)
+  if (allowed >= std::max(kSlowestMoveMps, std::min(follower_.min_speed_mps, options_.crawl_speed_mps))) {
     return {direction * allowed, command.steering_rad, command.curvature_per_m};
   }
 
@@ -131,7 +139,9 @@ FollowerCommand MotionGuard::Filter(const FollowerCommand& command, const PurePu
     const double candidate = n == 1 ? 0.0 : -max_steering + 2.0 * max_steering * i / (n - 1);
     const double offset = std::abs(candidate - command.steering_rad);
     if (offset >= best_offset) continue;
-    if (ClearDistance(rear_axle, direction, steering_rad, candidate, options_.crawl_speed_mps, short_horizon_m, map) >= short_horizon_m) {
+    // At the speed it has (the servo turns the wheels less per metre the faster it goes).
+    const double speed = std::max(std::abs(speed_mps), options_.crawl_speed_mps);
+    if (ClearDistance(rear_axle, direction, steering_rad, candidate, speed, short_horizon_m, map) >= short_horizon_m) {
       best_offset = offset;
       best_steering = candidate;
     }

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <utility>
 
 #include "fpas/common/error.h"
 
@@ -106,6 +107,8 @@ FollowerCommand PurePursuit::Update(const Pose2& rear_axle, double speed_mps, do
     status_.reached_end = true;
   }
   status_.stuck = !status_.reached_end && time_s - stuck_anchor_time_s_ > o.stuck_timeout_s;
+  // A request is for this step only: one made while recovering or at the path's end lapses.
+  const bool recovery_requested = std::exchange(recovery_requested_, false) && !status_.reached_end;
   if (status_.recovering) {
     const bool done = (p - recovery_start_m_).norm() >= o.recovery_distance_m ||
                       time_s - recovery_start_time_s_ >= o.recovery_timeout_s || status_.reached_end;
@@ -114,8 +117,7 @@ FollowerCommand PurePursuit::Update(const Pose2& rear_axle, double speed_mps, do
     stuck_anchor_ = p;  // a fresh stuck clock for the next attempt
     stuck_anchor_time_s_ = time_s;
     status_.stuck = false;
-  } else if ((status_.stuck || recovery_requested_) && o.recovery_distance_m > 0.0 && !status_.reached_end) {
-    recovery_requested_ = false;
+  } else if ((status_.stuck || recovery_requested) && o.recovery_distance_m > 0.0) {
     // Drive the other way from what failed with the steering mirrored: the heading keeps turning
     // toward the path while the vehicle backs off (the middle leg of a three-point turn).
     status_.recovering = true;

@@ -313,16 +313,17 @@ bool EpisodeRun::Act(const vehicles::VehicleState& state, double control_dt_s) {
   const Pose2& estimate = estimator_.estimate();
   const Pose2 rear_axle{estimate.position_m - 0.5 * options_.vehicle.wheelbase_m * HeadingVector(estimate.yaw_rad), estimate.yaw_rad};
   vehicles::FollowerCommand command;
+  if (!have_path_) guard_blocked_since_s_ = -1.0;
   if (have_path_) {
     command = follower_.Update(rear_axle, state.speed_mps, rig_.time_s());
     GridFootprintMap map(planner_->Map(), options_.vehicle, options_.guard.footprint_padding_m);
     command = guard_.Filter(command, follower_, rear_axle, state.speed_mps, state.steering_rad, rig_.time_s(), map);
-    // Stopped with no way forward for half a second: back out (the follower's recovery).
-    if (!guard_.status().blocked) {
-      guard_blocked_since_s_ = -1.0;
-    } else if (guard_blocked_since_s_ < 0.0) {
-      guard_blocked_since_s_ = rig_.time_s();
-    } else if (rig_.time_s() - guard_blocked_since_s_ >= 0.5 && !follower_.status().recovering) {
+    // Stopped with no way forward for half a second: back out (the follower's recovery). The
+    // half second is counted afresh after each recovery.
+    const bool blocked = guard_.status().blocked && !follower_.status().recovering;
+    if (!blocked || guard_blocked_since_s_ < 0.0) {
+      guard_blocked_since_s_ = blocked ? rig_.time_s() : -1.0;
+    } else if (rig_.time_s() - guard_blocked_since_s_ >= 0.5) {
       follower_.RequestRecovery();
       guard_blocked_since_s_ = -1.0;
     }

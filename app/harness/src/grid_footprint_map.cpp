@@ -1,5 +1,6 @@
 #include "fpas/app/harness/grid_footprint_map.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "fpas/planner/footprint.h"
@@ -20,48 +21,54 @@ bool GridFootprintMap::ForEachObstacleCell(const Pose2& rear_axle, F&& f) const 
                                        [&](const planner::CellIndex& c) { return grid.State(c) != planner::CellState::kObstacle || f(c); });
 }
 
-std::uint64_t GridFootprintMap::CoveredBits(const planner::CellIndex& cell, const Pose2& rear_axle) const {
+double GridFootprintMap::Depth(const Vec2& point, const Pose2& rear_axle, double grow_m) const {
+  const Vec2 along = HeadingVector(rear_axle.yaw_rad);
+  const Vec2 d = point - (rear_axle.position_m + half_wheelbase_m_ * along);
+  const double x = d.dot(along);
+  const double y = along.x() * d.y() - along.y() * d.x();
+  return std::min(half_length_m_ + grow_m - std::abs(x), half_width_m_ + grow_m - std::abs(y));
+}
+
+template <class F>
+bool GridFootprintMap::ForEachCoveredPoint(const planner::CellIndex& cell, const Pose2& rear_axle, F&& f) const {
   const planner::SubCellHits& hits = map_.BodyHits();
   const std::uint64_t mask = hits.Mask(cell);
-  if (mask == 0) return ~std::uint64_t{0};
+  const double resolution_m = map_.Grid().resolution_m();
+  if (mask == 0) {
+    // The whole cell: its centre, the box grown by half the cell's diagonal (the rectangle walk
+    // found the cell overlapping; the depth only ranks poses against each other).
+    const Vec2 centre = map_.Grid().CenterOf(cell);
+    return f(-1, std::max(1e-6, Depth(centre, rear_axle, 0.5 * std::sqrt(2.0) * resolution_m)));
+  }
   // A sub-cell's hit lies anywhere inside it: grow the box by half its diagonal.
   const double grow_m = 0.5 * std::sqrt(2.0) * hits.SubCellSideM();
-  const Vec2 centre = rear_axle.position_m + half_wheelbase_m_ * HeadingVector(rear_axle.yaw_rad);
-  const Vec2 along = HeadingVector(rear_axle.yaw_rad);
-  std::uint64_t covered = 0;
   for (int bit = 0; bit < planner::SubCellHits::kSide * planner::SubCellHits::kSide; ++bit) {
     if ((mask >> bit & 1U) == 0) continue;
-    const Vec2 d = hits.SubCellCentre(cell, bit) - centre;
-    const double x = d.dot(along);
-    const double y = along.x() * d.y() - along.y() * d.x();
-    if (std::abs(x) <= half_length_m_ + grow_m && std::abs(y) <= half_width_m_ + grow_m) covered |= std::uint64_t{1} << bit;
+    const double depth_m = Depth(hits.SubCellCentre(cell, bit), rear_axle, grow_m);
+    if (depth_m > 0.0 && !f(bit, depth_m)) return false;
   }
-  return covered;
+  return true;
 }
 
 void GridFootprintMap::BeginCheck(const Pose2& rear_axle) {
   touched_now_.clear();
   ForEachObstacleCell(rear_axle, [&](const planner::CellIndex& c) {
-    const std::uint64_t bits = CoveredBits(c, rear_axle);
-    if (bits == 0) return true;
-    for (Touched& t : touched_now_) {
-      if (t.cell == c) {
-        t.bits |= bits;
-        return true;
-      }
-    }
-    touched_now_.push_back({c, bits});
-    return true;
+    return ForEachCoveredPoint(c, rear_axle, [&](int bit, double depth_m) {
+      touched_now_.push_back({c, bit, depth_m});
+      return true;
+    });
   });
 }
 
 bool GridFootprintMap::Blocked(const Pose2& rear_axle) const {
+  constexpr double kDeeper_m = 1e-3;  // deeper than at BeginCheck by more than this blocks
   return !ForEachObstacleCell(rear_axle, [&](const planner::CellIndex& c) {
-    std::uint64_t bits = CoveredBits(c, rear_axle);
-    for (const Touched& t : touched_now_) {
-      if (t.cell == c) bits &= ~t.bits;
-    }
-    return bits == 0;
+    return ForEachCoveredPoint(c, rear_axle, [&](int bit, double depth_m) {
+      for (const Touched& t : touched_now_) {
+        if (t.cell == c && t.bit == bit) return depth_m <= t.depth_m + kDeeper_m;
+      }
+      return false;  // a point the footprint did not cover at the start
+    });
   });
 }
 

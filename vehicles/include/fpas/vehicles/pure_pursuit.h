@@ -97,7 +97,8 @@ class PurePursuit {
   const Path2& path() const { return path_; }
 
   /// The next Update starts the stuck recovery (back out the other way) whether or not the stuck
-  /// clock has run out: the motion guard found no way forward.
+  /// clock has run out: the motion guard found no way forward. The request is for that Update
+  /// only: it lapses while a recovery is under way or at the path's end.
   void RequestRecovery() { recovery_requested_ = true; }
 
   /// One control step from the rear-axle pose and the signed speed.

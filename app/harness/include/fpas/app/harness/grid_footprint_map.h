@@ -4,7 +4,9 @@
 // its hits: where the map knows where inside an obstacle cell the LiDAR hit it (sub-cells of
 // 3.75 cm, planner/sub_cell_hits.h) only those sub-cells block; a cell with none blocks whole.
 // Unknown cells do not block: the planners drive into unknown space, and the LiDAR sees a wall
-// long before the body reaches it.
+// long before the body reaches it. What the footprint covers when the check begins (a car that
+// stands close to a wall) blocks only where a pose would take it deeper into the footprint: the
+// car can always back away from what it touches, never push further into it or touch more.
 
 #include <cstdint>
 #include <vector>
@@ -23,13 +25,19 @@ class GridFootprintMap final : public vehicles::FootprintMap {
   bool Blocked(const Pose2& rear_axle) const override;
 
  private:
+  /// A blocking point inside the footprint at BeginCheck, and how deep inside it was.
   struct Touched {
     planner::CellIndex cell;
-    std::uint64_t bits;  // the sub-cells the footprint covers at BeginCheck (all: a whole-cell obstacle)
+    int bit;  // the sub-cell, or -1 for a whole cell (its centre stands for it)
+    double depth_m;
   };
-  /// The obstacle sub-cells of cell the footprint at rear_axle covers (all bits for a cell
-  /// without sub-cell hits).
-  std::uint64_t CoveredBits(const planner::CellIndex& cell, const Pose2& rear_axle) const;
+  /// f(bit, depth_m) for every blocking point of an obstacle cell inside the footprint at
+  /// rear_axle: its hit sub-cells (bit), or the whole cell (-1) where it has none. depth_m: how far inside the box (grown by half a sub-cell's diagonal) the point
+  /// lies, > 0. Stops when f returns false.
+  template <class F>
+  bool ForEachCoveredPoint(const planner::CellIndex& cell, const Pose2& rear_axle, F&& f) const;
+  /// The depth of `point` inside the box at rear_axle (<= 0: outside), the box grown by grow_m.
+  double Depth(const Vec2& point, const Pose2& rear_axle, double grow_m) const;
   /// f(cell) for every obstacle cell the footprint at rear_axle overlaps; stops when f is false.
   template <class F>
   bool ForEachObstacleCell(const Pose2& rear_axle, F&& f) const;

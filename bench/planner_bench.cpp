@@ -239,7 +239,7 @@ void BM_GlobalGraphUpdate(benchmark::State& state, const std::string& name) {
   Planner& planner = Driven(name);
   for (auto _ : state) {
     planner.Plan(kDrivenPose, Vec2(100.0, 0.0));
-    state.SetIterationTime(planner.Diagnostics().graph_ms * 1e-3);
+    state.SetIterationTime(planner.Diagnostics().phase_ms.graph * 1e-3);
   }
   state.counters["graph_nodes"] = static_cast<double>(planner.Diagnostics().graph_node_count);
   state.SetItemsProcessed(state.iterations());
@@ -296,7 +296,7 @@ void BM_FarGraphUpdate(benchmark::State& state) {
     const Pose2 pose{Vec2(0.2 * static_cast<double>(next), 0.5), 0.0};
     far->UpdateMap(scans[next++], pose);
     far->Plan(pose, Vec2(100.0, 0.0));
-    state.SetIterationTime(far->Diagnostics().graph_ms * 1e-3);
+    state.SetIterationTime(far->Diagnostics().phase_ms.graph * 1e-3);
     nodes += static_cast<std::int64_t>(far->NodeCount());
   }
   state.counters["graph_nodes"] = static_cast<double>(far->NodeCount());

@@ -38,6 +38,7 @@ PlanResult CyclePlanner::Plan(const Pose2& pose_estimate, const Vec2& goal_m) {
   diagnostics_.subgoal.reset();
   diagnostics_.reused_previous_path = false;
   diagnostics_.best_objective = 0.0;
+  diagnostics_.phase_ms = {};  // a cycle that ends early ran no phase
   PlanResult result;
   auto finish = [&](PlanResult r) {
     diagnostics_.stage = r.stage;
@@ -52,8 +53,10 @@ PlanResult CyclePlanner::Plan(const Pose2& pose_estimate, const Vec2& goal_m) {
   }
   if (NeedsMap() && map_.Grid().TileCount() == 0) return finish(result);  // no map yet: kNoPath
   if (layer_) {
+    Stopwatch watch;
     for (const Vec2& sensor : scans_since_plan_) layer_->Update(sensor);
     scans_since_plan_.clear();
+    diagnostics_.phase_ms.layer = watch.ElapsedMilliseconds();
   }
 
   // FPAS's searches never return fewer than two waypoints, so the size test only screens the

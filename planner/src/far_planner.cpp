@@ -165,7 +165,7 @@ std::optional<Path2> FarPlanner::PlanPath(const Vec2& vehicle_m, const Vec2& goa
   const ObstacleLayer& layer = Layer();
   Stopwatch watch;
   UpdateGraph(vehicle_m);
-  diagnostics_.graph_ms = watch.ElapsedMilliseconds();
+  diagnostics_.phase_ms.graph = watch.ElapsedMilliseconds();
 
   // The goal, or where the vehicle may stand nearest to it within the tolerance.
   const auto passable = [&](const CellIndex& c) { return layer.IsPassable(c); };

@@ -84,7 +84,7 @@ std::optional<Path2> FpasPlanner::PlanPath(const Vec2& vehicle, const Vec2& goal
     }
   }
   const GoalDistance to_goal = [this](const Vec2& p) { return ToGoal(p); };
-  diagnostics_.cost_to_go_ms = watch.ElapsedMilliseconds();
+  diagnostics_.phase_ms.cost_to_go = watch.ElapsedMilliseconds();
   unreachable_reason_.reset();
   if (field_updated && cost_to_go_->Encloses(vehicle)) {
     // The known map walls the goal off (on a field brought up to date this cycle): no exploring
@@ -96,7 +96,7 @@ std::optional<Path2> FpasPlanner::PlanPath(const Vec2& vehicle, const Vec2& goal
   }
   watch.Restart();
   frontiers_.Update(grid, vehicle);
-  diagnostics_.frontier_ms = watch.ElapsedMilliseconds();
+  diagnostics_.phase_ms.frontier = watch.ElapsedMilliseconds();
   const auto& local = frontiers_.Local();
   const double openness = Openness(local.size(), options_.n_max);
   diagnostics_.openness = openness;
@@ -141,7 +141,7 @@ std::optional<Path2> FpasPlanner::PlanPath(const Vec2& vehicle, const Vec2& goal
   tree_.Reroot(grid, vehicle);
   const std::size_t first_new = tree_.Nodes().size();
   tree_.Expand(grid, bias, rng_);
-  diagnostics_.tree_ms = watch.ElapsedMilliseconds();
+  diagnostics_.phase_ms.tree = watch.ElapsedMilliseconds();
   watch.Restart();
   auto& nodes = tree_.MutableNodes();
   for (std::size_t i = 1; i < nodes.size(); ++i) {
@@ -149,7 +149,7 @@ std::optional<Path2> FpasPlanner::PlanPath(const Vec2& vehicle, const Vec2& goal
     if (i >= first_new || nodes[i].gain > 0.0) nodes[i].gain = gain_.Gain(grid, nodes[i].position_m);
   }
   tree_.UpdatePathValues();
-  diagnostics_.gain_ms = watch.ElapsedMilliseconds();
+  diagnostics_.phase_ms.gain = watch.ElapsedMilliseconds();
 
   watch.Restart();
   UpdateGlobalGraph(vehicle, options_.adaptive_sampling ? openness : 0.0);
@@ -183,7 +183,7 @@ std::optional<Path2> FpasPlanner::PlanPath(const Vec2& vehicle, const Vec2& goal
     stage = Stage::kReplanning;
     path = drive;
   }
-  diagnostics_.graph_ms = watch.ElapsedMilliseconds();
+  diagnostics_.phase_ms.graph = watch.ElapsedMilliseconds();
   // An honest unreachable: only when the known map walls the vehicle off from the goal, or no
   // frontier is left to explore (and so nothing this cycle found a way).
   if (!path && frontiers_.Local().empty() && frontiers_.Global().empty()) unreachable_reason_ = "no frontier left";

@@ -43,7 +43,7 @@ std::optional<Path2> GridPlanner::PlanPath(const Vec2& vehicle_m, const Vec2& go
                  grid.IndexOf(vehicle_m + Vec2::Constant(reach_m)));
   }
   const double cost_m = search_.Plan(start_cell);
-  diagnostics_.graph_ms = watch.ElapsedMilliseconds();
+  diagnostics_.phase_ms.graph = watch.ElapsedMilliseconds();
   if (!(cost_m < DStarLite::kInfinity)) return std::nullopt;
   const std::vector<CellIndex> path = search_.Path(start_cell);
   if (path.empty()) return std::nullopt;

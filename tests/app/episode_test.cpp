@@ -123,6 +123,15 @@ TEST(Episode, MetricsJsonCarriesTheDocumentedFields) {
   const std::string csv = records::PlanTraceCsv(r.plan_trace);
   EXPECT_EQ(csv.rfind("t,goal,x,y,yaw,status,stage,reused_previous_path,", 0), 0u);
   EXPECT_EQ(static_cast<std::size_t>(std::count(csv.begin(), csv.end(), '\n')), r.plan_trace.size() + 1);
+  EXPECT_NE(csv.find(",recoveries,layer_ms,cost_to_go_ms,frontier_ms,tree_ms,gain_ms,graph_ms\n"), std::string::npos);
+  // The phases are timed inside Plan, so together they never exceed it.
+  double tree_ms = 0.0;
+  for (const PlanCycleRecord& c : r.plan_trace) {
+    const planner::PlanPhaseTimes& p = c.phase_ms;
+    EXPECT_LE(p.layer + p.cost_to_go + p.frontier + p.tree + p.gain + p.graph, c.plan_ms + 1e-6);
+    tree_ms += p.tree;
+  }
+  EXPECT_GT(tree_ms, 0.0);  // FPAS grows its tree every cycle
 }
 
 TEST(Episode, RejectsAWorldWithoutGoalsAndAnUnknownPlanner) {

@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <cstdlib>
 #include <optional>
 #include <utility>
 
@@ -109,6 +108,7 @@ PlanCycleRecord CycleRecord(double time_s, std::size_t goal_index, const Pose2& 
   r.graph_nodes = static_cast<int>(d.graph_node_count);
   r.tree_nodes = static_cast<int>(d.tree_node_count);
   r.recoveries = recoveries;
+  r.phase_ms = d.phase_ms;
   return r;
 }
 

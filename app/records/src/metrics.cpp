@@ -14,7 +14,8 @@ std::string PlanTraceCsv(const std::vector<PlanCycleRecord>& trace) {
   std::ostringstream out;
   out.precision(7);
   out << "t,goal,x,y,yaw,status,stage,reused_previous_path,local_frontiers,global_frontiers,subgoal_x,subgoal_y,"
-         "path_length_m,path_end_x,path_end_y,openness,plan_ms,map_update_ms,graph_nodes,tree_nodes,recoveries\n";
+         "path_length_m,path_end_x,path_end_y,openness,plan_ms,map_update_ms,graph_nodes,tree_nodes,recoveries,"
+         "layer_ms,cost_to_go_ms,frontier_ms,tree_ms,gain_ms,graph_ms\n";
   for (const PlanCycleRecord& r : trace) {
     out << r.time_s << ',' << r.goal_index << ',' << r.pose_estimate.position_m.x() << ',' << r.pose_estimate.position_m.y() << ','
         << r.pose_estimate.yaw_rad << ',' << planner::ToString(r.status) << ',' << planner::ToString(r.stage) << ','
@@ -25,7 +26,8 @@ std::string PlanTraceCsv(const std::vector<PlanCycleRecord>& trace) {
     if (r.path_end_m) out << r.path_end_m->x() << ',' << r.path_end_m->y();
     else out << ',';
     out << ',' << r.openness << ',' << r.plan_ms << ',' << r.map_update_ms << ',' << r.graph_nodes << ',' << r.tree_nodes << ','
-        << r.recoveries << '\n';
+        << r.recoveries << ',' << r.phase_ms.layer << ',' << r.phase_ms.cost_to_go << ',' << r.phase_ms.frontier << ',' << r.phase_ms.tree << ','
+        << r.phase_ms.gain << ',' << r.phase_ms.graph << '\n';
   }
   return out.str();
 }

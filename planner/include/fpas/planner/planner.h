@@ -42,6 +42,16 @@ struct PlanResult {
 };
 
 /// What the renderer and the metrics read after each call. Positions are world-frame, z = ground.
+/// Where one planning cycle's time went (steady clock, ms); 0 for a phase a planner does not have.
+struct PlanPhaseTimes {
+  double layer = 0.0;       ///< the free-space view's update from the scans since the last cycle
+  double cost_to_go = 0.0;  ///< FPAS's cost-to-go field repair (goal_distance map)
+  double frontier = 0.0;
+  double tree = 0.0;        ///< the RRT's re-root + expansion
+  double gain = 0.0;        ///< Eq. 1-4 over the tree's nodes
+  double graph = 0.0;       ///< the global graph's update and the stage's search (grid, far: their whole search)
+};
+
 struct PlannerDiagnostics {
   Stage stage = Stage::kNone;
   std::vector<Vec3> local_frontiers;
@@ -61,11 +71,7 @@ struct PlannerDiagnostics {
   // Timings (steady clock, ms). Map insertion is timed separately from planning.
   double map_update_ms = 0.0;
   double plan_ms = 0.0;
-  double frontier_ms = 0.0;
-  double tree_ms = 0.0;               ///< re-root + expansion
-  double gain_ms = 0.0;
-  double graph_ms = 0.0;              ///< global-graph update + Dijkstra
-  double cost_to_go_ms = 0.0;         ///< FPAS's cost-to-go field repair (goal_distance map)
+  PlanPhaseTimes phase_ms;             ///< where plan_ms went
 };
 
 class Planner {

@@ -132,6 +132,7 @@ struct PlanCycleRecord {
   int graph_nodes = 0;
   int tree_nodes = 0;
   int recoveries = 0;  ///< the follower's stuck recoveries so far in the episode
+  planner::PlanPhaseTimes phase_ms;  ///< where plan_ms went
 };
 
 struct EpisodeResult {

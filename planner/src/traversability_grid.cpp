@@ -8,10 +8,6 @@
 
 namespace fpas::planner {
 
-namespace {
-const GridCell kUnknownCell{};
-}  // namespace
-
 std::vector<CellIndex> DiscOffsets(double radius_m, double resolution_m) {
   const double reach_cells = radius_m / resolution_m + 0.5;
   const int r = static_cast<int>(std::floor(reach_cells));
@@ -29,20 +25,6 @@ TraversabilityGrid::TraversabilityGrid(double resolution_m, TraversabilityOption
   if (!(resolution_m > 0.0)) throw InputError("TraversabilityGrid: resolution_m must be > 0");
   inflation_offsets_ = DiscOffsets(options_.inflation_radius_m, resolution_m);
   footprint_offsets_ = DiscOffsets(options_.footprint.CircumscribedRadius(), resolution_m);
-}
-
-CellIndex TraversabilityGrid::IndexOf(const Vec2& p_world) const {
-  return {static_cast<std::int32_t>(std::floor(p_world.x() * inv_resolution_)),
-          static_cast<std::int32_t>(std::floor(p_world.y() * inv_resolution_))};
-}
-
-Vec2 TraversabilityGrid::CenterOf(const CellIndex& index) const {
-  return {(index.x + 0.5) * resolution_m_, (index.y + 0.5) * resolution_m_};
-}
-
-const GridCell& TraversabilityGrid::Cell(const CellIndex& index) const {
-  const GridCell* cell = cells_.Find(index);
-  return cell == nullptr ? kUnknownCell : *cell;
 }
 
 void TraversabilityGrid::SetCell(const CellIndex& index, CellState state, double ground_z_m,
@@ -69,13 +51,6 @@ void TraversabilityGrid::SetCell(const CellIndex& index, CellState state, double
 bool TraversabilityGrid::FootprintClear(const Vec2& centre_m, double yaw_rad, const Footprint& footprint) const {
   return ForEachFootprintCell(footprint, centre_m, yaw_rad, resolution_m_,
                               [&](const CellIndex& c) { return State(c) != CellState::kObstacle; });
-}
-
-bool TraversabilityGrid::InRegion(const CellIndex& index) const {
-  const Vec2 c = CenterOf(index);
-  const double margin = options_.inflation_radius_m;
-  return c.x() >= options_.region_min_m.x() + margin && c.y() >= options_.region_min_m.y() + margin &&
-         c.x() <= options_.region_max_m.x() - margin && c.y() <= options_.region_max_m.y() - margin;
 }
 
 bool TraversabilityGrid::IsTraversable(const CellIndex& index) const {

@@ -5,6 +5,7 @@
 // tests build tiny grids by hand with SetCell. Obstacles are inflated incrementally (a per-cell
 // count of obstacle cells within the clearance radius), so an edge check is a walk over cells.
 
+#include <cmath>
 #include <cstdint>
 #include <limits>
 #include <utility>
@@ -63,6 +64,8 @@ struct TraversabilityOptions {
 /// the disc an obstacle cell inflates.
 std::vector<CellIndex> DiscOffsets(double radius_m, double resolution_m);
 
+inline constexpr GridCell kUnknownCell{};  ///< what Cell gives where nothing was written
+
 class TraversabilityGrid {
  public:
   explicit TraversabilityGrid(double resolution_m, TraversabilityOptions options = {});
@@ -70,11 +73,19 @@ class TraversabilityGrid {
   double resolution_m() const { return resolution_m_; }
   const TraversabilityOptions& options() const { return options_; }
 
-  CellIndex IndexOf(const Vec2& p_world) const;
-  Vec2 CenterOf(const CellIndex& index) const;
+  // Inline: every search, walk and ray of the planners runs through these (a call each cost
+  // several percent of a planning cycle).
+  CellIndex IndexOf(const Vec2& p_world) const {
+    return {static_cast<std::int32_t>(std::floor(p_world.x() * inv_resolution_)),
+            static_cast<std::int32_t>(std::floor(p_world.y() * inv_resolution_))};
+  }
+  Vec2 CenterOf(const CellIndex& index) const { return {(index.x + 0.5) * resolution_m_, (index.y + 0.5) * resolution_m_}; }
 
   /// The cell, or a default (unknown) cell where nothing was ever written.
-  const GridCell& Cell(const CellIndex& index) const;
+  const GridCell& Cell(const CellIndex& index) const {
+    const GridCell* cell = cells_.Find(index);
+    return cell == nullptr ? kUnknownCell : *cell;
+  }
   const GridCell& CellAt(const Vec2& p_world) const { return Cell(IndexOf(p_world)); }
   CellState State(const CellIndex& index) const { return Cell(index).state; }
 
@@ -109,7 +120,12 @@ class TraversabilityGrid {
   /// Counts of known cells (free, obstacle), for diagnostics.
   std::size_t CountState(CellState state) const;
   /// Inside the usable region (see TraversabilityOptions::region_min_m).
-  bool InRegion(const CellIndex& index) const;
+  bool InRegion(const CellIndex& index) const {
+    const Vec2 c = CenterOf(index);
+    const double margin = options_.inflation_radius_m;
+    return c.x() >= options_.region_min_m.x() + margin && c.y() >= options_.region_min_m.y() + margin &&
+           c.x() <= options_.region_max_m.x() - margin && c.y() <= options_.region_max_m.y() - margin;
+  }
   /// The cells (relative offsets) an obstacle cell inflates: its inflation disc.
   const std::vector<CellIndex>& InflationOffsets() const { return inflation_offsets_; }
   /// The cells (relative offsets) within the padded footprint's circumscribed radius (+ half a

@@ -32,7 +32,7 @@ void DStarLite::Reset(const ObstacleLayer& layer, const CellIndex& lo, int width
   const auto n = static_cast<std::size_t>(stride_) * static_cast<std::size_t>(height + 2);
   cells_.assign(n, CellSnapshot{});  // the border stays impassable
   for (std::int32_t y = lo.y; y < lo.y + height; ++y) {
-    for (std::int32_t x = lo.x; x < lo.x + width; ++x) Read(layer, IndexOf({x, y}));
+    for (std::int32_t x = lo.x; x < lo.x + width; ++x) Read(layer, {x, y}, IndexOf({x, y}));
   }
   g_.assign(n, kInfinity);
   rhs_.assign(n, kInfinity);
@@ -53,8 +53,7 @@ bool DStarLite::Passable(const CellIndex& c) const {
   return Contains(c) && cells_[static_cast<std::size_t>(IndexOf(c))].passable != 0;
 }
 
-void DStarLite::Read(const ObstacleLayer& layer, std::int32_t i) {
-  const CellIndex c = CellAt(i);
+void DStarLite::Read(const ObstacleLayer& layer, const CellIndex& c, std::int32_t i) {
   CellSnapshot& cell = cells_[static_cast<std::size_t>(i)];
   const ObstacleLayer::CellView view = layer.View(c);
   cell.passable = view.passable ? 1 : 0;
@@ -186,18 +185,20 @@ std::size_t DStarLite::Sync(const ObstacleLayer& layer, const CellIndex& lo, con
   if (!initialized()) return 0;
   const std::int32_t x0 = std::max(lo.x, lo_.x), y0 = std::max(lo.y, lo_.y);
   const std::int32_t x1 = std::min(hi.x, lo_.x + width_ - 1), y1 = std::min(hi.y, lo_.y + height_ - 1);
-  std::vector<std::int32_t> changed;
+  std::vector<std::int32_t>& changed = changed_scratch_;
+  changed.clear();
   for (std::int32_t y = y0; y <= y1; ++y) {
     for (std::int32_t x = x0; x <= x1; ++x) {
       const std::int32_t i = IndexOf({x, y});
       const CellSnapshot was = cells_[static_cast<std::size_t>(i)];
-      Read(layer, i);
+      Read(layer, {x, y}, i);
       if (!(cells_[static_cast<std::size_t>(i)] == was)) changed.push_back(i);
     }
   }
   // Every move touching a changed cell, including diagonals whose corner it is, starts at the
   // cell or one of its 8 neighbours: their one-step lookahead (rhs) is recomputed from scratch.
-  std::vector<std::int32_t> affected;
+  std::vector<std::int32_t>& affected = affected_scratch_;
+  affected.clear();
   for (std::int32_t i : changed) {
     affected.push_back(i);
     for (int k = 0; k < 8; ++k) affected.push_back(i + neighbour_offset_[k]);  // border cells: no-ops below

@@ -39,20 +39,28 @@ void DynamicRrt::Reroot(const TraversabilityGrid& grid, const Vec2& root_m) {
   }
   std::sort(order.begin(), order.end());
   const double reach_m = options_.extension_m * 1.5;
+  std::vector<std::pair<double, std::size_t>> within_reach;
   for (const auto& [d, i] : order) {
     if (static_cast<int>(nodes_.size()) >= options_.max_nodes) break;
     const RrtNode& candidate = old[i];
     if (!grid.IsTraversableAt(candidate.position_m)) continue;
-    // Attach to the nearest new-tree node within reach that has a traversable edge.
-    int parent = -1;
-    double parent_d2 = reach_m * reach_m;
+    // Attach to the nearest new-tree node within reach that has a traversable edge (of equally
+    // near ones, the latest): the nodes in reach are tried nearest first, so the edge checks stop
+    // at the first that passes.
+    within_reach.clear();
     for (std::size_t j = 0; j < nodes_.size(); ++j) {
       const double d2 = (nodes_[j].position_m - candidate.position_m).squaredNorm();
+      if (d2 <= reach_m * reach_m) within_reach.emplace_back(d2, j);
+    }
+    std::sort(within_reach.begin(), within_reach.end(),
+              [](const auto& a, const auto& b) { return a.first < b.first || (a.first == b.first && a.second > b.second); });
+    int parent = -1;
+    for (const auto& [d2, j] : within_reach) {
       // From the root (the vehicle), an edge may start inside the inflation: the vehicle drifts
       // close to obstacles, and a tree that cannot leave its root would stall the planner.
-      if (d2 <= parent_d2 && grid.SegmentTraversable(nodes_[j].position_m, candidate.position_m, j == 0)) {
+      if (grid.SegmentTraversable(nodes_[j].position_m, candidate.position_m, j == 0)) {
         parent = static_cast<int>(j);
-        parent_d2 = d2;
+        break;
       }
     }
     if (parent < 0) continue;

@@ -92,7 +92,7 @@ class DStarLite {
   // indices keep the window's row-major order, the heap's tie-break among equal keys.
   std::int32_t IndexOf(const CellIndex& c) const { return (c.y - lo_.y + 1) * stride_ + (c.x - lo_.x + 1); }
   CellIndex CellAt(std::int32_t i) const { return {lo_.x + i % stride_ - 1, lo_.y + i / stride_ - 1}; }
-  void Read(const ObstacleLayer& layer, std::int32_t i);
+  void Read(const ObstacleLayer& layer, const CellIndex& c, std::int32_t i);  ///< c: the cell at flat index i
   /// Cost of the move from cell a (a window cell, or a border cell: kInfinity) to its neighbour
   /// in direction k, or kInfinity (also when that neighbour is a border cell).
   double Cost(std::int32_t a, int k) const;
@@ -142,6 +142,9 @@ class DStarLite {
   double km_ = 0.0;
   std::int32_t last_start_ = -1;
   std::size_t last_expansions_ = 0;
+  // Sync's work lists, kept between calls (a cycle's Sync would otherwise allocate them anew).
+  std::vector<std::int32_t> changed_scratch_;
+  std::vector<std::int32_t> affected_scratch_;
 };
 
 }  // namespace fpas::planner

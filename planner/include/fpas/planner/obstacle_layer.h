@@ -86,6 +86,39 @@ class ObstacleLayer {
   TiledGrid<Cell> cells_;
 };
 
+// The per-cell reads, inline: a grid search's snapshot and every edge walk call them per cell.
+inline bool ObstacleLayer::IsBlocked(const CellIndex& index) const {
+  const Cell* cell = cells_.Find(index);
+  return cell != nullptr && cell->confirmed_near > 0;
+}
+
+inline bool ObstacleLayer::InCaution(const CellIndex& index) const {
+  const Cell* cell = cells_.Find(index);
+  return cell != nullptr && cell->confirmed_caution > 0;
+}
+
+inline bool ObstacleLayer::IsConfirmedObstacle(const CellIndex& index) const {
+  const Cell* cell = cells_.Find(index);
+  return cell != nullptr && cell->confirmed;
+}
+
+inline std::optional<double> ObstacleLayer::KnownGroundZ(const CellIndex& index) const {
+  // Only where the ground itself was hit: a free cell classified by its band alone carries the
+  // reference height of the scan that classified it (as TraversabilityGrid's edge checks).
+  const GridCell& cell = grid_.Cell(index);
+  if (cell.state != CellState::kFree || !cell.ground_observed) return std::nullopt;
+  return cell.ground_z_m;
+}
+
+inline ObstacleLayer::CellView ObstacleLayer::View(const CellIndex& index) const {
+  const Cell* cell = cells_.Find(index);
+  CellView view;
+  view.passable = !(cell != nullptr && cell->confirmed_near > 0) && grid_.InRegion(index);  // IsPassable
+  view.caution = cell != nullptr && cell->confirmed_caution > 0;                            // InCaution
+  view.known_ground_z_m = KnownGroundZ(index);
+  return view;
+}
+
 template <class Passes, class Escapable>
 bool ObstacleLayer::SegmentWalk(const Vec2& a_m, const Vec2& b_m, bool escape_from_start, Passes&& passes,
                                 Escapable&& escapable) const {

@@ -1,7 +1,7 @@
 #include "fpas/planner/frontiers.h"
 
+#include <algorithm>
 #include <cmath>
-#include <map>
 #include <vector>
 
 namespace fpas::planner {
@@ -10,21 +10,33 @@ std::vector<Frontier> FrontierDetector::DetectLocal(const TraversabilityGrid& gr
   const double r = options_.local_radius_m;
   const CellIndex lo = grid.IndexOf(vehicle_m - Vec2::Constant(r));
   const CellIndex hi = grid.IndexOf(vehicle_m + Vec2::Constant(r));
-  // Ordered map: the output order (and so every downstream choice) is deterministic.
-  std::map<std::pair<int, int>, std::vector<CellIndex>> bins;
+  // Frontier cells tagged with their cluster bin, then stably sorted by bin: the clusters come
+  // out in bin order, each cell list in scan order (deterministic; an ordered map of vectors did
+  // the same with an allocation per bin).
+  struct Tagged {
+    std::pair<int, int> bin;
+    CellIndex cell;
+  };
+  std::vector<Tagged> tagged;
   for (std::int32_t y = lo.y; y <= hi.y; ++y) {
     for (std::int32_t x = lo.x; x <= hi.x; ++x) {
       const CellIndex c{x, y};
       const Vec2 p = grid.CenterOf(c);
       if ((p - vehicle_m).squaredNorm() > r * r) continue;
       if (!grid.IsFrontierCell(c)) continue;
-      bins[{static_cast<int>(std::floor(p.x() / options_.cluster_size_m)),
-            static_cast<int>(std::floor(p.y() / options_.cluster_size_m))}]
-          .push_back(c);
+      tagged.push_back({{static_cast<int>(std::floor(p.x() / options_.cluster_size_m)),
+                         static_cast<int>(std::floor(p.y() / options_.cluster_size_m))},
+                        c});
     }
   }
+  std::stable_sort(tagged.begin(), tagged.end(), [](const Tagged& a, const Tagged& b) { return a.bin < b.bin; });
   std::vector<Frontier> out;
-  for (const auto& [bin, cells] : bins) {
+  std::vector<CellIndex> cells;
+  for (std::size_t begin = 0; begin < tagged.size();) {
+    std::size_t end = begin;
+    cells.clear();
+    while (end < tagged.size() && tagged[end].bin == tagged[begin].bin) cells.push_back(tagged[end++].cell);
+    begin = end;
     if (static_cast<int>(cells.size()) < options_.min_cells_per_cluster) continue;
     Vec2 mean = Vec2::Zero();
     for (const CellIndex& c : cells) mean += grid.CenterOf(c);

@@ -22,7 +22,7 @@ void GainEvaluator::Precompute(double resolution_m) {
       const int dx = static_cast<int>(std::floor(p.x() / resolution_m));
       const int dy = static_cast<int>(std::floor(p.y() / resolution_m));
       const int index = (dy + half_) * side + (dx + half_);
-      if (index != previous) ray_cells_[static_cast<std::size_t>(k)].push_back(index);
+      if (index != previous) ray_cells_[static_cast<std::size_t>(k)].push_back({index, dx, dy});
       previous = index;
     }
   }
@@ -38,14 +38,13 @@ int GainEvaluator::Gain(const TraversabilityGrid& grid, const Vec2& p_world) {
     stamp_ = 1;
   }
   const CellIndex center = grid.IndexOf(p_world);
-  const int side = 2 * half_ + 1;
   int count = 0;
-  for (const std::vector<int>& ray : ray_cells_) {
-    for (int index : ray) {
-      const auto i = static_cast<std::size_t>(index);
+  for (const std::vector<RayCell>& ray : ray_cells_) {
+    for (const RayCell& cell : ray) {
+      const auto i = static_cast<std::size_t>(cell.index);
       if (stamps_[i] != stamp_) {
         stamps_[i] = stamp_;
-        states_[i] = grid.State({center.x + index % side - half_, center.y + index / side - half_});
+        states_[i] = grid.State({center.x + cell.dx, center.y + cell.dy});
         count += states_[i] == CellState::kUnknown ? 1 : 0;
       }
       if (states_[i] == CellState::kObstacle) break;  // occupied space blocks the view

@@ -44,7 +44,13 @@ class GainEvaluator {
   double precomputed_for_resolution_m_ = 0.0;
   int half_ = 0;  // the neighbourhood is (2 half + 1)^2 cells around the node's cell
   // Per ray, the distinct cells it crosses, as indices into the neighbourhood (nearest first).
-  std::vector<std::vector<int>> ray_cells_;
+  /// A cell a ray crosses: its offset from the node's cell and its index in the stamp tables.
+  struct RayCell {
+    int index = 0;
+    int dx = 0;
+    int dy = 0;
+  };
+  std::vector<std::vector<RayCell>> ray_cells_;
   // Per neighbourhood cell: the stamp of the node that last looked it up, and its state then.
   // Each cell is read from the grid and counted once per node, however many rays cross it.
   std::vector<std::uint32_t> stamps_;

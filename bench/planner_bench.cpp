@@ -354,15 +354,18 @@ void BM_DStarLiteReplan(benchmark::State& state) {
 }
 BENCHMARK(BM_DStarLiteReplan)->ArgNames({"from_scratch"})->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
 
-// FPAS's cost-to-go field (cost_to_go.h) on a 60 x 60 m window (40 000 cells): the exhaustive
+// FPAS's cost-to-go field (cost_to_go.h) on a 60 x 60 m window (40 000 cells) or a 300 x 300 m one: the exhaustive
 // search for a new goal (full = 1), and the unbudgeted repair after a 0.9 m blob appears 5-15 m
 // from the vehicle between it and the goal (full = 0), the work a cycle's budget spreads out.
 // Items: expansions.
 void BM_CostToGoField(benchmark::State& state) {
   const bool full = state.range(0) != 0;
+  // The region (and so the window, which covers it): 60 m fits the caches; 300 m (1 million
+  // cells, a tunnel-sized world) does not.
+  const double half_region_m = 0.5 * static_cast<double>(state.range(1));
   TraversabilityOptions options;
-  options.region_min_m = Vec2(-30.0, -30.0);
-  options.region_max_m = Vec2(30.0, 30.0);
+  options.region_min_m = Vec2(-half_region_m, -half_region_m);
+  options.region_max_m = Vec2(half_region_m, half_region_m);
   auto grid = std::make_unique<TraversabilityGrid>(0.3, options);
   auto layer = std::make_unique<ObstacleLayer>(*grid, 3.0);  // each blob is "seen" from 3 m
   const Vec2 vehicle(-24.0, 0.0), goal(24.0, 0.0);
@@ -397,7 +400,13 @@ void BM_CostToGoField(benchmark::State& state) {
   }
   state.SetItemsProcessed(expansions);
 }
-BENCHMARK(BM_CostToGoField)->ArgNames({"full"})->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_CostToGoField)
+    ->ArgNames({"full", "region_m"})
+    ->Args({0, 60})
+    ->Args({1, 60})
+    ->Args({0, 300})
+    ->Args({1, 300})
+    ->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 }  // namespace fpas::planner

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <unordered_map>
 
 namespace fpas::planner {
 
@@ -39,6 +40,21 @@ void DynamicRrt::Reroot(const TraversabilityGrid& grid, const Vec2& root_m) {
   }
   std::sort(order.begin(), order.end());
   const double reach_m = options_.extension_m * 1.5;
+  // The new tree's nodes in reach-sized squares: a candidate's possible parents lie in its own
+  // square and the 8 around it.
+  const auto square_of = [&](const Vec2& p) {
+    return std::pair<std::int64_t, std::int64_t>{static_cast<std::int64_t>(std::floor((p.x() - root_m.x()) / reach_m)),
+                                                 static_cast<std::int64_t>(std::floor((p.y() - root_m.y()) / reach_m))};
+  };
+  const auto square_key = [](std::int64_t x, std::int64_t y) {
+    return (static_cast<std::uint64_t>(x) << 32) ^ static_cast<std::uint64_t>(static_cast<std::uint32_t>(y));
+  };
+  std::unordered_map<std::uint64_t, std::vector<std::size_t>> squares;
+  const auto add_to_square = [&](std::size_t j) {
+    const auto [x, y] = square_of(nodes_[j].position_m);
+    squares[square_key(x, y)].push_back(j);
+  };
+  add_to_square(0);
   std::vector<std::pair<double, std::size_t>> within_reach;
   for (const auto& [d, i] : order) {
     if (static_cast<int>(nodes_.size()) >= options_.max_nodes) break;
@@ -48,9 +64,16 @@ void DynamicRrt::Reroot(const TraversabilityGrid& grid, const Vec2& root_m) {
     // near ones, the latest): the nodes in reach are tried nearest first, so the edge checks stop
     // at the first that passes.
     within_reach.clear();
-    for (std::size_t j = 0; j < nodes_.size(); ++j) {
-      const double d2 = (nodes_[j].position_m - candidate.position_m).squaredNorm();
-      if (d2 <= reach_m * reach_m) within_reach.emplace_back(d2, j);
+    const auto [cx, cy] = square_of(candidate.position_m);
+    for (std::int64_t y = cy - 1; y <= cy + 1; ++y) {
+      for (std::int64_t x = cx - 1; x <= cx + 1; ++x) {
+        const auto it = squares.find(square_key(x, y));
+        if (it == squares.end()) continue;
+        for (std::size_t j : it->second) {
+          const double d2 = (nodes_[j].position_m - candidate.position_m).squaredNorm();
+          if (d2 <= reach_m * reach_m) within_reach.emplace_back(d2, j);
+        }
+      }
     }
     std::sort(within_reach.begin(), within_reach.end(),
               [](const auto& a, const auto& b) { return a.first < b.first || (a.first == b.first && a.second > b.second); });
@@ -68,6 +91,7 @@ void DynamicRrt::Reroot(const TraversabilityGrid& grid, const Vec2& root_m) {
     kept.parent = parent;
     kept.ground_z_m = grid.GroundZ(kept.position_m);
     nodes_.push_back(kept);
+    add_to_square(nodes_.size() - 1);
   }
   UpdatePathValues();
 }

@@ -40,11 +40,13 @@ void DynamicRrt::Reroot(const TraversabilityGrid& grid, const Vec2& root_m) {
   }
   std::sort(order.begin(), order.end());
   const double reach_m = options_.extension_m * 1.5;
-  // The new tree's nodes in reach-sized squares: a candidate's possible parents lie in its own
-  // square and the 8 around it.
+  // The new tree's nodes in squares a hair wider than the reach: a candidate's possible parents
+  // lie in its own square and the 8 around it (at exactly the reach, rounding could put two
+  // points within reach two squares apart).
+  const double square_m = reach_m * (1.0 + 1e-9);
   const auto square_of = [&](const Vec2& p) {
-    return std::pair<std::int64_t, std::int64_t>{static_cast<std::int64_t>(std::floor((p.x() - root_m.x()) / reach_m)),
-                                                 static_cast<std::int64_t>(std::floor((p.y() - root_m.y()) / reach_m))};
+    return std::pair<std::int64_t, std::int64_t>{static_cast<std::int64_t>(std::floor((p.x() - root_m.x()) / square_m)),
+                                                 static_cast<std::int64_t>(std::floor((p.y() - root_m.y()) / square_m))};
   };
   const auto square_key = [](std::int64_t x, std::int64_t y) {
     return (static_cast<std::uint64_t>(x) << 32) ^ static_cast<std::uint64_t>(static_cast<std::uint32_t>(y));
@@ -54,7 +56,8 @@ void DynamicRrt::Reroot(const TraversabilityGrid& grid, const Vec2& root_m) {
     const auto [x, y] = square_of(nodes_[j].position_m);
     squares[square_key(x, y)].push_back(j);
   };
-  add_to_square(0);
+  // A root that is not finite keeps no node (no distance to it passes): nothing to bucket.
+  if (root_m.allFinite()) add_to_square(0);
   std::vector<std::pair<double, std::size_t>> within_reach;
   for (const auto& [d, i] : order) {
     if (static_cast<int>(nodes_.size()) >= options_.max_nodes) break;

@@ -84,7 +84,7 @@ std::optional<Path2> FpasPlanner::PlanPath(const Vec2& vehicle, const Vec2& goal
     }
   }
   const GoalDistance to_goal = [this](const Vec2& p) { return ToGoal(p); };
-  diagnostics_.phase_ms.cost_to_go = watch.ElapsedMilliseconds();
+  if (cost_to_go_) diagnostics_.phase_ms.cost_to_go = watch.ElapsedMilliseconds();
   unreachable_reason_.reset();
   if (field_updated && cost_to_go_->Encloses(vehicle)) {
     // The known map walls the goal off (on a field brought up to date this cycle): no exploring

@@ -83,6 +83,36 @@ TEST(DynamicRrt, RerootKeepsNearbyNodesAndPrunesFarOnes) {
   }
 }
 
+// Re-root attaches each kept node to the nearest node already in the new tree (of equally near
+// ones, the latest) within 1.5 extensions whose edge is traversable: checked against every
+// earlier node, over several re-roots of a tree grown around a wall.
+TEST(DynamicRrt, RerootAttachesEachKeptNodeToTheNearestReachableEarlierNode) {
+  const TraversabilityGrid grid = OpenWithWall();
+  DynamicRrt tree;
+  Rng rng(21);
+  const double reach_m = 1.5 * tree.options().extension_m;
+  int checked = 0;
+  for (const Vec2& root : {Vec2(0.0, 0.0), Vec2(1.1, 0.4), Vec2(1.9, -0.7), Vec2(0.6, 1.3)}) {
+    tree.Reroot(grid, root);
+    const auto& nodes = tree.Nodes();
+    for (std::size_t i = 1; i < nodes.size(); ++i) {
+      const auto p = static_cast<std::size_t>(nodes[i].parent);
+      ASSERT_LT(p, i);
+      const double parent_d2 = (nodes[p].position_m - nodes[i].position_m).squaredNorm();
+      EXPECT_LE(parent_d2, reach_m * reach_m);
+      for (std::size_t j = 0; j < i; ++j) {
+        const double d2 = (nodes[j].position_m - nodes[i].position_m).squaredNorm();
+        if (d2 > reach_m * reach_m || j == p) continue;
+        if (!grid.SegmentTraversable(nodes[j].position_m, nodes[i].position_m, j == 0)) continue;
+        EXPECT_TRUE(d2 > parent_d2 || (d2 == parent_d2 && j < p)) << "node " << i << ": " << j << " is nearer than " << p;
+      }
+      ++checked;
+    }
+    for (int cycle = 0; cycle < 3; ++cycle) tree.Expand(grid, std::nullopt, rng);
+  }
+  EXPECT_GT(checked, 100);
+}
+
 TEST(DynamicRrt, PathGainSumsGainsFromTheRootsChild) {
   const TraversabilityGrid grid = OpenWithWall();
   DynamicRrt tree;

@@ -2,7 +2,7 @@
 // Information gain of a viewpoint (paper Eq. 1's Gain(n)): the unknown space newly perceivable
 // from n, counted on the 2.5D grid as unknown cells (voxel columns of the height band) within
 // radius_m that are visible from n: 2D rays from n stop at obstacle cells, unknown cells do not
-// block (DSVP's rule). Cheap enough to evaluate for every tree node every cycle (~5 us per node).
+// block (DSVP's rule). Cheap enough to evaluate for every tree node every cycle (~2.5 us per node, docs/performance.md).
 
 #include <cstdint>
 #include <vector>
@@ -43,13 +43,13 @@ class GainEvaluator {
   GainOptions options_;
   double precomputed_for_resolution_m_ = 0.0;
   int half_ = 0;  // the neighbourhood is (2 half + 1)^2 cells around the node's cell
-  // Per ray, the distinct cells it crosses, as indices into the neighbourhood (nearest first).
   /// A cell a ray crosses: its offset from the node's cell and its index in the stamp tables.
   struct RayCell {
     int index = 0;
     int dx = 0;
     int dy = 0;
   };
+  // Per ray, the distinct cells it crosses (nearest first).
   std::vector<std::vector<RayCell>> ray_cells_;
   // Per neighbourhood cell: the stamp of the node that last looked it up, and its state then.
   // Each cell is read from the grid and counted once per node, however many rays cross it.

@@ -41,7 +41,6 @@ struct PlanResult {
   std::string unreachable_reason;
 };
 
-/// What the renderer and the metrics read after each call. Positions are world-frame, z = ground.
 /// Where one planning cycle's time went (steady clock, ms); 0 for a phase a planner does not have.
 struct PlanPhaseTimes {
   double layer = 0.0;       ///< the free-space view's update from the scans since the last cycle
@@ -49,9 +48,10 @@ struct PlanPhaseTimes {
   double frontier = 0.0;
   double tree = 0.0;        ///< the RRT's re-root + expansion
   double gain = 0.0;        ///< Eq. 1-4 over the tree's nodes
-  double graph = 0.0;       ///< the global graph's update and the stage's search (grid, far: their whole search)
+  double graph = 0.0;       ///< fpas: the global graph's update and the stages; grid: its search; far: its graph update
 };
 
+/// What the renderer and the metrics read after each call. Positions are world-frame, z = ground.
 struct PlannerDiagnostics {
   Stage stage = Stage::kNone;
   std::vector<Vec3> local_frontiers;

@@ -93,7 +93,7 @@ std::string MetricsJson(const EpisodeResult& r) {
   }
   nlohmann::ordered_json collisions = nlohmann::ordered_json::array();
   for (const sim::ContactEvent& c : r.collision_events) {
-    collisions.push_back({{"time_s", c.start_time_s}, {"obstacle", c.obstacle_name}, {"position", {c.position_world.x(), c.position_world.y()}}});
+    collisions.push_back({{"time_s", c.start_time_s}, {"obstacle", c.obstacle_name}, {"position", {c.position_world.x(), c.position_world.y(), c.position_world.z()}}});
   }
   const nlohmann::ordered_json metrics = {{"schema", kMetricsSchema},
                                        {"fpas_version", FpasVersion()},

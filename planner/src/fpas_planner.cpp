@@ -599,8 +599,12 @@ void FpasPlanner::FillDiagnostics() {
     diagnostics_.tree_nodes.push_back(Lift(n.position_m, n.ground_z_m));
     diagnostics_.tree_parents.push_back(n.parent);
   }
-  diagnostics_.graph_nodes = graph_.Nodes();
-  diagnostics_.graph_edges = graph_.EdgeList();
+  // The graph changes on few cycles; copying it on every one was 7 % of a tunnel cycle (perf).
+  if (!diagnostics_graph_revision_ || *diagnostics_graph_revision_ != graph_.revision()) {
+    diagnostics_.graph_nodes = graph_.Nodes();
+    diagnostics_.graph_edges = graph_.EdgeList();
+    diagnostics_graph_revision_ = graph_.revision();
+  }
   diagnostics_.graph_node_count = graph_.NodeCount();
   diagnostics_.tree_node_count = tree_.Nodes().size();
 }

@@ -11,6 +11,7 @@ namespace fpas::planner {
 int Graph::AddNode(const Vec3& p_world) {
   nodes_.push_back(p_world);
   adjacency_.emplace_back();
+  ++revision_;
   const int id = static_cast<int>(nodes_.size()) - 1;
   buckets_[BucketKey(BucketOf(p_world.x()), BucketOf(p_world.y()))].push_back(id);
   return id;
@@ -27,6 +28,7 @@ void Graph::AddEdge(int a, int b, double cost_m) {
   if (a == b || HasEdge(a, b)) return;
   adjacency_[static_cast<std::size_t>(a)].push_back({b, cost_m});
   adjacency_[static_cast<std::size_t>(b)].push_back({a, cost_m});
+  ++revision_;
 }
 
 void Graph::RemoveEdge(int a, int b) {
@@ -35,6 +37,7 @@ void Graph::RemoveEdge(int a, int b) {
   };
   erase(adjacency_[static_cast<std::size_t>(a)], b);
   erase(adjacency_[static_cast<std::size_t>(b)], a);
+  ++revision_;
 }
 
 int Graph::NearestNode(const Vec2& p_world) const {

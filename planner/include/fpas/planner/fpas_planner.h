@@ -223,6 +223,7 @@ class FpasPlanner final : public CyclePlanner {
   DynamicRrt tree_;
   GainEvaluator gain_;
   Graph graph_;
+  std::optional<std::uint64_t> diagnostics_graph_revision_;  // the graph's revision the diagnostics hold
   DsvpGraphBuilder dsvp_graph_;
   Rng rng_;
   std::optional<CostToGoField> cost_to_go_;  // goal_distance map only

@@ -39,6 +39,9 @@ class Graph {
   const std::vector<Edge>& Neighbours(int i) const { return adjacency_[static_cast<std::size_t>(i)]; }
   /// Each undirected edge once (a < b), for diagnostics and rendering.
   std::vector<std::pair<int, int>> EdgeList() const;
+  /// Counts every change of nodes or edges: a copy taken at one revision is current while it
+  /// holds (FPAS copies its graph into the diagnostics only when it changed).
+  std::uint64_t revision() const { return revision_; }
 
  private:
   static constexpr double kBucketM = 2.0;
@@ -50,6 +53,7 @@ class Graph {
   std::vector<Vec3> nodes_;
   std::vector<std::vector<Edge>> adjacency_;
   std::unordered_map<std::int64_t, std::vector<int>> buckets_;
+  std::uint64_t revision_ = 0;
 };
 
 /// Shortest path from start to goal (node indices, both included), or nullopt when disconnected.

@@ -3,7 +3,9 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
 #include <map>
+#include <optional>
 #include <thread>
 
 #include "fpas/common/error.h"
@@ -52,6 +54,154 @@ void SplitTriangles(const worlds::TriangleMesh& mesh, std::vector<std::array<std
   SplitTriangles(mesh, middle, last, chunks);
 }
 
+/// A chunk's own bounding-volume tree for the ray walk, in the mesh's frame: a filter only. Bullet's
+/// quantized walk (btQuantizedBvh) visits every node whose box meets the ray segment, in a fixed
+/// order, one triangle per leaf; this one visits children nearest first, skips every box that
+/// starts beyond the closest hit so far, and hands each triangle it reaches to Bullet's own
+/// triangle test (btTriangleRaycastCallback::processTriangle) with the vertices Bullet's mesh
+/// interface gives it. A box holds its triangles widened by 1 mm plus 0.1 % of their size: more
+/// than the edge tolerance of Bullet's test (1e-4 of the triangle's height) and than the error of
+/// the float ray the walk follows, so every triangle Bullet's test can accept is reached.
+struct WalkTree {
+  struct Node {
+    Eigen::Vector3f lo, hi;
+    std::uint32_t first = 0;  // inner: children at first, first + 1; leaf: triangles[first ...]
+    std::uint32_t count = 0;  // triangles of a leaf; 0 = inner node
+  };
+  std::vector<Node> nodes;
+  std::vector<std::array<btVector3, 3>> triangles;  // in leaf order, as Bullet's mesh interface gives them
+  std::vector<int> triangle_index;                   // index in the chunk, as Bullet's shape info has it
+
+  WalkTree(const worlds::TriangleMesh& mesh, const std::vector<std::array<std::int32_t, 3>>& chunk) {
+    std::vector<int> order(chunk.size());
+    std::vector<Eigen::AlignedBox3f> boxes(chunk.size());
+    for (std::size_t t = 0; t < chunk.size(); ++t) {
+      order[t] = static_cast<int>(t);
+      for (std::int32_t v : chunk[t]) boxes[t].extend(mesh.vertices_m[static_cast<std::size_t>(v)]);
+      const float slack = 1e-3f + 1e-3f * boxes[t].sizes().maxCoeff();
+      boxes[t].min().array() -= slack;
+      boxes[t].max().array() += slack;
+    }
+    nodes.emplace_back();
+    Build(0, order.begin(), order.begin(), order.end(), boxes);
+    for (int t : order) {
+      std::array<btVector3, 3> triangle;
+      for (std::size_t k = 0; k < 3; ++k) {
+        const Eigen::Vector3f& v = mesh.vertices_m[static_cast<std::size_t>(chunk[static_cast<std::size_t>(t)][k])];
+        triangle[k] = btVector3(v.x(), v.y(), v.z());
+      }
+      triangles.push_back(triangle);
+      triangle_index.push_back(t);
+    }
+  }
+
+  static float HalfArea(const Eigen::AlignedBox3f& box) {
+    const Eigen::Vector3f d = box.sizes();
+    return d.x() * d.y() + d.y() * d.z() + d.z() * d.x();
+  }
+
+  /// Fills node n with triangles [first, last) of order: split where the surface area heuristic
+  /// says (sweeping the triangles sorted by centroid along each axis), or a leaf.
+  void Build(std::size_t n, std::vector<int>::iterator begin, std::vector<int>::iterator first, std::vector<int>::iterator last,
+             const std::vector<Eigen::AlignedBox3f>& boxes) {
+    Eigen::AlignedBox3f box;
+    for (auto it = first; it != last; ++it) box.extend(boxes[static_cast<std::size_t>(*it)]);
+    nodes[n].lo = box.min();
+    nodes[n].hi = box.max();
+    const auto count = static_cast<std::size_t>(last - first);
+    // Costs relative to one box test: a triangle test costs about two.
+    constexpr float kTriangleCost = 2.0f;
+    float best_cost = kTriangleCost * static_cast<float>(count);
+    int best_axis = -1;
+    std::size_t best_split = 0;
+    std::vector<float> right_area(count);
+    for (int axis = 0; axis < 3 && count > 1; ++axis) {
+      std::sort(first, last, [&](int a, int b) {
+        const float ca = boxes[static_cast<std::size_t>(a)].center()[axis], cb = boxes[static_cast<std::size_t>(b)].center()[axis];
+        return ca < cb || (ca == cb && a < b);
+      });
+      Eigen::AlignedBox3f right;
+      for (std::size_t i = count; i-- > 1;) {
+        right.extend(boxes[static_cast<std::size_t>(first[static_cast<std::ptrdiff_t>(i)])]);
+        right_area[i] = HalfArea(right);
+      }
+      Eigen::AlignedBox3f left;
+      for (std::size_t i = 1; i < count; ++i) {
+        left.extend(boxes[static_cast<std::size_t>(first[static_cast<std::ptrdiff_t>(i - 1)])]);
+        const float cost = 2.0f + kTriangleCost * (HalfArea(left) * static_cast<float>(i) + right_area[i] * static_cast<float>(count - i)) /
+                                       std::max(HalfArea(box), 1e-12f);
+        if (cost < best_cost) {
+          best_cost = cost;
+          best_axis = axis;
+          best_split = i;
+        }
+      }
+    }
+    if (best_axis < 0) {
+      nodes[n].first = static_cast<std::uint32_t>(first - begin);
+      nodes[n].count = static_cast<std::uint32_t>(count);
+      return;
+    }
+    std::sort(first, last, [&](int a, int b) {
+      const float ca = boxes[static_cast<std::size_t>(a)].center()[best_axis], cb = boxes[static_cast<std::size_t>(b)].center()[best_axis];
+      return ca < cb || (ca == cb && a < b);
+    });
+    const auto middle = first + static_cast<std::ptrdiff_t>(best_split);
+    const std::size_t child = nodes.size();
+    nodes[n].first = static_cast<std::uint32_t>(child);
+    nodes.emplace_back();
+    nodes.emplace_back();
+    Build(child, begin, first, middle, boxes);
+    Build(child + 1, begin, middle, last, boxes);
+  }
+
+  /// Where the ray from + t d (inverse = 1 / d), t in [0, t_max], enters the node's box;
+  /// infinity if it does not.
+  static float Enter(const Node& node, const Eigen::Vector3f& from, const Eigen::Vector3f& inverse, float t_max) {
+    float t0 = 0.0f, t1 = t_max;
+    for (int a = 0; a < 3; ++a) {
+      const float ta = (node.lo[a] - from[a]) * inverse[a], tb = (node.hi[a] - from[a]) * inverse[a];
+      t0 = std::max(t0, std::min(ta, tb));
+      t1 = std::min(t1, std::max(ta, tb));
+    }
+    return t0 <= t1 ? t0 : std::numeric_limits<float>::infinity();
+  }
+
+  /// Walks the ray from + t (to - from), t in [0, limit], nearest boxes first: each leaf's
+  /// triangles [first, first + count) go to test(first, count), which returns the closest hit
+  /// fraction so far (the new limit).
+  template <class Test>
+  void Walk(const Eigen::Vector3f& from, const Eigen::Vector3f& to, float limit, Test&& test) const {
+    const Eigen::Vector3f direction = to - from;
+    Eigen::Vector3f inverse;
+    // A zero component: a huge factor keeps the slab test right (a box the ray lies within in
+    // that axis spans t 0 .. huge; one it lies outside, none).
+    for (int a = 0; a < 3; ++a) inverse[a] = direction[a] == 0.0f ? 1e30f : 1.0f / direction[a];
+    struct Entry {
+      std::uint32_t node;
+      float t_enter;
+    };
+    Entry stack[64];  // not zeroed: a walk is short; a chunk's tree is far shallower than 64
+    std::size_t top = 0;
+    if (Enter(nodes[0], from, inverse, limit) <= limit) stack[top++] = {0, 0.0f};
+    while (top > 0) {
+      const Entry entry = stack[--top];
+      if (entry.t_enter > limit) continue;  // the closest hit moved in front of it
+      const Node& node = nodes[entry.node];
+      if (node.count > 0) {
+        limit = test(node.first, node.count);
+        continue;
+      }
+      const float t_a = Enter(nodes[node.first], from, inverse, limit);
+      const float t_b = Enter(nodes[node.first + 1], from, inverse, limit);
+      const bool a_first = t_a <= t_b;
+      const float t_near = a_first ? t_a : t_b, t_far = a_first ? t_b : t_a;
+      if (t_far <= limit) stack[top++] = {a_first ? node.first + 1 : node.first, t_far};
+      if (t_near <= limit) stack[top++] = {a_first ? node.first : node.first + 1, t_near};
+    }
+  }
+};
+
 int WrapBin(int bin) { return ((bin % kAzimuthBins) + kAzimuthBins) % kAzimuthBins; }
 int AzimuthBin(double azimuth_rad) {
   return WrapBin(static_cast<int>(std::floor(azimuth_rad * (kAzimuthBins / (2.0 * kPi)))));
@@ -78,35 +228,68 @@ class BridgeToResult : public btTriangleRaycastCallback {
   const btCollisionObject& object_;
 };
 
+/// The ray from -> to in the frame of a (scaled) BVH triangle mesh object, computed as
+/// btCollisionWorld::rayTestSingle computes it (scaled meshes: divided by the scale), and the
+/// BVH shape; null for any other shape.
+const btBvhTriangleMeshShape* LocalRay(const btVector3& from, const btVector3& to, const btCollisionObject& object,
+                                       btVector3& from_local, btVector3& to_local, btVector3* scale_out = nullptr) {
+  const btCollisionShape* shape = object.getCollisionShape();
+  const btTransform world_to_object = object.getWorldTransform().inverse();
+  from_local = world_to_object * from;
+  to_local = world_to_object * to;
+  if (shape->getShapeType() == TRIANGLE_MESH_SHAPE_PROXYTYPE) {
+    if (scale_out != nullptr) *scale_out = btVector3(1, 1, 1);
+    return static_cast<const btBvhTriangleMeshShape*>(shape);
+  }
+  if (shape->getShapeType() == SCALED_TRIANGLE_MESH_SHAPE_PROXYTYPE) {
+    const auto* scaled = static_cast<const btScaledBvhTriangleMeshShape*>(shape);
+    const btVector3 scale = scaled->getLocalScaling();
+    from_local = from_local / scale;
+    to_local = to_local / scale;
+    if (scale_out != nullptr) *scale_out = scale;
+    return scaled->getChildShape();
+  }
+  return nullptr;
+}
+
 /// What btCollisionWorld::rayTestSingle does on a (scaled) BVH triangle mesh, number for number,
 /// except that the BVH is walked along walk_from -> walk_to only (a part of the ray known to
 /// hold every hit that can still count): the triangle tests get the whole ray, so they compute
 /// the same fractions. false (nothing done) for any other shape.
-bool RayTestMesh(const btTransform& from, const btTransform& to, const btVector3& walk_from, const btVector3& walk_to,
+bool RayTestMesh(const btVector3& from, const btVector3& to, const btVector3& walk_from, const btVector3& walk_to,
                  const btCollisionObject& object, btCollisionWorld::RayResultCallback& result) {
-  const btCollisionShape* shape = object.getCollisionShape();
+  btVector3 from_local, to_local, scale;
+  const btBvhTriangleMeshShape* mesh = LocalRay(from, to, object, from_local, to_local, &scale);
+  if (mesh == nullptr) return false;
   const btTransform world_to_object = object.getWorldTransform().inverse();
-  btVector3 from_local = world_to_object * from.getOrigin(), to_local = world_to_object * to.getOrigin();
-  btVector3 walk_from_local = world_to_object * walk_from, walk_to_local = world_to_object * walk_to;
-  const btBvhTriangleMeshShape* mesh = nullptr;
-  if (shape->getShapeType() == TRIANGLE_MESH_SHAPE_PROXYTYPE) {
-    mesh = static_cast<const btBvhTriangleMeshShape*>(shape);
-  } else if (shape->getShapeType() == SCALED_TRIANGLE_MESH_SHAPE_PROXYTYPE) {
-    const auto* scaled = static_cast<const btScaledBvhTriangleMeshShape*>(shape);
-    mesh = scaled->getChildShape();
-    const btVector3 scale = scaled->getLocalScaling();
-    from_local = from_local / scale;
-    to_local = to_local / scale;
-    walk_from_local = walk_from_local / scale;
-    walk_to_local = walk_to_local / scale;
-  } else {
-    return false;
-  }
+  const btVector3 walk_from_local = (world_to_object * walk_from) / scale, walk_to_local = (world_to_object * walk_to) / scale;
   BridgeToResult bridge(from_local, to_local, result, object);
   bridge.m_hitFraction = result.m_closestHitFraction;
   // Bullet casts the constness away too: a ray walk only reads the BVH.
   const_cast<btBvhTriangleMeshShape*>(mesh)->performRaycast(&bridge, walk_from_local, walk_to_local);
   return true;
+}
+
+/// The same on a chunk with a walk tree: the tree is walked (in float, along the ray mapped by
+/// frame, the object's world-to-mesh map) instead of Bullet's BVH, and Bullet's triangle test
+/// gets the ray exactly as rayTestSingle computes it, from the first leaf on.
+void RayTestChunk(const btVector3& from, const btVector3& to, const btCollisionObject& object, const WalkTree& tree,
+                  const Eigen::Affine3f& frame, btCollisionWorld::RayResultCallback& result) {
+  std::optional<BridgeToResult> bridge;
+  const Eigen::Vector3f from_f = frame * Eigen::Vector3f(from.x(), from.y(), from.z());
+  const Eigen::Vector3f to_f = frame * Eigen::Vector3f(to.x(), to.y(), to.z());
+  tree.Walk(from_f, to_f, result.m_closestHitFraction, [&](std::uint32_t first, std::uint32_t count) {
+    if (!bridge) {
+      btVector3 from_local, to_local;
+      LocalRay(from, to, object, from_local, to_local);
+      bridge.emplace(from_local, to_local, result, object);
+      bridge->m_hitFraction = result.m_closestHitFraction;
+    }
+    for (std::uint32_t t = first; t < first + count; ++t) {
+      bridge->processTriangle(const_cast<btVector3*>(tree.triangles[t].data()), 0, tree.triangle_index[t]);
+    }
+    return bridge->m_hitFraction;
+  });
 }
 
 }  // namespace
@@ -118,10 +301,13 @@ struct RayCastLidar::Chunks {
     std::vector<std::array<std::int32_t, 3>> triangles;
     std::unique_ptr<btTriangleIndexVertexArray> interface;
     std::unique_ptr<btBvhTriangleMeshShape> bvh;
+    std::unique_ptr<WalkTree> walk;
   };
   std::map<const worlds::TriangleMesh*, std::vector<std::unique_ptr<Piece>>> pieces;
   std::vector<std::shared_ptr<const worlds::TriangleMesh>> meshes;  // kept alive: used in place
   std::vector<std::unique_ptr<btCollisionShape>> scaled;
+  std::vector<const WalkTree*> walk_of_object;  // per LiDAR object; null: Bullet's own walk
+  std::vector<Eigen::Affine3f> frame_of_object;  // per LiDAR object: world to mesh frame (divided by the scale)
 };
 
 struct RayCastLidar::RayWorld {
@@ -200,8 +386,10 @@ RayCastLidar::RayCastLidar(const StaticGeometry& geometry, const LidarOptions& o
   for (std::size_t part = 0; part < geometry.PartCount(); ++part) {
     const StaticGeometry::PartMesh m = geometry.Mesh(part);
     std::vector<const btCollisionShape*> shapes;
+    std::vector<const WalkTree*> walks;
     if (m.mesh->triangles.size() <= kChunkTriangles) {
       shapes.push_back(m.shape);
+      walks.push_back(nullptr);
     } else {
       auto& pieces = chunks_->pieces[m.mesh.get()];
       if (pieces.empty()) {
@@ -217,10 +405,12 @@ RayCastLidar::RayCastLidar(const StaticGeometry& geometry, const LidarOptions& o
               static_cast<int>(m.mesh->vertices_m.size()), const_cast<btScalar*>(m.mesh->vertices_m.front().data()),
               static_cast<int>(sizeof(Eigen::Vector3f)));
           piece->bvh = std::make_unique<btBvhTriangleMeshShape>(piece->interface.get(), true);
+          piece->walk = std::make_unique<WalkTree>(*m.mesh, piece->triangles);
           pieces.push_back(std::move(piece));
         }
       }
       for (const auto& piece : pieces) {
+        walks.push_back(piece->walk.get());
         if (m.scale.isOnes()) {
           shapes.push_back(piece->bvh.get());
         } else {
@@ -229,6 +419,14 @@ RayCastLidar::RayCastLidar(const StaticGeometry& geometry, const LidarOptions& o
         }
       }
     }
+    chunks_->walk_of_object.insert(chunks_->walk_of_object.end(), walks.begin(), walks.end());
+    Eigen::Isometry3d T_world_part = Eigen::Isometry3d::Identity();
+    for (int r = 0; r < 3; ++r) {
+      for (int col = 0; col < 3; ++col) T_world_part.linear()(r, col) = m.T_world_part.getBasis()[r][col];
+      T_world_part.translation()[r] = m.T_world_part.getOrigin()[r];
+    }
+    const Eigen::Affine3d frame = Eigen::Scaling(m.scale.cwiseInverse()) * T_world_part.inverse();
+    chunks_->frame_of_object.insert(chunks_->frame_of_object.end(), shapes.size(), frame.cast<float>());
     for (const btCollisionShape* shape : shapes) {
       auto object = std::make_unique<btCollisionObject>();
       object->setCollisionShape(const_cast<btCollisionShape*>(shape));  // ray tests only read it
@@ -354,7 +552,9 @@ void RayCastLidar::CastRange(const RayWorld* ray_world, const Eigen::Isometry3d&
           if (callback.hasHit()) walk_end_m = std::min(walk_end_m, options_.min_range_m + callback.m_closestHitFraction * length_m);
           const Eigen::Vector3d walk_from = origin + std::max(options_.min_range_m, candidate.enter_m - kBoxSlack_m) * direction;
           const Eigen::Vector3d walk_to = origin + std::min(options_.max_range_m, walk_end_m + kBoxSlack_m) * direction;
-          if (!RayTestMesh(from_T, to_T, ToBt(Vec3(walk_from)), ToBt(Vec3(walk_to)), *object, callback)) {
+          if (const WalkTree* tree = chunks_->walk_of_object[candidate.object]) {
+            RayTestChunk(from, to, *object, *tree, chunks_->frame_of_object[candidate.object], callback);
+          } else if (!RayTestMesh(from, to, ToBt(Vec3(walk_from)), ToBt(Vec3(walk_to)), *object, callback)) {
             btCollisionWorld::rayTestSingle(from_T, to_T, object, object->getCollisionShape(), object->getWorldTransform(),
                                             callback);
           }

@@ -25,7 +25,7 @@ constexpr double kBoxSlack_m = 0.01;
 /// Meshes with more triangles than this are cut into chunks of at most this many for the LiDAR
 /// (a tree's trunk, roots and crown get boxes of their own), each its own BVH over the same
 /// vertices in the same frame: Bullet's per-triangle ray test sees exactly the same numbers.
-constexpr std::size_t kChunkTriangles = 128;
+constexpr std::size_t kChunkTriangles = 512;
 
 /// Cuts triangles [first, last) in half at the median centroid along the longest axis of their
 /// centroids' extent until each piece has at most kChunkTriangles; appends the pieces.

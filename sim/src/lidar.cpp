@@ -68,7 +68,15 @@ struct WalkTree {
     std::uint32_t first = 0;  // inner: children at first, first + 1; leaf: triangles[first ...]
     std::uint32_t count = 0;  // triangles of a leaf; 0 = inner node
   };
-  std::vector<Node> nodes;
+  std::vector<Node> nodes;  // the binary tree as built; walked as wide
+  /// Four children's boxes per node (SoA, one lane per child) and what they are.
+  struct Wide {
+    std::array<Eigen::Array4f, 3> lo, hi;
+    std::array<std::uint32_t, 4> child{};  // inner: index in wide; leaf: its first triangle
+    std::array<std::uint32_t, 4> count{};  // leaf: its triangles; 0: inner node or empty slot
+  };
+  std::vector<Wide, Eigen::aligned_allocator<Wide>> wide;
+  static constexpr int kMaxSahDepth = 32;
   std::vector<std::array<btVector3, 3>> triangles;  // in leaf order, as Bullet's mesh interface gives them
   std::vector<int> triangle_index;                   // index in the chunk, as Bullet's shape info has it
 
@@ -84,6 +92,13 @@ struct WalkTree {
     }
     nodes.emplace_back();
     Build(0, order.begin(), order.begin(), order.end(), boxes);
+    if (nodes[0].count > 0) {  // one leaf: give it a parent (never for a chunk, which is big)
+      nodes.push_back(nodes[0]);
+      nodes.push_back(Node{Eigen::Vector3f::Constant(1e30f), Eigen::Vector3f::Constant(1e30f), 0, 1});
+      nodes[0].first = 1;
+      nodes[0].count = 0;
+    }
+    Collapse(0);
     for (int t : order) {
       std::array<btVector3, 3> triangle;
       for (std::size_t k = 0; k < 3; ++k) {
@@ -103,7 +118,7 @@ struct WalkTree {
   /// Fills node n with triangles [first, last) of order: split where the surface area heuristic
   /// says (sweeping the triangles sorted by centroid along each axis), or a leaf.
   void Build(std::size_t n, std::vector<int>::iterator begin, std::vector<int>::iterator first, std::vector<int>::iterator last,
-             const std::vector<Eigen::AlignedBox3f>& boxes) {
+             const std::vector<Eigen::AlignedBox3f>& boxes, int depth = 0) {
     Eigen::AlignedBox3f box;
     for (auto it = first; it != last; ++it) box.extend(boxes[static_cast<std::size_t>(*it)]);
     nodes[n].lo = box.min();
@@ -115,6 +130,8 @@ struct WalkTree {
     int best_axis = -1;
     std::size_t best_split = 0;
     std::vector<float> right_area(count);
+    // Deep down (never on real meshes) a median split keeps the walk's stack bounded.
+    const bool median = depth >= kMaxSahDepth;
     for (int axis = 0; axis < 3 && count > 1; ++axis) {
       std::sort(first, last, [&](int a, int b) {
         const float ca = boxes[static_cast<std::size_t>(a)].center()[axis], cb = boxes[static_cast<std::size_t>(b)].center()[axis];
@@ -130,7 +147,7 @@ struct WalkTree {
         left.extend(boxes[static_cast<std::size_t>(first[static_cast<std::ptrdiff_t>(i - 1)])]);
         const float cost = 2.0f + kTriangleCost * (HalfArea(left) * static_cast<float>(i) + right_area[i] * static_cast<float>(count - i)) /
                                        std::max(HalfArea(box), 1e-12f);
-        if (cost < best_cost) {
+        if (median ? i == count / 2 && (best_axis < 0 || box.sizes()[axis] > box.sizes()[best_axis]) : cost < best_cost) {
           best_cost = cost;
           best_axis = axis;
           best_split = i;
@@ -151,20 +168,51 @@ struct WalkTree {
     nodes[n].first = static_cast<std::uint32_t>(child);
     nodes.emplace_back();
     nodes.emplace_back();
-    Build(child, begin, first, middle, boxes);
-    Build(child + 1, begin, middle, last, boxes);
+    Build(child, begin, first, middle, boxes, depth + 1);
+    Build(child + 1, begin, middle, last, boxes, depth + 1);
   }
 
-  /// Where the ray from + t d (inverse = 1 / d), t in [0, t_max], enters the node's box;
-  /// infinity if it does not.
-  static float Enter(const Node& node, const Eigen::Vector3f& from, const Eigen::Vector3f& inverse, float t_max) {
-    float t0 = 0.0f, t1 = t_max;
-    for (int a = 0; a < 3; ++a) {
-      const float ta = (node.lo[a] - from[a]) * inverse[a], tb = (node.hi[a] - from[a]) * inverse[a];
-      t0 = std::max(t0, std::min(ta, tb));
-      t1 = std::min(t1, std::max(ta, tb));
+  /// The binary tree with each node's children and grandchildren pulled up into one node of up
+  /// to four (the child with the largest box opened first): half the steps of a walk, and four
+  /// boxes tested at once.
+  std::uint32_t Collapse(std::uint32_t n) {
+    std::vector<std::uint32_t> children = {nodes[n].first, nodes[n].first + 1};
+    while (children.size() < 4) {
+      int open = -1;
+      float open_area = -1.0f;
+      for (std::size_t c = 0; c < children.size(); ++c) {
+        const Node& child = nodes[children[c]];
+        const float area = HalfArea(Eigen::AlignedBox3f(child.lo, child.hi));
+        if (child.count == 0 && area > open_area) {
+          open = static_cast<int>(c);
+          open_area = area;
+        }
+      }
+      if (open < 0) break;
+      const std::uint32_t opened = children[static_cast<std::size_t>(open)];
+      children[static_cast<std::size_t>(open)] = nodes[opened].first;
+      children.push_back(nodes[opened].first + 1);
     }
-    return t0 <= t1 ? t0 : std::numeric_limits<float>::infinity();
+    const auto index = static_cast<std::uint32_t>(wide.size());
+    wide.emplace_back();
+    for (std::size_t c = 0; c < 4; ++c) {
+      for (int a = 0; a < 3; ++a) {  // an empty slot: a far point no ray reaches
+        wide[index].lo[a][static_cast<Eigen::Index>(c)] = c < children.size() ? nodes[children[c]].lo[a] : 1e30f;
+        wide[index].hi[a][static_cast<Eigen::Index>(c)] = c < children.size() ? nodes[children[c]].hi[a] : 1e30f;
+      }
+    }
+    for (std::size_t c = 0; c < children.size(); ++c) {
+      const Node& child = nodes[children[c]];
+      if (child.count > 0) {
+        wide[index].child[c] = child.first;
+        wide[index].count[c] = child.count;
+      } else {
+        const std::uint32_t inner = Collapse(children[c]);
+        wide[index].child[c] = inner;
+        wide[index].count[c] = 0;
+      }
+    }
+    return index;
   }
 
   /// Walks the ray from + t (to - from), t in [0, limit], nearest boxes first: each leaf's
@@ -173,31 +221,53 @@ struct WalkTree {
   template <class Test>
   void Walk(const Eigen::Vector3f& from, const Eigen::Vector3f& to, float limit, Test&& test) const {
     const Eigen::Vector3f direction = to - from;
-    Eigen::Vector3f inverse;
+    std::array<Eigen::Array4f, 3> inverse, from_times_inverse;
     // A zero component: a huge factor keeps the slab test right (a box the ray lies within in
     // that axis spans t 0 .. huge; one it lies outside, none).
-    for (int a = 0; a < 3; ++a) inverse[a] = direction[a] == 0.0f ? 1e30f : 1.0f / direction[a];
+    for (int a = 0; a < 3; ++a) {
+      inverse[static_cast<std::size_t>(a)] = Eigen::Array4f::Constant(direction[a] == 0.0f ? 1e30f : 1.0f / direction[a]);
+      from_times_inverse[static_cast<std::size_t>(a)] = inverse[static_cast<std::size_t>(a)] * from[a];
+    }
     struct Entry {
       std::uint32_t node;
+      std::uint32_t count;  // > 0: a leaf
       float t_enter;
     };
-    Entry stack[64];  // not zeroed: a walk is short; a chunk's tree is far shallower than 64
+    // Not zeroed: a walk is short. At most three entries per level (kMaxSahDepth + the median
+    // levels below it: far fewer than 64 levels).
+    Entry stack[192];
     std::size_t top = 0;
-    if (Enter(nodes[0], from, inverse, limit) <= limit) stack[top++] = {0, 0.0f};
+    stack[top++] = {0, 0, 0.0f};
     while (top > 0) {
       const Entry entry = stack[--top];
       if (entry.t_enter > limit) continue;  // the closest hit moved in front of it
-      const Node& node = nodes[entry.node];
-      if (node.count > 0) {
-        limit = test(node.first, node.count);
+      if (entry.count > 0) {
+        limit = test(entry.node, entry.count);
         continue;
       }
-      const float t_a = Enter(nodes[node.first], from, inverse, limit);
-      const float t_b = Enter(nodes[node.first + 1], from, inverse, limit);
-      const bool a_first = t_a <= t_b;
-      const float t_near = a_first ? t_a : t_b, t_far = a_first ? t_b : t_a;
-      if (t_far <= limit) stack[top++] = {a_first ? node.first + 1 : node.first, t_far};
-      if (t_near <= limit) stack[top++] = {a_first ? node.first : node.first + 1, t_near};
+      const Wide& node = wide[entry.node];
+      Eigen::Array4f t0 = Eigen::Array4f::Zero(), t1 = Eigen::Array4f::Constant(limit);
+      for (std::size_t a = 0; a < 3; ++a) {
+        const Eigen::Array4f ta = node.lo[a] * inverse[a] - from_times_inverse[a];
+        const Eigen::Array4f tb = node.hi[a] * inverse[a] - from_times_inverse[a];
+        t0 = t0.max(ta.min(tb));
+        t1 = t1.min(ta.max(tb));
+      }
+      // The children the ray meets, farthest pushed first.
+      std::array<std::pair<float, int>, 4> hit;
+      int hits = 0;
+      for (int c = 0; c < 4; ++c) {
+        if (t0[c] <= t1[c]) hit[static_cast<std::size_t>(hits++)] = {t0[c], c};
+      }
+      for (int a = 1; a < hits; ++a) {
+        for (int b = a; b > 0 && hit[static_cast<std::size_t>(b)].first > hit[static_cast<std::size_t>(b - 1)].first; --b) {
+          std::swap(hit[static_cast<std::size_t>(b)], hit[static_cast<std::size_t>(b - 1)]);
+        }
+      }
+      for (int h = 0; h < hits; ++h) {
+        const auto c = static_cast<std::size_t>(hit[static_cast<std::size_t>(h)].second);
+        stack[top++] = {node.child[c], node.count[c], hit[static_cast<std::size_t>(h)].first};
+      }
     }
   }
 };

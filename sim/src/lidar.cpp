@@ -408,6 +408,9 @@ struct RayCastLidar::Culling {
   std::vector<std::uint32_t> everywhere;
   std::vector<std::uint32_t> start;
   std::vector<std::uint32_t> objects;
+  /// The boxes of objects[j], relative to the sensor, as floats (lo x y z, hi x y z): the rays
+  /// of a bin read them in a row.
+  std::array<std::vector<float>, 6> bounds;
   std::vector<std::pair<int, int>> spans;  // per object: first bin, bin count (0 = culled or everywhere)
 };
 
@@ -558,6 +561,14 @@ void RayCastLidar::BinObjects(const Eigen::Vector3d& o) {
       c.objects[fill[static_cast<std::size_t>(bin)]++] = static_cast<std::uint32_t>(k);
     }
   }
+  for (auto& bound : c.bounds) bound.resize(c.objects.size());
+  for (std::size_t j = 0; j < c.objects.size(); ++j) {
+    const Eigen::AlignedBox3d& box = c.boxes[c.objects[j]];
+    for (int a = 0; a < 3; ++a) {
+      c.bounds[static_cast<std::size_t>(a)][j] = static_cast<float>(box.min()[a] - o[a]);
+      c.bounds[static_cast<std::size_t>(a + 3)][j] = static_cast<float>(box.max()[a] - o[a]);
+    }
+  }
 }
 
 void RayCastLidar::CastRange(const RayWorld* ray_world, const Eigen::Isometry3d& T_world_sensor, int first, int stride,
@@ -601,7 +612,20 @@ void RayCastLidar::CastRange(const RayWorld* ray_world, const Eigen::Isometry3d&
         };
         for (std::uint32_t k : c.everywhere) consider(k);
         const auto bin = static_cast<std::size_t>(AzimuthBin(std::atan2(direction.y(), direction.x())));
-        for (std::uint32_t j = c.start[bin]; j < c.start[bin + 1]; ++j) consider(c.objects[j]);
+        // The bin's boxes in float, relative to the sensor (rounding: micrometres, against the
+        // boxes' 1 cm slack).
+        const Eigen::Vector3f inverse_f = inverse.cast<float>().unaryExpr([](float v) { return v == 0.0f ? 1e30f : v; });
+        const float min_range = static_cast<float>(options_.min_range_m), max_range = static_cast<float>(options_.max_range_m);
+        for (std::uint32_t j = c.start[bin]; j < c.start[bin + 1]; ++j) {
+          float t0 = min_range, t1 = max_range;
+          for (std::size_t a = 0; a < 3; ++a) {
+            const float ta = c.bounds[a][j] * inverse_f[static_cast<Eigen::Index>(a)];
+            const float tb = c.bounds[a + 3][j] * inverse_f[static_cast<Eigen::Index>(a)];
+            t0 = std::max(t0, std::min(ta, tb));
+            t1 = std::min(t1, std::max(ta, tb));
+          }
+          if (t0 <= t1) candidates.push_back({t0, t1, c.objects[j]});
+        }
         // Insertion sort: a ray has ~10 candidates, mostly in order already.
         for (std::size_t a = 1; a < candidates.size(); ++a) {
           for (std::size_t b = a; b > 0 && candidates[b] < candidates[b - 1]; --b) std::swap(candidates[b], candidates[b - 1]);

@@ -273,6 +273,18 @@ struct WalkTree {
 };
 
 int WrapBin(int bin) { return ((bin % kAzimuthBins) + kAzimuthBins) % kAzimuthBins; }
+/// atan2(y, x) to within 2e-6 rad (a polynomial for atan on [0, 1]): for a ray's bin, where the
+/// objects' widening by one bin (8.7e-3 rad) absorbs far more; libm's atan2 was 4 % of a scan.
+double ApproxAtan2(double y, double x) {
+  const double ax = std::abs(x), ay = std::abs(y);
+  const double big = std::max(ax, ay);
+  if (big == 0.0) return 0.0;
+  const double a = std::min(ax, ay) / big, s = a * a;
+  double r = a * (0.99997726 + s * (-0.33262347 + s * (0.19354346 + s * (-0.11643287 + s * (0.05265332 + s * -0.01172120)))));
+  if (ay > ax) r = 0.5 * kPi - r;
+  if (x < 0.0) r = kPi - r;
+  return y < 0.0 ? -r : r;
+}
 int AzimuthBin(double azimuth_rad) {
   return WrapBin(static_cast<int>(std::floor(azimuth_rad * (kAzimuthBins / (2.0 * kPi)))));
 }
@@ -611,7 +623,7 @@ void RayCastLidar::CastRange(const RayWorld* ray_world, const Eigen::Isometry3d&
           candidates.push_back({t0, t1, k});
         };
         for (std::uint32_t k : c.everywhere) consider(k);
-        const auto bin = static_cast<std::size_t>(AzimuthBin(std::atan2(direction.y(), direction.x())));
+        const auto bin = static_cast<std::size_t>(AzimuthBin(ApproxAtan2(direction.y(), direction.x())));
         // The bin's boxes in float, relative to the sensor (rounding: micrometres, against the
         // boxes' 1 cm slack).
         const Eigen::Vector3f inverse_f = inverse.cast<float>().unaryExpr([](float v) { return v == 0.0f ? 1e30f : v; });

@@ -17,14 +17,15 @@ namespace fpas::sim {
 namespace {
 constexpr int kRaysPerBlock = 64;
 /// Azimuth bins of the per-scan culling (0.5 deg). An object is listed in every bin its bounding
-/// box covers, widened by one bin each way, so rounding in atan2 can never drop one.
+/// box covers, widened by one bin each way, so rounding in (the approximate) atan2 can never drop one.
 constexpr int kAzimuthBins = 720;
 /// Bounding boxes are widened by this much (m) against rounding in the slab test, and a box is
 /// skipped only when it starts this much beyond the closest hit.
 constexpr double kBoxSlack_m = 0.01;
 /// Meshes with more triangles than this are cut into chunks of at most this many for the LiDAR
-/// (a tree's trunk, roots and crown get boxes of their own), each its own BVH over the same
+/// (a tree's trunk and crown get boxes of their own), each with its own walk tree over the same
 /// vertices in the same frame: Bullet's per-triangle ray test sees exactly the same numbers.
+/// 512 rather than 128 since the walk stops at the closest hit (docs/performance.md).
 constexpr std::size_t kChunkTriangles = 512;
 
 /// Cuts triangles [first, last) in half at the median centroid along the longest axis of their
@@ -376,13 +377,13 @@ void RayTestChunk(const btVector3& from, const btVector3& to, const btCollisionO
 
 }  // namespace
 
-/// The LiDAR's own ray-test shapes: each big mesh cut into chunks (one BVH each, shared by all
-/// the mesh's instances), small ones as the physics has them.
+/// The LiDAR's own ray-test shapes: each big mesh cut into chunks (one walk tree each, shared by
+/// all the mesh's instances), small ones as the physics has them.
 struct RayCastLidar::Chunks {
   struct Piece {
     std::vector<std::array<std::int32_t, 3>> triangles;
     std::unique_ptr<btTriangleIndexVertexArray> interface;
-    std::unique_ptr<btBvhTriangleMeshShape> bvh;
+    std::unique_ptr<btBvhTriangleMeshShape> bvh;  // without Bullet's BVH: the walk tree stands in for it
     std::unique_ptr<WalkTree> walk;
   };
   std::map<const worlds::TriangleMesh*, std::vector<std::unique_ptr<Piece>>> pieces;
@@ -489,7 +490,7 @@ RayCastLidar::RayCastLidar(const StaticGeometry& geometry, const LidarOptions& o
               static_cast<int>(piece->triangles.size()), piece->triangles.front().data(), static_cast<int>(3 * sizeof(int)),
               static_cast<int>(m.mesh->vertices_m.size()), const_cast<btScalar*>(m.mesh->vertices_m.front().data()),
               static_cast<int>(sizeof(Eigen::Vector3f)));
-          piece->bvh = std::make_unique<btBvhTriangleMeshShape>(piece->interface.get(), true);
+          piece->bvh = std::make_unique<btBvhTriangleMeshShape>(piece->interface.get(), true, /*buildBvh=*/false);
           piece->walk = std::make_unique<WalkTree>(*m.mesh, piece->triangles);
           pieces.push_back(std::move(piece));
         }

@@ -411,17 +411,7 @@ std::optional<Path2> FpasPlanner::CostToGoPath(const Vec2& vehicle_m) const {
       continue;
     }
     if (leaving && grid.State(cells[i]) != CellState::kObstacle) continue;
-    // The known part ends where the descent leaves the traversable cells for space the field takes
-    // as open: the unknown, or an obstacle the map has seen only from beyond the layer's trust
-    // range (and its inflation), which the vehicle must drive closer to confirm or clear. Dropping
-    // the whole drive there sent the stage back to Alg. 1's straight-line test, which rocked the car
-    // between a local and a global frontier for 120 s (aede-tunnel, seed 1, goal 4). A cell the
-    // layer itself blocks means a field not yet repaired: no drive this cycle.
-    if (grid.State(cells[i]) == CellState::kUnknown) break;
-    if (Layer().IsBlocked(cells[i])) return std::nullopt;
-    // Short of an untrusted obstacle the cell-by-cell test is not the whole rule: the body's
-    // rectangle, padded, must clear it too (SegmentTraversable), so the drive ends where it does.
-    while (path.size() >= 2 && !grid.SegmentTraversable(path[path.size() - 2], path.back(), path.size() == 2)) path.pop_back();
+    if (grid.State(cells[i]) != CellState::kUnknown) return std::nullopt;
     break;
   }
   if (path.size() < 2 || (path.back() - vehicle_m).norm() < grid.resolution_m()) return std::nullopt;

@@ -150,10 +150,7 @@ TEST(FpasPlanner, AdaptiveSamplingSpacesGraphNodesByOpenness) {
 // wall. The vehicle has driven from x = -4 into the dead end at x = 18.
 void DriveIntoTheDeadEnd(FpasPlanner& planner, const Vec2& goal) {
   Corridor(planner.MutableMap().MutableGrid(), -10.0, 20.0, true);
-  for (double x = -4.0; x <= 18.0; x += 0.5) {
-    planner.ObserveAt(Vec2(x, 0));  // as each scan does in the loop: the walls are confirmed
-    planner.Plan(At(x, 0), goal);
-  }
+  for (double x = -4.0; x <= 18.0; x += 0.5) planner.Plan(At(x, 0), goal);
 }
 
 TEST(FpasPlanner, DeadEndTriggersReplanningBackToTheGlobalFrontier) {
@@ -195,17 +192,14 @@ TEST(FpasPlanner, AVehicleOffTheGraphDoesNotDropFrontiersAsUnreachable) {
 TEST(FpasPlanner, EnclosedRoomWithNoFrontierIsUnreachable) {
   FpasOptions options;
   options.shared.unreachable_after_cycles = 3;
-
   FpasPlanner planner(options);
   TraversabilityGrid& grid = planner.MutableMap().MutableGrid();
   FillRect(grid, Vec2(-5.1, -5.1), Vec2(5.1, 5.1), CellState::kObstacle);
   FillRect(grid, Vec2(-4.5, -4.5), Vec2(4.5, 4.5), CellState::kFree);
-  planner.ObserveAt(Vec2(0, 0));
   EXPECT_EQ(planner.Plan(At(0, 0), Vec2(20, 0)).status, PlanStatus::kNoPath);
   EXPECT_EQ(planner.Plan(At(0, 0), Vec2(20, 0)).status, PlanStatus::kNoPath);
-  // The layer has read the walls (ObserveAt, as a scan does): nothing is left to explore. (Walls
-  // it has not read are not known walls: the drive through the map would stop short of them to
-  // look, TheDriveThroughTheMapStopsShortOfAnObstacleSeenOnlyFromAfar.)
+  // The obstacle layer never read the walls (no scan, no ObserveAt), so the goal is not known to
+  // be enclosed; but nothing is left to explore.
   const PlanResult verdict = planner.Plan(At(0, 0), Vec2(20, 0));
   EXPECT_EQ(verdict.status, PlanStatus::kUnreachable);
   EXPECT_EQ(verdict.unreachable_reason, "no frontier left");
@@ -213,30 +207,6 @@ TEST(FpasPlanner, EnclosedRoomWithNoFrontierIsUnreachable) {
   const PlanResult r = planner.Plan(At(0, 0), Vec2(3, 3));
   EXPECT_EQ(r.status, PlanStatus::kPathFound);
   EXPECT_EQ(r.stage, Stage::kDirectToGoal);
-}
-
-TEST(FpasPlanner, TheDriveThroughTheMapStopsShortOfAnObstacleSeenOnlyFromAfar) {
-  // Known free space to 25 m, unknown beyond, the goal at 40 m. On the straight way a crate at
-  // x = 22 m that the obstacle layer has not confirmed (the vehicle observed from 15 m or more
-  // away): the optimistic field passes it, the grid does not. The drive must end at the last
-  // traversable cell before it, an exit beyond the local range, so the replanning stage drives
-  // there to look. Dropping the drive left Alg. 1's straight-line test alone, with no frontier to
-  // offer here (none within 16 m, none global yet): no path at all; in aede-tunnel (seed 1) it
-  // rocked the car between a local and a global frontier for 120 s.
-  FpasPlanner planner{FpasOptions{}};
-  TraversabilityGrid& grid = planner.MutableMap().MutableGrid();
-  FillDisc(grid, Vec2::Zero(), 25.0, CellState::kFree);
-  FillRect(grid, Vec2(21.9, -0.6), Vec2(22.5, 0.6), CellState::kObstacle);
-  planner.ObserveAt(Vec2(0, 0));
-  const PlanResult r = planner.Plan(At(0, 0), Vec2(40, 0));
-  ASSERT_EQ(r.status, PlanStatus::kPathFound);
-  EXPECT_EQ(r.stage, Stage::kReplanning);
-  ASSERT_GE(r.path.size(), 2U);
-  EXPECT_GT(r.path.back().x(), 16.0);  // beyond the local range
-  EXPECT_LT(r.path.back().x(), 21.9);  // short of the crate
-  for (std::size_t i = 1; i < r.path.size(); ++i) {
-    EXPECT_TRUE(planner.Map().Grid().SegmentTraversable(r.path[i - 1], r.path[i], i == 1)) << i << "/" << r.path.size() << " " << r.path[i].transpose();
-  }
 }
 
 TEST(FpasPlanner, IsDeterministicForASeed) {

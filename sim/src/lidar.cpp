@@ -3,9 +3,11 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <iterator>
 #include <limits>
 #include <map>
 #include <optional>
+#include <stdexcept>
 #include <thread>
 
 #include "fpas/common/error.h"
@@ -87,7 +89,10 @@ struct WalkTree {
     for (std::size_t t = 0; t < chunk.size(); ++t) {
       order[t] = static_cast<int>(t);
       for (std::int32_t v : chunk[t]) boxes[t].extend(mesh.vertices_m[static_cast<std::size_t>(v)]);
-      const float slack = 1e-3f + 1e-3f * boxes[t].sizes().maxCoeff();
+      // Plus a float rounding's worth at the triangle's distance from the mesh's origin (the walk's
+      // ray and slab test are in float): meshes far from their origin or in small units keep it.
+      const float far_m = boxes[t].min().cwiseAbs().cwiseMax(boxes[t].max().cwiseAbs()).maxCoeff();
+      const float slack = 1e-3f + 1e-3f * boxes[t].sizes().maxCoeff() + 1e-6f * far_m;
       boxes[t].min().array() -= slack;
       boxes[t].max().array() += slack;
     }
@@ -226,7 +231,7 @@ struct WalkTree {
     // A zero component: a huge factor keeps the slab test right (a box the ray lies within in
     // that axis spans t 0 .. huge; one it lies outside, none).
     for (int a = 0; a < 3; ++a) {
-      inverse[static_cast<std::size_t>(a)] = Eigen::Array4f::Constant(direction[a] == 0.0f ? 1e30f : 1.0f / direction[a]);
+      inverse[static_cast<std::size_t>(a)] = Eigen::Array4f::Constant(std::abs(direction[a]) < 1e-30f ? 1e30f : 1.0f / direction[a]);
       from_times_inverse[static_cast<std::size_t>(a)] = inverse[static_cast<std::size_t>(a)] * from[a];
     }
     struct Entry {
@@ -265,6 +270,8 @@ struct WalkTree {
           std::swap(hit[static_cast<std::size_t>(b)], hit[static_cast<std::size_t>(b - 1)]);
         }
       }
+      // Never on a tree built here (at most ~124 entries); a wrong bound must fail loudly.
+      if (top + static_cast<std::size_t>(hits) > std::size(stack)) throw std::logic_error("LiDAR walk: stack bound exceeded");
       for (int h = 0; h < hits; ++h) {
         const auto c = static_cast<std::size_t>(hit[static_cast<std::size_t>(h)].second);
         stack[top++] = {node.child[c], node.count[c], hit[static_cast<std::size_t>(h)].first};

@@ -146,6 +146,29 @@ TEST(FpasPlanner, AdaptiveSamplingSpacesGraphNodesByOpenness) {
   EXPECT_GT(f.graph_node_count, a.graph_node_count);
 }
 
+TEST(FpasPlanner, DiagnosticsHoldTheGraphAsItIsAfterEveryCycle) {
+  // The graph is copied into the diagnostics only when it changed (its revision): after every
+  // cycle, growing or not, the copy must be the graph itself.
+  FpasPlanner planner;
+  Corridor(planner.MutableMap().MutableGrid(), -10.0, 30.0, false);
+  bool grew = false, held = false;
+  std::size_t last_nodes = 0;
+  for (double x = -4.0; x <= 20.0; x += 0.5) {
+    for (int repeat = 0; repeat < 2; ++repeat) {  // the second cycle at a spot rarely adds anything
+      planner.Plan(At(x, 0), Vec2(60, 0));
+      const Graph& graph = planner.GlobalGraph();
+      const PlannerDiagnostics& d = planner.Diagnostics();
+      ASSERT_EQ(d.graph_nodes, graph.Nodes());
+      ASSERT_EQ(d.graph_edges, graph.EdgeList());
+      grew = grew || graph.NodeCount() > last_nodes;
+      held = held || (last_nodes > 0 && graph.NodeCount() == last_nodes);
+      last_nodes = graph.NodeCount();
+    }
+  }
+  EXPECT_TRUE(grew);
+  EXPECT_TRUE(held);
+}
+
 // West end open at x = -10, east end closed at x = 20; the goal (40, 0) lies beyond the east
 // wall. The vehicle has driven from x = -4 into the dead end at x = 18.
 void DriveIntoTheDeadEnd(FpasPlanner& planner, const Vec2& goal) {

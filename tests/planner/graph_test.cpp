@@ -132,3 +132,28 @@ TEST(ShortestKnownPath, NoneThroughUnknownOrToAnObstacle) {
 
 }  // namespace
 }  // namespace fpas::planner
+
+namespace fpas::planner {
+namespace {
+
+TEST(Graph, RevisionMovesWithEveryChangeAndOnlyThen) {
+  // FPAS copies its graph into the diagnostics only when the revision moved.
+  Graph g;
+  const std::uint64_t r0 = g.revision();
+  const int a = g.AddNode(Vec3(0, 0, 0));
+  const int b = g.AddNode(Vec3(1, 0, 0));
+  const std::uint64_t r1 = g.revision();
+  EXPECT_GT(r1, r0);
+  g.AddEdge(a, b, 1.0);
+  const std::uint64_t r2 = g.revision();
+  EXPECT_GT(r2, r1);
+  g.AddEdge(a, b, 1.0);  // already there: nothing changes
+  g.AddEdge(a, a, 0.0);  // a self-edge is ignored
+  EXPECT_EQ(g.revision(), r2);
+  g.RemoveEdge(a, b);
+  EXPECT_GT(g.revision(), r2);
+  EXPECT_EQ(g.EdgeCount(), 0U);
+}
+
+}  // namespace
+}  // namespace fpas::planner

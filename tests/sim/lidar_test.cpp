@@ -172,12 +172,13 @@ TEST(Lidar, MultiThreadedScanEqualsSingleThreadedExactly) {
 }
 
 /// A mesh-heavy world: 150 instances (scaled, rotated, some tilted) of a "tree" of thin random
-/// triangles and of the unit cube, a thin floor slab, boxes and cylinders, and an enclosing roof.
+/// triangles (enough for the LiDAR to cut it into chunks with walk trees of their own) and of the
+/// unit cube, a thin floor slab, boxes and cylinders, and an enclosing roof.
 worlds::WorldSpec MeshForestWorld() {
   worlds::WorldSpec world = worlds::MakeFlatWorld();
   Rng rng(7);
   auto tree = std::make_shared<worlds::TriangleMesh>();
-  for (int t = 0; t < 300; ++t) {
+  for (int t = 0; t < 1200; ++t) {
     const Eigen::Vector3f c(static_cast<float>(rng.Uniform(-1.5, 1.5)), static_cast<float>(rng.Uniform(-1.5, 1.5)),
                             static_cast<float>(rng.Uniform(0.0, 5.0)));
     const auto base = static_cast<std::int32_t>(tree->vertices_m.size());
@@ -235,6 +236,27 @@ TEST(Lidar, CulledScanEqualsPlainBroadphaseRayTestsExactly) {
   }
 }
 
+// The same on the built-in worlds with big meshes: the rough terrain of the forest and the
+// tunnel's mesh (both cut into chunks), from the start and from points along the way.
+TEST(Lidar, CulledScanEqualsPlainBroadphaseRayTestsOnBuiltinWorlds) {
+  for (const std::string name : {"forest", "tunnel"}) {
+    const worlds::WorldSpec world = worlds::MakeBuiltinWorld(name, 1);
+    PhysicsWorld physics(world);
+    RayCastLidar lidar(physics.geometry(), LidarOptions{});
+    std::vector<Vec2> points = {world.start.position_m};
+    for (const Vec2& goal : world.goals) points.push_back(0.5 * (points.back() + goal));
+    for (std::size_t k = 0; k < points.size(); ++k) {
+      const Vec2& p = points[k];
+      const Eigen::Isometry3d T = SensorAt(p.x(), p.y(), world.terrain.HeightAt(p) + kSensorHeight, 0.9 * static_cast<double>(k));
+      const PointScan a = lidar.Scan(T, 0.0), b = lidar.ScanWithBroadphase(T, 0.0);
+      for (std::size_t i = 0; i < a.size(); ++i) {
+        ASSERT_EQ(a.is_return[i], b.is_return[i]) << name << " point " << k << " ray " << i;
+        ASSERT_EQ(a.points_world[i], b.points_world[i]) << name << " point " << k << " ray " << i;
+      }
+    }
+  }
+}
+
 // The same on AEDE's forest (342 tree meshes, read in place from ../shared), from beside the
 // oaks the vehicle used to hit.
 TEST(Lidar, CulledScanEqualsPlainBroadphaseRayTestsOnAedeForest) {
@@ -245,13 +267,41 @@ TEST(Lidar, CulledScanEqualsPlainBroadphaseRayTestsOnAedeForest) {
   const worlds::WorldSpec world = worlds::LoadWorld(file, 1);
   PhysicsWorld physics(world);
   RayCastLidar lidar(physics.geometry(), LidarOptions{});
-  for (const Vec3& p : {Vec3(0, 0, 0), Vec3(37.5, 37.0, 0.8), Vec3(46.0, 44.5, 0.7), Vec3(22.0, 55.5, 2.5)}) {
+  for (const Vec3& p : {Vec3(0, 0, 0), Vec3(37.5, 37.0, 0.8), Vec3(46.0, 44.5, 0.7), Vec3(22.0, 55.5, 2.5), Vec3(-30, 20, 1.5),
+                        Vec3(-55, 55, 4.0), Vec3(60, -60, 5.0), Vec3(10, -35, 3.0)}) {
     const Eigen::Isometry3d T = SensorAt(p.x(), p.y(), kSensorHeight, p.z());
     const PointScan a = lidar.Scan(T, 0.0), b = lidar.ScanWithBroadphase(T, 0.0);
     for (std::size_t i = 0; i < a.size(); ++i) {
       ASSERT_EQ(a.is_return[i], b.is_return[i]) << "ray " << i;
       ASSERT_EQ(a.points_world[i], b.points_world[i]) << "ray " << i;
     }
+  }
+}
+
+TEST(Lidar, CulledScanEqualsPlainBroadphaseRayTestsOnAedeTunnel) {
+  // The sensor pose of aede-tunnel's fpas run, seed 10, at t = 8.4 s: there the walk of Bullet's
+  // quantized BVH over 128-triangle chunks gave ray 1326 a hit z one float bit off the plain
+  // broadphase rayTest's (-0.00807011 against -0.00807005 m), and the run's trajectory parted
+  // from the reference at t = 126.4 s.
+  const std::string file = std::string(FPAS_SOURCE_DIR) + "/worlds/examples/aede-tunnel.yaml";
+  if (!std::filesystem::exists(std::string(FPAS_SHARED_DIR) + "/data/aede/tunnel.dae")) {
+    GTEST_SKIP() << "AEDE data not found at " << FPAS_SHARED_DIR << "/data/aede (public data; place it beside the project)";
+  }
+  const worlds::WorldSpec world = worlds::LoadWorld(file, 1);
+  PhysicsWorld physics(world);
+  RayCastLidar lidar(physics.geometry(), LidarOptions{});
+  Eigen::Matrix4d M = Eigen::Matrix4d::Identity();
+  M << 0.46227759122848511, 0.88673526048660278, -2.082289029203821e-05, 20.465387335862488,  //
+      -0.88673526048660278, 0.46227759122848511, -7.5376096901891287e-06, -74.359096858087668,  //
+      2.9420916689559817e-06, 2.1948859284748323e-05, 1, 0.74192969799041752,  //
+      0, 0, 0, 1;
+  const Eigen::Isometry3d T(M);
+  const PointScan a = lidar.Scan(T, 8.4), b = lidar.ScanWithBroadphase(T, 8.4);
+  ASSERT_GT(a.size(), 1326U);
+  EXPECT_EQ(b.is_return[1326], 1);
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    ASSERT_EQ(a.is_return[i], b.is_return[i]) << "ray " << i;
+    ASSERT_EQ(a.points_world[i], b.points_world[i]) << "ray " << i;
   }
 }
 

@@ -1,12 +1,14 @@
 #pragma once
 // A spinning multi-beam LiDAR made of Bullet ray tests, VLP-16-like by default. A scan is taken
-// at one instant (no motion distortion) against the static world. Each ray is tested with Bullet's
-// own narrow phase (btCollisionWorld::rayTestSingle) against the objects its segment can reach:
-// once per scan the objects within range are binned by the azimuth they cover as seen from the
-// sensor, and each ray tests the bounding boxes of its bin nearest first and stops at the first
-// box beyond its closest hit. The returns are exactly those of a plain btCollisionWorld::rayTest
-// per ray (ScanWithBroadphase, tested), at a fraction of the cost on mesh worlds. Rays are cast in
-// parallel, and the result is identical to a single-threaded scan.
+// at one instant (no motion distortion) against the static world. Each ray is tested against the
+// objects its segment can reach: once per scan the objects within range are binned by the azimuth
+// they cover as seen from the sensor, and each ray tests the bounding boxes of its bin nearest
+// first and stops at the first box beyond its closest hit. Small shapes go through Bullet's own
+// narrow phase (btCollisionWorld::rayTestSingle); big meshes are cut into chunks, each walked on a
+// tree of its own that hands the triangles it reaches to Bullet's own triangle test. The returns
+// are exactly those of a plain btCollisionWorld::rayTest per ray (ScanWithBroadphase, tested), at
+// a fraction of the cost on mesh worlds. Rays are cast in parallel, and the result is identical to
+// a single-threaded scan.
 
 #include <cstdint>
 #include <memory>
